@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.22)
+project(tailsweep VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" TAILSWEEP_IS_TOP_LEVEL)
+option(TAILSWEEP_BUILD_TESTS "Build the tests" ${TAILSWEEP_IS_TOP_LEVEL})
+option(TAILSWEEP_BUILD_BENCH "Build the benchmarks" ${TAILSWEEP_IS_TOP_LEVEL})
+option(TAILSWEEP_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(NLopt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+if(TAILSWEEP_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(TAILSWEEP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Version and git SHA for provenance.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE TAILSWEEP_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR TAILSWEEP_GIT_SHA STREQUAL "")
+  set(TAILSWEEP_GIT_SHA "unknown")
+endif()
+
+# Common settings for every project target.
+add_library(tailsweep_settings INTERFACE)
+target_compile_features(tailsweep_settings INTERFACE cxx_std_20)
+target_compile_options(tailsweep_settings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${TAILSWEEP_WERROR}>:-Werror>)
+
+# tailsweep_layer(NAME SOURCES... DEPS ...): one library per layer.
+function(tailsweep_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(tailsweep_${name} ${L_SOURCES})
+  add_library(tailsweep::${name} ALIAS tailsweep_${name})
+  target_include_directories(tailsweep_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(tailsweep_${name} PUBLIC ${L_DEPS} PRIVATE $<BUILD_INTERFACE:tailsweep_settings>)
+  target_compile_features(tailsweep_${name} PUBLIC cxx_std_20)
+  set_target_properties(tailsweep_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  install(TARGETS tailsweep_${name} EXPORT tailsweepTargets)
+  install(DIRECTORY include/ DESTINATION include)
+endfunction()
+
+add_subdirectory(model)
+add_subdirectory(engine)
+foreach(_layer outputs jobs tools)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${_layer}/CMakeLists.txt)
+    add_subdirectory(${_layer})
+  endif()
+endforeach()
+
+if(TAILSWEEP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TAILSWEEP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(CMakePackageConfigHelpers)
+install(TARGETS tailsweep_settings EXPORT tailsweepTargets)
+install(EXPORT tailsweepTargets NAMESPACE tailsweep:: DESTINATION lib/cmake/tailsweep)
+configure_package_config_file(cmake/tailsweepConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfig.cmake INSTALL_DESTINATION lib/cmake/tailsweep)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfigVersion.cmake DESTINATION lib/cmake/tailsweep)

@@ -1,0 +1,16 @@
+// The `fast` trim method (private to the engine).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "tailsweep/engine/trim.hpp"
+
+namespace tailsweep::engine::internal {
+
+/// See trim_airspeed_column; method `fast`.
+std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed,
+                                        std::span<const double> pitch, const TrimOptions& o,
+                                        std::uint64_t point_index0);
+
+}  // namespace tailsweep::engine::internal

@@ -1,0 +1,83 @@
+// Classification loop, random starts and result assembly shared by the
+// fast and paper trim methods.
+#include "trim_search.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "tailsweep/model/aerodynamics.hpp"
+#include "tailsweep/model/propulsion.hpp"
+#include "tailsweep/model/units.hpp"
+
+namespace tailsweep::engine::internal {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+double unit_draw(std::uint64_t& state) {
+  state = splitmix64(state);
+  return static_cast<double>(state >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+std::uint64_t point_seed(std::uint64_t seed, std::uint64_t point, int k) {
+  return splitmix64(splitmix64(splitmix64(seed) ^ point) ^ static_cast<std::uint64_t>(k));
+}
+
+TrimVariables random_start(const TrimBox& box, std::uint64_t seed, std::uint64_t point, int k) {
+  std::uint64_t s = point_seed(seed, point, k);
+  TrimVariables x;
+  x.alpha_out = box.lower.alpha_out + unit_draw(s) * (box.upper.alpha_out - box.lower.alpha_out);
+  x.elevon = box.lower.elevon + unit_draw(s) * (box.upper.elevon - box.lower.elevon);
+  x.throttle = box.lower.throttle + unit_draw(s) * (box.upper.throttle - box.lower.throttle);
+  return x;
+}
+
+TrimStatus classify(const TrimOptions& o, const std::function<NewtonResult(int)>& attempt,
+                    NewtonResult& best, std::int32_t& iterations) {
+  best.J = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < o.max_tries; ++k) {
+    const NewtonResult r = attempt(k);
+    iterations += r.iterations;
+    if (!r.finite) {
+      if (!std::isfinite(best.J)) best = r;
+      continue;
+    }
+    if (r.J < best.J) best = r;
+    if (r.J < o.polish_tolerance) return TrimStatus::kTrimmed;
+    if (r.J > o.no_trim_threshold) return TrimStatus::kNoTrim;
+  }
+  if (!std::isfinite(best.J)) return TrimStatus::kError;
+  return TrimStatus::kUndecided;
+}
+
+TrimPoint make_point(const model::Vehicle& v, double airspeed, double pitch, const NewtonResult& r,
+                     TrimStatus status, std::int32_t iterations) {
+  TrimPoint p;
+  p.status = status;
+  p.iterations = iterations;
+  p.residual = r.J;
+  if (status != TrimStatus::kTrimmed) {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    p.alpha_out = p.alpha_in = p.elevon = p.thrust = p.flight_path = kNaN;
+    return p;
+  }
+  const double u = airspeed * std::sin(r.x.alpha_out);
+  const double w = -airspeed * std::cos(r.x.alpha_out);
+  p.thrust = r.x.throttle * model::thrust_limit(v, -w);
+  const model::AeroLoads<double> a = model::aero_loads(v, u, w, 0.0, p.thrust, r.x.elevon);
+  p.alpha_out = r.x.alpha_out;
+  p.alpha_in = a.in.alpha;
+  p.elevon = r.x.elevon;
+  p.flight_path = pitch + 0.5 * std::numbers::pi - r.x.alpha_out;
+  return p;
+}
+
+}  // namespace tailsweep::engine::internal

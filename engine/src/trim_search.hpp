@@ -1,0 +1,38 @@
+// What both trim methods share (private to the engine): the paper's
+// classification loop, per-point random starts and the stored values.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "damped_newton.hpp"
+#include "tailsweep/engine/trim.hpp"
+
+namespace tailsweep::engine::internal {
+
+/// Classifies a point from successive attempts (docs/model.md 5): each
+/// attempt returns a damped-Newton result already polished towards
+/// polish_tolerance. J < polish_tolerance: trimmed; J > no_trim_threshold: no
+/// trim; otherwise search again, up to max_tries, then undecided. The best
+/// attempt is returned in `best`; `iterations` accumulates.
+TrimStatus classify(const TrimOptions& o, const std::function<NewtonResult(int)>& attempt,
+                    NewtonResult& best, std::int32_t& iterations);
+
+/// A uniformly random start in the box, reproducible from (seed, point, k).
+TrimVariables random_start(const TrimBox& box, std::uint64_t seed, std::uint64_t point, int k);
+
+/// Seed of the k-th random draw of a point (splitmix64 of seed, point, k).
+std::uint64_t point_seed(std::uint64_t seed, std::uint64_t point, int k);
+
+/// Fills a TrimPoint from the variables of a classified point: angles of
+/// attack, thrust, flight-path angle and residual. Non-trimmed points keep
+/// their residual and iterations; their physical values are NaN.
+TrimPoint make_point(const model::Vehicle& v, double airspeed, double pitch, const NewtonResult& r,
+                     TrimStatus status, std::int32_t iterations);
+
+/// Smallest-|alpha_out| rule: true if `a` is to be stored instead of `b`.
+inline bool preferred_root(const TrimVariables& a, const TrimVariables& b) {
+  return std::abs(a.alpha_out) < std::abs(b.alpha_out);
+}
+
+}  // namespace tailsweep::engine::internal

@@ -1,0 +1,40 @@
+// Actuator models between commanded and realised thrust and elevon
+// (docs/model.md section 4): ideal, first-order lag, pure transport delay.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "tailsweep/model/vehicle.hpp"
+
+namespace tailsweep::model {
+
+enum class ActuatorMode : int { kIdeal = 0, kLag = 1, kDelay = 2 };
+
+/// File/spec spelling of a mode: "ideal", "lag", "delay".
+std::string_view to_string(ActuatorMode mode);
+/// Parses a mode name; nullopt if unknown.
+std::optional<ActuatorMode> parse_actuator_mode(std::string_view name);
+
+/// Realised actuator values: total thrust (N) and elevon (rad).
+template <class S>
+struct Actuators {
+  S thrust;
+  S elevon;
+};
+
+/// Rates of the realised values under the first-order lags
+/// T_dot = w_T (T_cmd - T), de_dot = w_de (de_cmd - de); units N/s, rad/s.
+template <class S>
+Actuators<S> lag_rates(const Vehicle& v, const Actuators<S>& realised, const Actuators<S>& command) {
+  return {v.w_T * (command.thrust - realised.thrust), v.w_de * (command.elevon - realised.elevon)};
+}
+
+/// Realised values at time t (s) of the `delay` mode for a command history
+/// `command_at(t)`: the command of tau seconds earlier, `initial` before it.
+template <class S, class CommandAt>
+Actuators<S> delayed(const Vehicle& v, double t, const Actuators<S>& initial, CommandAt&& command_at) {
+  return t < v.tau ? initial : command_at(t - v.tau);
+}
+
+}  // namespace tailsweep::model

@@ -1,0 +1,116 @@
+// Aerodynamics of the washed and unwashed wing regions (docs/model.md
+// sections 2 and 3). Templated on the scalar so that solvers can take exact
+// derivatives with forward-mode AD. Body frame: x_b, z_b as in docs/model.md
+// section 1; the aerodynamic frame has chord axis x_a = -z_b, normal z_a = x_b.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+#include "tailsweep/model/internal/scalar.hpp"
+#include "tailsweep/model/vehicle.hpp"
+
+namespace tailsweep::model {
+
+/// Stall blending factor sigma(a) (eq. 3.1), 0 in attached flow, 1 when
+/// fully stalled. `alpha` in rad.
+template <class S>
+S stall_blend(const Vehicle& v, const S& alpha) {
+  using internal::exp_ratio;
+  // sigma = 1 - [e1/(1+e1)] [e2/(1+e2)], e1 = exp(-M(a-a0)), e2 = exp(M(a+a0))
+  return S(1.0) - exp_ratio(S(-v.M_s * (alpha - v.alpha_0))) *
+                      exp_ratio(S(v.M_s * (alpha + v.alpha_0)));
+}
+
+/// Lift coefficient without the elevon term (eq. 3.2); `alpha` in rad.
+template <class S>
+S lift_coefficient_clean(const Vehicle& v, const S& alpha, const S& sigma) {
+  using std::cos;
+  using std::sin;
+  const double sgn = internal::value(alpha) > 0 ? 1.0 : (internal::value(alpha) < 0 ? -1.0 : 0.0);
+  const S sa = sin(alpha);
+  return (S(1.0) - sigma) * (v.CL0 + v.CLa * alpha) + sigma * (2.0 * sgn) * sa * sa * cos(alpha);
+}
+
+/// Drag coefficient (eq. 3.3) with the smoothed |alpha| (eps = 1e-3 rad).
+template <class S>
+S drag_coefficient(const Vehicle& v, const S& alpha, const S& sigma) {
+  using std::sin;
+  using std::sqrt;
+  constexpr double kEps = 1e-3;
+  const S sa = sin(alpha);
+  return (S(1.0) - sigma) * (v.CD0 + v.CDa * S(sqrt(alpha * alpha + kEps * kEps))) +
+         sigma * v.CD90 * sa * sa;
+}
+
+/// Flow seen by one wing region: angle of attack (rad), speed (m/s) and its
+/// square (m^2/s^2, kept separately so dynamic pressure stays smooth at rest).
+template <class S>
+struct RegionFlow {
+  S alpha;
+  S speed;
+  S speed_sq;
+};
+
+/// Aerodynamic loads on the vehicle in the body frame plus the flow angles.
+template <class S>
+struct AeroLoads {
+  S X_a;   ///< body x force, N
+  S Z_a;   ///< body z force, N
+  S M_a;   ///< pitching moment without damping, N m
+  S M_q;   ///< pitch-damping moment, N m
+  RegionFlow<S> out;  ///< flow outside the slipstream (free stream)
+  RegionFlow<S> in;   ///< flow in the slipstream
+};
+
+/// Loads for body velocities u, w (m/s), pitch rate q (rad/s), acting total
+/// thrust `thrust` (N, both propellers, >= 0) and elevon `de` (rad).
+template <class S>
+AeroLoads<S> aero_loads(const Vehicle& v, const S& u, const S& w, const S& q, const S& thrust,
+                        const S& de) {
+  using internal::angle_of;
+  using internal::safe_sqrt;
+  using std::cos;
+  using std::sin;
+
+  AeroLoads<S> r;
+  const S u_a = -w;  // chord-axis velocity (eq. 2.1)
+  const S w_a = u;
+
+  r.out.speed_sq = u_a * u_a + w_a * w_a;
+  r.out.speed = safe_sqrt(r.out.speed_sq);
+  r.out.alpha = angle_of(u_a, w_a);
+
+  // Momentum theory, each propeller T/2 on disc area pi D^2 / 4 (eq. 2.2).
+  const double disc_area = std::numbers::pi * v.D * v.D / 4.0;
+  const S v_i = -0.5 * u_a + safe_sqrt(S(0.25 * u_a * u_a + (0.5 * thrust) / (2.0 * v.rho * disc_area)));
+  const S u_in = u_a + 2.0 * v.k_w * v_i;
+  r.in.speed_sq = u_in * u_in + w_a * w_a;
+  r.in.speed = safe_sqrt(r.in.speed_sq);
+  r.in.alpha = angle_of(u_in, w_a);
+
+  r.X_a = S(0.0);
+  r.Z_a = S(0.0);
+  r.M_a = S(0.0);
+  r.M_q = S(0.0);
+  const double area[2] = {(1.0 - v.f_in) * v.S, v.f_in * v.S};
+  const RegionFlow<S>* flow[2] = {&r.out, &r.in};
+  for (int k = 0; k < 2; ++k) {
+    const RegionFlow<S>& f = *flow[k];
+    const S qbar_area = (0.5 * v.rho * area[k]) * f.speed_sq;
+    const S sigma = stall_blend(v, f.alpha);
+    const S lift = qbar_area * (lift_coefficient_clean(v, f.alpha, sigma) + v.CLde * de);
+    const S drag = qbar_area * drag_coefficient(v, f.alpha, sigma);
+    const S sa = sin(f.alpha);
+    const S ca = cos(f.alpha);
+    const S f_xa = lift * sa - drag * ca;   // eq. 3.5
+    const S f_za = -lift * ca - drag * sa;
+    r.X_a += f_za;
+    r.Z_a -= f_xa;
+    r.M_a += qbar_area * v.c * (v.Cm0 + v.Cma * sa + v.Cmde * de);
+    r.M_q += (0.25 * v.rho * area[k] * v.c * v.c * v.Cmq) * f.speed * q;
+  }
+  return r;
+}
+
+}  // namespace tailsweep::model

@@ -1,0 +1,48 @@
+// Scalar helpers shared by double and forward-mode AD (Eigen::AutoDiffScalar)
+// evaluations of the model. Not part of the public interface.
+#pragma once
+
+#include <cmath>
+#include <type_traits>
+
+namespace tailsweep::model::internal {
+
+/// The plain value of a double or of an AD scalar.
+template <class S>
+inline double value(const S& x) {
+  if constexpr (std::is_arithmetic_v<S>)
+    return static_cast<double>(x);
+  else
+    return x.value();
+}
+
+/// sqrt(x) for x >= 0 whose derivative is taken as zero at x = 0 (the model
+/// evaluates it at rest, where the true derivative is unbounded).
+template <class S>
+inline S safe_sqrt(const S& x) {
+  using std::sqrt;
+  if (value(x) <= 0.0) return S(0.0);
+  return S(sqrt(x));
+}
+
+/// Angle of the planar vector (a, b) from the a axis, atan2(b, a); zero for a
+/// zero vector (a region without flow carries no force).
+template <class S>
+inline S angle_of(const S& a, const S& b) {
+  using std::atan2;
+  if (value(a) == 0.0 && value(b) == 0.0) return S(0.0);
+  return S(atan2(b, a));
+}
+
+/// Logistic-type factor e / (1 + e) with e = exp(x), exponent clipped so that
+/// it cannot overflow; the clip is far outside where it changes a digit.
+template <class S>
+inline S exp_ratio(const S& x) {
+  using std::exp;
+  constexpr double kClip = 60.0;
+  if (value(x) > kClip) return S(1.0) / (S(1.0) + S(exp(-x)));
+  const S e = exp(x < S(-kClip) ? S(-kClip) : x);
+  return e / (S(1.0) + e);
+}
+
+}  // namespace tailsweep::model::internal

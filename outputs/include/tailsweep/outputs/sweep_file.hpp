@@ -1,0 +1,81 @@
+// Writer of one sweep's HDF5 file in the netCDF-4 shaped layout of
+// docs/hdf5-layout.md: groups /, /provenance, /designs, /static.
+// One writer thread owns the file; workers hand it finished results through
+// a bounded queue. Angles arrive in rad and are written in degrees.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tailsweep/engine/envelope.hpp"
+#include "tailsweep/engine/trim.hpp"
+
+namespace tailsweep::outputs {
+
+/// Vehicle parameters that the sweep varies: one column per parameter.
+struct DesignTable {
+  std::size_t count = 1;                       ///< number of designs (>= 1)
+  std::vector<std::string> names;              ///< model.md symbols, e.g. "m", "T_cap"
+  std::vector<std::string> units;              ///< UDUNITS units, e.g. "kg", "N", "degree"
+  std::vector<std::vector<double>> values;     ///< values[k][design], file units
+};
+
+/// Coordinates of the static grid, in file units.
+struct StaticAxes {
+  std::vector<double> pitch_deg;      ///< strictly monotonic
+  std::vector<double> airspeed_mps;   ///< strictly monotonic
+};
+
+/// Provenance and root attributes written when the file is finished.
+struct RunInfo {
+  std::string title;          ///< root :title
+  std::string source;         ///< "tailsweep X.Y.Z (git SHA)"
+  std::string spec_json;      ///< the full spec as run
+  std::string vehicle_json;   ///< the base vehicle, keys of model.md section 7
+  std::string build;          ///< compiler and flags
+  std::string host;
+  std::string started;        ///< ISO 8601 UTC
+  std::string finished;       ///< ISO 8601 UTC
+  std::uint64_t seed = 0;
+  int threads = 1;
+  int ranks = 1;
+  double wall_s = 0;
+  std::map<std::string, std::int64_t> job_counts;  ///< by status name
+  bool complete = true;       ///< root :run_status "complete" | "partial"
+};
+
+/// Writes one sweep file. Not copyable; the destructor of an unfinished
+/// writer stops the thread and leaves the file closed but marked partial.
+class SweepWriter {
+ public:
+  /// Creates `path` (truncating it: the caller decides about overwriting)
+  /// and starts the writer thread. `queue_capacity` bounds the columns in
+  /// flight. Throws outputs::Error on HDF5 failures.
+  SweepWriter(const std::string& path, const DesignTable& designs, const StaticAxes& axes,
+              std::size_t queue_capacity = 64);
+  ~SweepWriter();
+  SweepWriter(const SweepWriter&) = delete;
+  SweepWriter& operator=(const SweepWriter&) = delete;
+
+  /// Thread-safe; blocks while the queue is full. `column[p]` is the point
+  /// at pitch index p and airspeed index `airspeed_index` of `design`.
+  void submit_static_column(std::size_t design, std::size_t airspeed_index,
+                            std::vector<engine::TrimPoint> column);
+
+  /// Records the envelope of a design (written at finish()). Thread-safe.
+  void submit_envelope(std::size_t design, engine::Envelope envelope);
+
+  /// Drains the queue, writes envelopes, provenance and root attributes,
+  /// closes the file. Rethrows the first error of the writer thread.
+  void finish(const RunInfo& info);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tailsweep::outputs

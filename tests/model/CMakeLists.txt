@@ -1,0 +1,2 @@
+tailsweep_test(model/vehicle_test.cpp LIBS tailsweep::model)
+tailsweep_test(model/dynamics_test.cpp LIBS tailsweep::model)
