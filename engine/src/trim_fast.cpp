@@ -64,65 +64,54 @@ Balance balance(const model::Vehicle& v, double airspeed, double alpha, double t
   return b;
 }
 
-/// Roots of the force balance in the throttle at one alpha_out, bracketed on
-/// a uniform grid and refined by the Illinois variant of regula falsi.
-void throttle_roots(const model::Vehicle& v, double airspeed, double alpha, int samples,
-                    std::vector<CurvePoint>& out) {
-  Balance prev = balance(v, airspeed, alpha, 0.0);
-  double s_prev = 0.0;
-  for (int k = 1; k < samples; ++k) {
-    const double s = static_cast<double>(k) / (samples - 1);
-    const Balance cur = balance(v, airspeed, alpha, s);
-    if (prev.ok && cur.ok && (prev.excess == 0.0 || (prev.excess < 0) != (cur.excess < 0))) {
-      double a = s_prev, b = s, fa = prev.excess, fb = cur.excess;
-      Balance root = std::abs(fa) < std::abs(fb) ? prev : cur;
-      double s_root = std::abs(fa) < std::abs(fb) ? a : b;
-      int side = 0;
-      for (int it = 0; it < 30 && std::abs(root.excess) > 1e-9 && fa != fb; ++it) {
-        const double c = b - fb * (b - a) / (fb - fa);
-        const Balance m = balance(v, airspeed, alpha, c);
-        if (!m.ok) break;
-        root = m;
-        s_root = c;
-        if ((m.excess < 0) == (fb < 0)) {
-          b = c;
-          fb = m.excess;
-          if (side == -1) fa *= 0.5;
-          side = -1;
-        } else {
-          a = c;
-          fa = m.excess;
-          if (side == 1) fb *= 0.5;
-          side = 1;
-        }
-      }
-      out.push_back({alpha, s_root, root.elevon, root.pitch});
-    }
-    prev = cur;
-    s_prev = s;
-  }
-}
-
-/// Pieces of the curve between neighbouring alpha_out samples.
+/// Pieces of the curve: straight between two crossings of one grid cell.
 struct Segment {
   CurvePoint a, b;
 };
 
+/// Where the force-balance excess changes sign between two grid nodes.
+struct Node {
+  double alpha, throttle;
+  Balance b;
+};
+
+bool crossing(const Node& p, const Node& q, CurvePoint& c) {
+  constexpr double kMaxPitchJump = 0.5;  // rad; larger: atan2 wrapped, not one branch
+  if (!p.b.ok || !q.b.ok || (p.b.excess < 0) == (q.b.excess < 0)) return false;
+  if (std::abs(p.b.pitch - q.b.pitch) > kMaxPitchJump) return false;
+  const double t = p.b.excess / (p.b.excess - q.b.excess);
+  c = {p.alpha + t * (q.alpha - p.alpha), p.throttle + t * (q.throttle - p.throttle),
+       p.b.elevon + t * (q.b.elevon - p.b.elevon), p.b.pitch + t * (q.b.pitch - p.b.pitch)};
+  return true;
+}
+
+/// Marching squares on the (alpha_out, throttle) grid: the zero contour of
+/// the force-balance excess, as segments carrying elevon and pitch.
 std::vector<Segment> trace_curve(const model::Vehicle& v, double airspeed, const TrimOptions& o) {
-  const int n = o.curve_alpha_samples;
-  std::vector<std::vector<CurvePoint>> roots(n);
-  for (int i = 0; i < n; ++i) {
-    const double alpha = -o.alpha_limit_rad + 2.0 * o.alpha_limit_rad * i / (n - 1);
-    throttle_roots(v, airspeed, alpha, o.curve_thrust_samples, roots[i]);
+  const int na = o.curve_alpha_samples;
+  const int ns = o.curve_thrust_samples;
+  std::vector<Node> grid(static_cast<std::size_t>(na) * ns);
+  for (int i = 0; i < na; ++i) {
+    const double alpha = -o.alpha_limit_rad + 2.0 * o.alpha_limit_rad * i / (na - 1);
+    for (int k = 0; k < ns; ++k) {
+      const double s = static_cast<double>(k) / (ns - 1);
+      grid[i * ns + k] = {alpha, s, balance(v, airspeed, alpha, s)};
+    }
   }
   std::vector<Segment> segments;
-  constexpr double kMaxPitchJump = 0.5;  // rad; larger: not the same branch
-  for (int i = 0; i + 1 < n; ++i) {
-    for (const CurvePoint& p : roots[i]) {
-      const CurvePoint* best = nullptr;
-      for (const CurvePoint& q : roots[i + 1])
-        if (!best || std::abs(q.throttle - p.throttle) < std::abs(best->throttle - p.throttle)) best = &q;
-      if (best && std::abs(best->pitch - p.pitch) < kMaxPitchJump) segments.push_back({p, *best});
+  for (int i = 0; i + 1 < na; ++i) {
+    for (int k = 0; k + 1 < ns; ++k) {
+      const Node& n00 = grid[i * ns + k];
+      const Node& n10 = grid[(i + 1) * ns + k];
+      const Node& n11 = grid[(i + 1) * ns + k + 1];
+      const Node& n01 = grid[i * ns + k + 1];
+      CurvePoint c[4];
+      int m = 0;
+      m += crossing(n00, n10, c[m]);
+      m += crossing(n10, n11, c[m]);
+      m += crossing(n11, n01, c[m]);
+      m += crossing(n01, n00, c[m]);
+      for (int e = 0; e + 1 < m; e += 2) segments.push_back({c[e], c[e + 1]});
     }
   }
   return segments;
