@@ -1,5 +1,5 @@
 // The `paper` trim method: as the paper, an evolutionary global search over
-// the box (NLopt's ISRES, seeded per point and try) whose best point starts
+// the box (NLopt's ESCH evolution strategy, seeded per point and try) whose best point starts
 // a Newton polish, repeated while J stays between the thresholds. Once a
 // root is found, the search is repeated on the box |alpha_out| < |root| so
 // that the stored root follows the same smallest-|alpha_out| rule as `fast`.
@@ -33,7 +33,7 @@ double objective(unsigned /*n*/, const double* x, double* /*grad*/, void* data) 
 /// One global search on `box` followed by the damped-Newton polish.
 NewtonResult global_then_newton(const Problem& p, const TrimBox& box, const TrimOptions& o,
                                 std::uint64_t seed) {
-  nlopt::opt opt(nlopt::GN_ISRES, 3);
+  nlopt::opt opt(nlopt::GN_ESCH, 3);
   opt.set_lower_bounds({box.lower.alpha_out, box.lower.elevon, box.lower.throttle});
   opt.set_upper_bounds({box.upper.alpha_out, box.upper.elevon, box.upper.throttle});
   opt.set_min_objective(objective, const_cast<Problem*>(&p));
@@ -64,15 +64,23 @@ TrimPoint trim_point_paper(const model::Vehicle& v, double airspeed, double pitc
   const auto attempt = [&](int) { return global_then_newton(p, box, o, point_seed(o.seed, point_index, draw++)); };
   NewtonResult best;
   TrimStatus status = classify(o, attempt, best, iterations);
-  // Look for a root of smaller |alpha_out| until a search on the narrowed box fails.
+  // Look for a root of smaller |alpha_out| on the narrowed box; a few
+  // searches that find none end the narrowing.
   constexpr double kNarrowing = 1e-3;  // rad
-  while (status == TrimStatus::kTrimmed && std::abs(best.x.alpha_out) > kNarrowing) {
+  constexpr int kNarrowTries = 3;
+  bool narrowed = status == TrimStatus::kTrimmed;
+  while (narrowed && std::abs(best.x.alpha_out) > kNarrowing) {
     box.upper.alpha_out = std::abs(best.x.alpha_out) - kNarrowing;
     box.lower.alpha_out = -box.upper.alpha_out;
-    NewtonResult inner;
-    const TrimStatus s = classify(o, attempt, inner, iterations);
-    if (s != TrimStatus::kTrimmed || !preferred_root(inner.x, best.x)) break;
-    best = inner;
+    narrowed = false;
+    for (int k = 0; k < kNarrowTries && !narrowed; ++k) {
+      const NewtonResult r = attempt(k);
+      iterations += r.iterations;
+      if (r.finite && r.J < o.polish_tolerance && preferred_root(r.x, best.x)) {
+        best = r;
+        narrowed = true;
+      }
+    }
   }
   return make_point(v, airspeed, pitch, best, status, iterations);
 }

@@ -51,8 +51,8 @@ TrimStatus classify(const TrimOptions& o, const std::function<NewtonResult(int)>
       continue;
     }
     if (r.J < best.J) best = r;
-    if (r.J < o.polish_tolerance) return TrimStatus::kTrimmed;
-    if (r.J > o.no_trim_threshold) return TrimStatus::kNoTrim;
+    if (best.J < o.polish_tolerance) return TrimStatus::kTrimmed;
+    if (best.J > o.no_trim_threshold) return TrimStatus::kNoTrim;
   }
   if (!std::isfinite(best.J)) return TrimStatus::kError;
   return TrimStatus::kUndecided;
@@ -73,10 +73,11 @@ TrimPoint make_point(const model::Vehicle& v, double airspeed, double pitch, con
   const double w = -airspeed * std::cos(r.x.alpha_out);
   p.thrust = r.x.throttle * model::thrust_limit(v, -w);
   const model::AeroLoads<double> a = model::aero_loads(v, u, w, 0.0, p.thrust, r.x.elevon);
-  p.alpha_out = r.x.alpha_out;
+  // At rest alpha_out is undefined (the residual does not depend on it): 0.
+  p.alpha_out = airspeed == 0.0 ? 0.0 : r.x.alpha_out;
   p.alpha_in = a.in.alpha;
   p.elevon = r.x.elevon;
-  p.flight_path = pitch + 0.5 * std::numbers::pi - r.x.alpha_out;
+  p.flight_path = pitch + 0.5 * std::numbers::pi - p.alpha_out;
   return p;
 }
 

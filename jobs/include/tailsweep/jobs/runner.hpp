@@ -1,0 +1,37 @@
+// Runs a checked spec: static-trim jobs (one per design and airspeed, each
+// trimming every pitch) on a TBB task arena, results handed to the one
+// writer thread, envelopes extracted per design, provenance recorded.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <ostream>
+#include <string>
+
+#include "tailsweep/jobs/spec.hpp"
+
+namespace tailsweep::jobs {
+
+struct RunOptions {
+  int threads = 0;             ///< worker threads; 0 = all cores
+  bool overwrite = false;      ///< replace an existing output file
+  bool progress = true;        ///< progress line on `progress_stream`
+  std::ostream* progress_stream = nullptr;  ///< nullptr: std::cerr
+};
+
+struct RunSummary {
+  std::map<std::string, std::int64_t> point_counts;  ///< by trim status name
+  std::size_t jobs = 0;
+  double wall_s = 0;
+};
+
+/// Number of static jobs of a spec (designs x airspeeds).
+std::size_t static_job_count(const Spec& spec);
+
+/// Runs the spec and writes `out_path` (first as `out_path`.part, renamed
+/// when complete). Throws std::invalid_argument if the output exists and
+/// overwrite is off; a failing job never stops the sweep (its points get
+/// status `error`).
+RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options = {});
+
+}  // namespace tailsweep::jobs

@@ -1,0 +1,57 @@
+// Sweep specification: the JSON file a user writes, checked completely
+// before any work starts. Values in the file are in file units (degrees for
+// angles, m/s for speeds); inside, every angle is in radians.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tailsweep/engine/trim.hpp"
+#include "tailsweep/model/vehicle.hpp"
+
+namespace tailsweep::jobs {
+
+/// One swept vehicle parameter: its table entry and values in file units.
+struct ParameterAxis {
+  const model::ParameterInfo* parameter = nullptr;
+  std::vector<double> values;
+};
+
+/// A checked sweep spec.
+struct Spec {
+  std::string title;
+  std::uint64_t seed = 1;
+  model::Vehicle base_vehicle;          ///< file + inline overrides
+  std::vector<double> airspeed_mps;     ///< static grid, strictly increasing
+  std::vector<double> pitch_rad;        ///< static grid, strictly increasing
+  std::vector<ParameterAxis> design_axes;  ///< product of all, first axis slowest
+  engine::TrimOptions trim;
+  nlohmann::ordered_json source;        ///< the spec as written (provenance)
+
+  std::size_t design_count() const;
+  std::size_t point_count() const;      ///< designs x pitch x airspeed
+  /// Vehicle of design `d` (0-based, product order, first axis slowest).
+  model::Vehicle design_vehicle(std::size_t d) const;
+  /// Value (file units) of design axis `k` at design `d`.
+  double design_value(std::size_t k, std::size_t d) const;
+};
+
+/// Options of spec checking.
+struct SpecOptions {
+  bool allow_large = false;                   ///< allow more than max_points
+  std::size_t max_points = 100'000'000;       ///< grid size refused without allow_large
+  std::filesystem::path base_dir = ".";       ///< relative vehicle files resolve here
+};
+
+/// Parses and checks a spec. Throws std::invalid_argument naming the key
+/// (as a JSON path, e.g. "axes.pitch.num") and what would be accepted.
+Spec parse_spec(const nlohmann::ordered_json& j, const SpecOptions& options = {});
+
+/// Reads a spec file (JSON) and parses it with base_dir = the file's folder.
+Spec load_spec(const std::filesystem::path& path, SpecOptions options = {});
+
+}  // namespace tailsweep::jobs

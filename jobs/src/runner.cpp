@@ -1,0 +1,157 @@
+// The sweep runner: job list, TBB arena, per-job isolation, envelopes and
+// provenance.
+#include "tailsweep/jobs/runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "build_info.hpp"
+#include "tailsweep/engine/envelope.hpp"
+#include "tailsweep/jobs/progress.hpp"
+#include "tailsweep/model/units.hpp"
+#include "tailsweep/outputs/sweep_file.hpp"
+
+namespace tailsweep::jobs {
+namespace {
+
+std::string iso_utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {0};
+  return ::gethostname(buf, sizeof buf - 1) == 0 ? buf : "unknown";
+}
+
+outputs::DesignTable design_table(const Spec& s) {
+  outputs::DesignTable t;
+  t.count = s.design_count();
+  for (std::size_t k = 0; k < s.design_axes.size(); ++k) {
+    t.names.emplace_back(s.design_axes[k].parameter->key);
+    t.units.emplace_back(s.design_axes[k].parameter->unit);
+    std::vector<double> column(t.count);
+    for (std::size_t d = 0; d < t.count; ++d) column[d] = s.design_value(k, d);
+    t.values.push_back(std::move(column));
+  }
+  return t;
+}
+
+/// A column of `error` points, for a job that threw.
+std::vector<engine::TrimPoint> failed_column(std::size_t n) {
+  engine::TrimPoint p;
+  p.status = engine::TrimStatus::kError;
+  p.alpha_out = p.alpha_in = p.elevon = p.thrust = p.flight_path = p.residual =
+      std::numeric_limits<double>::quiet_NaN();
+  return std::vector<engine::TrimPoint>(n, p);
+}
+
+}  // namespace
+
+std::size_t static_job_count(const Spec& spec) { return spec.design_count() * spec.airspeed_mps.size(); }
+
+RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  if (fs::exists(out_path) && !options.overwrite)
+    throw std::invalid_argument("output '" + out_path + "' exists; pass --overwrite to replace it");
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string started = iso_utc_now();
+  const std::string part = out_path + ".part";
+  if (fs::path(out_path).has_parent_path()) fs::create_directories(fs::path(out_path).parent_path());
+
+  const std::size_t n_design = spec.design_count();
+  const std::size_t n_air = spec.airspeed_mps.size();
+  const std::size_t n_pitch = spec.pitch_rad.size();
+  const std::size_t n_jobs = n_design * n_air;
+
+  outputs::StaticAxes axes;
+  axes.airspeed_mps = spec.airspeed_mps;
+  for (double p : spec.pitch_rad) axes.pitch_deg.push_back(model::rad_to_deg(p));
+  outputs::SweepWriter writer(part, design_table(spec), axes);
+
+  std::vector<model::Vehicle> vehicles(n_design);
+  for (std::size_t d = 0; d < n_design; ++d) vehicles[d] = spec.design_vehicle(d);
+  // trimmed[d][p * n_air + a], written by the job owning (d, a) only.
+  std::vector<std::vector<std::uint8_t>> trimmed(n_design, std::vector<std::uint8_t>(n_pitch * n_air, 0));
+  std::vector<std::array<std::int64_t, 5>> counts(n_jobs, std::array<std::int64_t, 5>{});
+
+  std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
+  std::optional<Progress> progress;
+  if (options.progress) {
+    const bool tty = options.progress_stream == nullptr && is_terminal(2);
+    progress.emplace(err, "points", spec.point_count(), tty,
+                     std::chrono::milliseconds(tty ? 200 : 5000));
+  }
+
+  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_jobs, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t job = r.begin(); job != r.end(); ++job) {
+        const std::size_t d = job / n_air;
+        const std::size_t a = job % n_air;
+        std::vector<engine::TrimPoint> column;
+        try {
+          column = engine::trim_airspeed_column(vehicles[d], spec.airspeed_mps[a], spec.pitch_rad, spec.trim,
+                                                static_cast<std::uint64_t>(job) * n_pitch);
+        } catch (const std::exception&) {
+          column = failed_column(n_pitch);
+        }
+        for (std::size_t p = 0; p < n_pitch; ++p) {
+          trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
+          ++counts[job][static_cast<int>(column[p].status)];
+        }
+        writer.submit_static_column(d, a, std::move(column));
+        if (progress) progress->add(n_pitch);
+      }
+    }, tbb::simple_partitioner());
+  });
+  progress.reset();
+
+  std::vector<double> pitch_deg = axes.pitch_deg;
+  for (std::size_t d = 0; d < n_design; ++d)
+    writer.submit_envelope(d, engine::extract_envelope(trimmed[d], pitch_deg, spec.airspeed_mps));
+
+  RunSummary summary;
+  summary.jobs = n_jobs;
+  std::array<std::int64_t, 5> total{};
+  for (const auto& c : counts)
+    for (int i = 0; i < 5; ++i) total[i] += c[i];
+  for (int i = 1; i < 5; ++i) summary.point_counts[engine::to_string(static_cast<engine::TrimStatus>(i))] = total[i];
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  outputs::RunInfo info;
+  info.title = spec.title;
+  info.source = std::string("tailsweep ") + build::kVersion + " (" + build::kGitSha + ")";
+  info.spec_json = spec.source.dump(2);
+  info.vehicle_json = model::vehicle_to_json(spec.base_vehicle).dump(2);
+  info.build = std::string(build::kCompiler) + "; " + build::kFlags;
+  info.host = host_name();
+  info.started = started;
+  info.finished = iso_utc_now();
+  info.seed = spec.seed;
+  info.threads = threads;
+  info.wall_s = summary.wall_s;
+  info.job_counts = summary.point_counts;
+  info.complete = true;
+  writer.finish(info);
+  fs::rename(part, out_path);
+  return summary;
+}
+
+}  // namespace tailsweep::jobs

@@ -1,0 +1,5 @@
+tailsweep_test(engine/trim_test.cpp LIBS tailsweep::engine)
+tailsweep_test(engine/trim_residual_test.cpp LIBS tailsweep::engine)
+tailsweep_test(engine/static_facts_test.cpp LIBS tailsweep::engine)
+tailsweep_test(engine/trim_methods_test.cpp LIBS tailsweep::engine)
+tailsweep_test(engine/envelope_test.cpp LIBS tailsweep::engine)

@@ -1,0 +1,94 @@
+// The `tailsweep` command line: argument parsing and wiring only.
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "default_spec.hpp"
+#include "tailsweep/jobs/runner.hpp"
+#include "tailsweep/jobs/spec.hpp"
+#include "tailsweep/model/vehicle.hpp"
+
+namespace {
+
+using namespace tailsweep;
+
+/// The spec file, or the embedded paper-envelope spec when none is given.
+jobs::Spec read_spec(const std::string& file, bool allow_large) {
+  jobs::SpecOptions o;
+  o.allow_large = allow_large;
+  if (file.empty()) return jobs::parse_spec(nlohmann::ordered_json::parse(cli::kDefaultSpec), o);
+  return jobs::load_spec(file, o);
+}
+
+std::string default_output(const std::string& spec_file) {
+  const std::string stem = spec_file.empty() ? "paper-envelope" : std::filesystem::path(spec_file).stem().string();
+  return "out/" + stem + ".h5";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tailsweep: static trim envelopes and transition sweeps of a small tail-sitter UAV"};
+  app.require_subcommand(1);
+
+  std::string spec_file, out_file;
+  int threads = 0;
+  bool overwrite = false, allow_large = false, quiet = false;
+
+  CLI::App* run = app.add_subcommand("run", "run a sweep spec and write its HDF5 file");
+  run->add_option("SPEC", spec_file, "sweep spec (JSON); default: the embedded paper envelope")
+      ->check(CLI::ExistingFile);
+  run->add_option("-o,--output", out_file, "output HDF5 file (default out/<spec name>.h5)");
+  run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  run->add_flag("--overwrite", overwrite, "replace an existing output file");
+  run->add_flag("--allow-large", allow_large, "allow grids of more than 10^8 points");
+  run->add_flag("-q,--quiet", quiet, "no progress line");
+
+  CLI::App* validate = app.add_subcommand("validate", "check a spec and print its job count");
+  validate->add_option("SPEC", spec_file, "sweep spec (JSON)")->required()->check(CLI::ExistingFile);
+  validate->add_flag("--allow-large", allow_large, "allow grids of more than 10^8 points");
+
+  std::string vehicle_file;
+  bool defaults = false;
+  CLI::App* vehicle = app.add_subcommand("vehicle", "print or check a vehicle file");
+  auto* defaults_flag = vehicle->add_flag("--defaults", defaults, "print the reference vehicle (JSON)");
+  vehicle->add_option("--check", vehicle_file, "check a vehicle file and print it completed")
+      ->check(CLI::ExistingFile)
+      ->excludes(defaults_flag);
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*run) {
+      const jobs::Spec spec = read_spec(spec_file, allow_large);
+      jobs::RunOptions o;
+      o.threads = threads;
+      o.overwrite = overwrite;
+      o.progress = !quiet;
+      const std::string out = out_file.empty() ? default_output(spec_file) : out_file;
+      const jobs::RunSummary s = jobs::run_sweep(spec, out, o);
+      std::cerr << "wrote " << out << ": " << s.jobs << " jobs in " << s.wall_s << " s;";
+      for (const auto& [status, n] : s.point_counts) std::cerr << " " << status << " " << n;
+      std::cerr << "\n";
+    } else if (*validate) {
+      const jobs::Spec spec = read_spec(spec_file, allow_large);
+      std::cout << spec_file << ": valid; " << spec.design_count() << " design(s) x " << spec.pitch_rad.size()
+                << " pitch x " << spec.airspeed_mps.size() << " airspeed = " << spec.point_count()
+                << " trim points in " << jobs::static_job_count(spec) << " static jobs\n";
+    } else if (*vehicle) {
+      if (!defaults && vehicle_file.empty()) {
+        std::cerr << "tailsweep vehicle: give --defaults or --check FILE\n";
+        return 2;
+      }
+      const model::Vehicle v = vehicle_file.empty() ? model::Vehicle{} : model::load_vehicle(vehicle_file);
+      std::cout << model::vehicle_to_json(v).dump(2) << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "tailsweep: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
