@@ -29,6 +29,8 @@ std::string TrimOptions::validate() const {
   else if (!(polish_tolerance > 0 && polish_tolerance <= trim_threshold))
     e << "trim.polish_tolerance = " << polish_tolerance << ": must be in (0, trim_threshold]";
   else if (max_tries < 1) e << "trim.max_tries = " << max_tries << ": must be >= 1";
+  else if (no_trim_tries < 1 || no_trim_tries > max_tries)
+    e << "trim.no_trim_tries = " << no_trim_tries << ": must be in [1, max_tries = " << max_tries << "]";
   else if (newton_max_iterations < 1) e << "trim.newton_max_iterations = " << newton_max_iterations << ": must be >= 1";
   else if (!(elevon_limit_rad > 0)) e << "trim.elevon_limit = " << elevon_limit_rad << ": must be > 0";
   else if (!(alpha_limit_rad > 0 && alpha_limit_rad <= 1.5707963267948966))

@@ -1,10 +1,12 @@
 // The `paper` trim method: as the paper, an evolutionary global search over
-// the box (NLopt's ESCH evolution strategy, seeded per point and try) whose best point starts
-// a Newton polish, repeated while J stays between the thresholds. Once a
+// the box (NLopt's ESCH evolution strategy, seeded per point and try) whose best
+// distinct points start a Newton polish, repeated while J stays between the thresholds. Once a
 // root is found, the search is repeated on the box |alpha_out| < |root| so
 // that the stored root follows the same smallest-|alpha_out| rule as `fast`.
 #include "trim_paper.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -17,28 +19,82 @@
 namespace tailsweep::engine::internal {
 namespace {
 
+/// The best, mutually distinct points a global search has evaluated: the
+/// Newton polish starts from each, not only from the single best, because
+/// the best is often in the stalled-flow valley next to the root's basin.
+class Elite {
+ public:
+  static constexpr int kSize = 6;
+
+  void offer(const TrimVariables& x, double J) {
+    int nearest = -1;
+    for (int i = 0; i < count_; ++i)
+      if (close(points_[i].x, x)) nearest = i;
+    if (nearest >= 0) {
+      if (J < points_[nearest].J) points_[nearest] = {x, J};
+      return;
+    }
+    if (count_ < kSize) {
+      points_[count_++] = {x, J};
+      return;
+    }
+    int worst = 0;
+    for (int i = 1; i < kSize; ++i)
+      if (points_[i].J > points_[worst].J) worst = i;
+    if (J < points_[worst].J) points_[worst] = {x, J};
+  }
+
+  std::vector<TrimVariables> best_first() const {
+    std::array<Entry, kSize> sorted = points_;
+    std::sort(sorted.begin(), sorted.begin() + count_, [](const Entry& a, const Entry& b) { return a.J < b.J; });
+    std::vector<TrimVariables> out;
+    for (int i = 0; i < count_; ++i) out.push_back(sorted[i].x);
+    return out;
+  }
+
+ private:
+  struct Entry {
+    TrimVariables x;
+    double J;
+  };
+  static bool close(const TrimVariables& a, const TrimVariables& b) {
+    constexpr double kAlpha = 0.035, kElevon = 0.035, kThrottle = 0.05;  // rad, rad, -
+    return std::abs(a.alpha_out - b.alpha_out) < kAlpha && std::abs(a.elevon - b.elevon) < kElevon &&
+           std::abs(a.throttle - b.throttle) < kThrottle;
+  }
+  std::array<Entry, kSize> points_{};
+  int count_ = 0;
+};
+
 struct Problem {
   const model::Vehicle* v;
   double airspeed;
   double pitch;
+  Elite elite;
 };
 
 double objective(unsigned /*n*/, const double* x, double* /*grad*/, void* data) {
-  const auto* p = static_cast<const Problem*>(data);
-  const std::array<double, 3> r = trim_residual(*p->v, p->airspeed, p->pitch, {x[0], x[1], x[2]});
+  auto* p = static_cast<Problem*>(data);
+  const TrimVariables vars{x[0], x[1], x[2]};
+  const std::array<double, 3> r = trim_residual(*p->v, p->airspeed, p->pitch, vars);
   const double J = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-  return std::isfinite(J) ? J : std::numeric_limits<double>::max();
+  if (!std::isfinite(J)) return std::numeric_limits<double>::max();
+  p->elite.offer(vars, J);
+  return J;
 }
 
-/// One global search on `box` followed by the damped-Newton polish.
-NewtonResult global_then_newton(const Problem& p, const TrimBox& box, const TrimOptions& o,
-                                std::uint64_t seed) {
+/// One global search on `box`, then the damped-Newton polish from each of
+/// its elite points; returns the preferred root if one polishes, else the
+/// lowest J reached.
+NewtonResult global_then_newton(const model::Vehicle& v, double airspeed, double pitch, const TrimBox& box,
+                                const TrimOptions& o, std::uint64_t seed) {
+  Problem p{&v, airspeed, pitch, {}};
   nlopt::opt opt(nlopt::GN_ESCH, 3);
   opt.set_lower_bounds({box.lower.alpha_out, box.lower.elevon, box.lower.throttle});
   opt.set_upper_bounds({box.upper.alpha_out, box.upper.elevon, box.upper.throttle});
-  opt.set_min_objective(objective, const_cast<Problem*>(&p));
+  opt.set_min_objective(objective, &p);
   opt.set_maxeval(o.paper_max_evaluations);
-  opt.set_stopval(o.trim_threshold * 1e-3);
+  opt.set_stopval(o.polish_tolerance);
   if (o.paper_population > 0) opt.set_population(static_cast<unsigned>(o.paper_population));
   nlopt::srand(seed);
   std::vector<double> x{0.5 * (box.lower.alpha_out + box.upper.alpha_out),
@@ -49,19 +105,30 @@ NewtonResult global_then_newton(const Problem& p, const TrimBox& box, const Trim
   } catch (const nlopt::roundoff_limited&) {
     // keeps the best point found so far
   }
-  return damped_newton(*p.v, p.airspeed, p.pitch, box, {x[0], x[1], x[2]}, o.polish_tolerance,
-                       o.newton_max_iterations);
+  NewtonResult best;
+  best.J = std::numeric_limits<double>::infinity();
+  int iterations = 0;
+  for (const TrimVariables& start : p.elite.best_first()) {
+    const NewtonResult r = damped_newton(v, airspeed, pitch, box, start, o.polish_tolerance, o.newton_max_iterations);
+    iterations += r.iterations;
+    const bool root = r.finite && r.J < o.polish_tolerance;
+    const bool best_root = best.J < o.polish_tolerance;
+    if (root ? (!best_root || preferred_root(r.x, best.x)) : (!best_root && r.finite && r.J < best.J)) best = r;
+  }
+  best.iterations = iterations;
+  return best;
 }
 
 }  // namespace
 
 TrimPoint trim_point_paper(const model::Vehicle& v, double airspeed, double pitch,
                            const TrimOptions& o, std::uint64_t point_index) {
-  const Problem p{&v, airspeed, pitch};
   TrimBox box = trim_box(o);
   std::int32_t iterations = 0;
   int draw = 0;
-  const auto attempt = [&](int) { return global_then_newton(p, box, o, point_seed(o.seed, point_index, draw++)); };
+  const auto attempt = [&](int) {
+    return global_then_newton(v, airspeed, pitch, box, o, point_seed(o.seed, point_index, draw++));
+  };
   NewtonResult best;
   TrimStatus status = classify(o, attempt, best, iterations);
   // Look for a root of smaller |alpha_out| on the narrowed box; a few

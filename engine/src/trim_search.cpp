@@ -52,7 +52,7 @@ TrimStatus classify(const TrimOptions& o, const std::function<NewtonResult(int)>
     }
     if (r.J < best.J) best = r;
     if (best.J < o.polish_tolerance) return TrimStatus::kTrimmed;
-    if (best.J > o.no_trim_threshold) return TrimStatus::kNoTrim;
+    if (best.J > o.no_trim_threshold && k + 1 >= o.no_trim_tries) return TrimStatus::kNoTrim;
   }
   if (!std::isfinite(best.J)) return TrimStatus::kError;
   return TrimStatus::kUndecided;

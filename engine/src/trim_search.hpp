@@ -12,9 +12,10 @@ namespace tailsweep::engine::internal {
 
 /// Classifies a point from successive attempts (docs/model.md 5): each
 /// attempt returns a damped-Newton result already polished towards
-/// polish_tolerance. J < polish_tolerance: trimmed; J > no_trim_threshold: no
-/// trim; otherwise search again, up to max_tries, then undecided. The best
-/// attempt is returned in `best`; `iterations` accumulates.
+/// polish_tolerance. Best J < polish_tolerance: trimmed; best J above
+/// no_trim_threshold after no_trim_tries attempts: no trim; otherwise search
+/// again, up to max_tries, then undecided. The best attempt is returned in
+/// `best`; `iterations` accumulates.
 TrimStatus classify(const TrimOptions& o, const std::function<NewtonResult(int)>& attempt,
                     NewtonResult& best, std::int32_t& iterations);
 

@@ -127,7 +127,7 @@ model::Vehicle parse_vehicle(const Json& j, const SpecOptions& o) {
 void parse_trim(const Json& j, engine::TrimOptions& t) {
   const std::string w = "trim";
   if (!j.is_object()) fail(w, "must be an object");
-  check_keys(j, w, {"method", "max_tries", "trim_threshold", "no_trim_threshold", "polish_tolerance",
+  check_keys(j, w, {"method", "max_tries", "no_trim_tries", "trim_threshold", "no_trim_threshold", "polish_tolerance",
                     "newton_max_iterations", "curve_alpha_samples", "curve_thrust_samples",
                     "paper_max_evaluations", "paper_population"});
   if (j.contains("method")) {
@@ -148,6 +148,7 @@ void parse_trim(const Json& j, engine::TrimOptions& t) {
     if (j.contains(k)) out = number(j[k], path(w, k));
   };
   as_int("max_tries", t.max_tries);
+  as_int("no_trim_tries", t.no_trim_tries);
   as_double("trim_threshold", t.trim_threshold);
   as_double("no_trim_threshold", t.no_trim_threshold);
   as_double("polish_tolerance", t.polish_tolerance);

@@ -39,6 +39,8 @@ struct TrimOptions {
   double no_trim_threshold = 0.1;    ///< J above: no trim (paper)
   double polish_tolerance = 1e-12;   ///< J a returned trim is polished to
   int max_tries = 15;                ///< searches while J stays between thresholds
+  int no_trim_tries = 3;             ///< searches that must all end above no_trim_threshold
+                                     ///< before a point is declared no trim (<= max_tries)
   int newton_max_iterations = 60;    ///< damped-Newton iterations per start
   double elevon_limit_rad = 0.4363323129985824;  ///< |de| bound, 25 deg
   double alpha_limit_rad = 1.5707963267948966;   ///< |alpha_out| bound, 90 deg
@@ -47,7 +49,7 @@ struct TrimOptions {
   int curve_thrust_samples = 17;     ///< throttle samples bracketing its roots, >= 3
   // paper method
   int paper_max_evaluations = 4000;  ///< residual evaluations per global search
-  int paper_population = 0;          ///< 0: NLopt's default
+  int paper_population = 200;        ///< evolution-strategy population, 0: NLopt's default
   std::uint64_t seed = 1;            ///< spec seed; per-point seeds derive from it
 
   /// Empty if valid, else a message naming the first violated constraint.
@@ -62,7 +64,7 @@ struct TrimPoint {
   double thrust = 0;       ///< total thrust, N
   double flight_path = 0;  ///< gamma = theta + pi/2 - alpha_out, rad
   double residual = 0;     ///< J = |R|^2 at the stored values, N^2
-  std::int32_t iterations = 0;  ///< damped-Newton iterations plus global-search generations
+  std::int32_t iterations = 0;  ///< damped-Newton iterations, summed over all starts
   TrimStatus status = TrimStatus::kNotRun;
 };
 

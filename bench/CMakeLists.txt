@@ -1,0 +1,2 @@
+add_executable(tailsweep_bench_trim trim_bench.cpp)
+target_link_libraries(tailsweep_bench_trim PRIVATE tailsweep::engine benchmark::benchmark_main tailsweep_settings)

@@ -1,0 +1,3 @@
+tailsweep_test(jobs/spec_test.cpp LIBS tailsweep::jobs)
+tailsweep_test(jobs/progress_test.cpp LIBS tailsweep::jobs)
+tailsweep_test(jobs/runner_test.cpp LIBS tailsweep::jobs)

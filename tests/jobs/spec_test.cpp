@@ -1,0 +1,118 @@
+// Spec parsing: grids, design axes and every rejection naming its key.
+#include "tailsweep/jobs/spec.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "tailsweep/model/units.hpp"
+
+namespace tailsweep::jobs {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json minimal() {
+  return Json::parse(R"({"axes": {"airspeed": [0, 5, 10], "pitch": {"start": -90, "stop": 0, "num": 4}}})");
+}
+
+std::string rejection(const Json& j, SpecOptions o = {}) {
+  try {
+    parse_spec(j, o);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(Spec, ExpandsListsAndRangesWithDegreesAtTheEdge) {
+  const Spec s = parse_spec(minimal());
+  EXPECT_EQ(s.airspeed_mps, (std::vector<double>{0, 5, 10}));
+  ASSERT_EQ(s.pitch_rad.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.pitch_rad.front(), model::deg_to_rad(-90));
+  EXPECT_DOUBLE_EQ(s.pitch_rad[1], model::deg_to_rad(-60));
+  EXPECT_EQ(s.point_count(), 12u);
+  EXPECT_EQ(s.trim.method, engine::TrimMethod::kFast);
+}
+
+TEST(Spec, DesignAxesFormAProductWithTheFirstAxisSlowest) {
+  Json j = minimal();
+  j["axes"]["m"] = {0.8, 1.0};
+  j["axes"]["CDa"] = {{"start", 0.1}, {"stop", 0.3}, {"step", 0.1}};
+  j["vehicle"] = {{"Cmq", -6}};
+  const Spec s = parse_spec(j);
+  ASSERT_EQ(s.design_count(), 6u);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(0).m, 0.8);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(2).CDa, 0.3);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(3).m, 1.0);
+  EXPECT_NEAR(s.design_vehicle(4).CDa, 0.2, 1e-15);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(5).Cmq, -6);
+}
+
+TEST(Spec, VehicleFileResolvesBesideTheSpecAndTakesOverrides) {
+  const auto dir = std::filesystem::temp_directory_path() / "tailsweep_spec_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "v.json") << R"({"m": 1.2, "T_cap": 5.0})";
+  Json j = minimal();
+  j["vehicle"] = {{"file", "v.json"}, {"T_cap", 5.5}};
+  std::ofstream(dir / "spec.json") << j.dump();
+  const Spec s = load_spec(dir / "spec.json");
+  EXPECT_DOUBLE_EQ(s.base_vehicle.m, 1.2);
+  EXPECT_DOUBLE_EQ(s.base_vehicle.T_cap, 5.5);
+}
+
+TEST(Spec, RejectsBadSpecsNamingTheKey) {
+  struct Case {
+    std::string patch;  // JSON merge patch on the minimal spec
+    std::string must_contain;
+  };
+  const Case cases[] = {
+      {R"({"sed": 3})", "spec: sed: unknown key (did you mean 'seed'?)"},
+      {R"({"seed": -1})", "spec: seed: -1: must be an integer >= 0"},
+      {R"({"title": 5})", "spec: title: must be a string"},
+      {R"({"axes": {"airspeed": []}})", "spec: axes.airspeed: empty axis"},
+      {R"({"axes": {"airspeed": "fast"}})", "spec: axes.airspeed: must be a list"},
+      {R"({"axes": {"pitch": {"start": 0, "stop": 1, "num": 0}}})", "spec: axes.pitch.num: 0: must be an integer >= 1"},
+      {R"({"axes": {"pitch": {"start": 0, "stop": 1, "num": 2.5}}})", "spec: axes.pitch.num: 2.5 is not an integer"},
+      {R"({"axes": {"pitch": {"start": 0, "stop": 1, "nm": 3}}})", "spec: axes.pitch.nm: unknown key (did you mean 'num'?)"},
+      {R"({"axes": {"pitch": {"start": null, "stop": 1, "num": 3}}})", "spec: axes.pitch.start: missing"},
+      {R"({"axes": {"airspeed": [5, 3]}})", "spec: axes.airspeed: values must be strictly increasing"},
+      {R"({"axes": {"airspeed": [-1, 3]}})", "spec: axes.airspeed: airspeeds must be >= 0"},
+      {R"({"axes": {"airspeed": [1, "x"]}})", "spec: axes.airspeed[1]: \"x\" is not a number"},
+      {R"({"axes": {"mass": [1]}})", "spec: axes.mass: unknown key"},
+      {R"({"axes": {"m": [-1, 0.5]}})", "spec: axes.m = -1: mass must be in (0, inf) kg"},
+      {R"({"axes": {"f_in": [1.2]}})", "spec: axes.f_in = 1.2"},
+      {R"({"vehicle": {"m": 0}})", "spec: vehicle.m = 0: mass must be in (0, inf) kg"},
+      {R"({"vehicle": {"fin": 0.3}})", "spec: vehicle.fin: unknown vehicle parameter"},
+      {R"({"vehicle": {"file": "/nonexistent.json"}})", "spec: vehicle.file: cannot open"},
+      {R"({"trim": {"method": "genetic"}})", "spec: trim.method: \"genetic\": must be \"fast\" or \"paper\""},
+      {R"({"trim": {"max_tries": 0}})", "spec: trim.max_tries = 0: must be >= 1"},
+      {R"({"trim": {"maxtries": 3}})", "spec: trim.maxtries: unknown key (did you mean 'max_tries'?)"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.patch);
+    Json j = minimal();
+    j.merge_patch(Json::parse(c.patch));
+    const std::string msg = rejection(j);
+    EXPECT_NE(msg.find(c.must_contain), std::string::npos) << msg;
+  }
+  EXPECT_NE(rejection(Json::parse(R"({"axes": {"pitch": [0]}})")).find("spec: axes.airspeed: missing"),
+            std::string::npos);
+}
+
+TEST(Spec, RefusesGridsAbove1e8PointsUnlessAllowed) {
+  Json j = minimal();
+  j["axes"]["airspeed"] = {{"start", 0}, {"stop", 26}, {"num", 20000}};
+  j["axes"]["pitch"] = {{"start", -100}, {"stop", 10}, {"num", 10000}};
+  EXPECT_NE(rejection(j).find("spec: axes: the grid has 2e+08 points, more than 100000000; pass --allow-large"),
+            std::string::npos)
+      << rejection(j);
+  SpecOptions o;
+  o.allow_large = true;
+  EXPECT_EQ(parse_spec(j, o).point_count(), 200'000'000u);
+}
+
+}  // namespace
+}  // namespace tailsweep::jobs
