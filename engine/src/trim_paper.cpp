@@ -6,7 +6,6 @@
 #include "trim_paper.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -24,31 +23,27 @@ namespace {
 /// the best is often in the stalled-flow valley next to the root's basin.
 class Elite {
  public:
-  static constexpr int kSize = 6;
+  static constexpr std::size_t kSize = 6;
 
   void offer(const TrimVariables& x, double J) {
-    int nearest = -1;
-    for (int i = 0; i < count_; ++i)
-      if (close(points_[i].x, x)) nearest = i;
-    if (nearest >= 0) {
-      if (J < points_[nearest].J) points_[nearest] = {x, J};
+    for (Entry& e : points_)
+      if (close(e.x, x)) {
+        if (J < e.J) e = {x, J};
+        return;
+      }
+    if (points_.size() < kSize) {
+      points_.push_back({x, J});
       return;
     }
-    if (count_ < kSize) {
-      points_[count_++] = {x, J};
-      return;
-    }
-    int worst = 0;
-    for (int i = 1; i < kSize; ++i)
-      if (points_[i].J > points_[worst].J) worst = i;
-    if (J < points_[worst].J) points_[worst] = {x, J};
+    auto worst = std::max_element(points_.begin(), points_.end(), [](const Entry& a, const Entry& b) { return a.J < b.J; });
+    if (J < worst->J) *worst = {x, J};
   }
 
   std::vector<TrimVariables> best_first() const {
-    std::array<Entry, kSize> sorted = points_;
-    std::sort(sorted.begin(), sorted.begin() + count_, [](const Entry& a, const Entry& b) { return a.J < b.J; });
+    std::vector<Entry> sorted = points_;
+    std::sort(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) { return a.J < b.J; });
     std::vector<TrimVariables> out;
-    for (int i = 0; i < count_; ++i) out.push_back(sorted[i].x);
+    for (const Entry& e : sorted) out.push_back(e.x);
     return out;
   }
 
@@ -62,8 +57,7 @@ class Elite {
     return std::abs(a.alpha_out - b.alpha_out) < kAlpha && std::abs(a.elevon - b.elevon) < kElevon &&
            std::abs(a.throttle - b.throttle) < kThrottle;
   }
-  std::array<Entry, kSize> points_{};
-  int count_ = 0;
+  std::vector<Entry> points_;
 };
 
 struct Problem {

@@ -66,11 +66,12 @@ const ParameterInfo* find_parameter(std::string_view key) {
 }
 
 std::string accepted_range(const ParameterInfo& p) {
-  std::string r = (p.lower_open ? "(" : "[") + format_bound(p.lower) + ", " +
-                  format_bound(p.upper) + (p.upper_open ? ")" : "]");
-  if (p.nonzero) r += ", nonzero";
-  if (!p.unit.empty() && p.unit != "1") r += " " + std::string(p.unit);
-  return r;
+  std::ostringstream r;
+  r << (p.lower_open ? "(" : "[") << format_bound(p.lower) << ", " << format_bound(p.upper)
+    << (p.upper_open ? ")" : "]");
+  if (p.nonzero) r << ", nonzero";
+  if (!p.unit.empty() && p.unit != "1") r << " " << p.unit;
+  return r.str();
 }
 
 double get_file_value(const Vehicle& v, const ParameterInfo& p) {

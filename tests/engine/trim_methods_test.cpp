@@ -48,9 +48,12 @@ TEST(TrimMethods, PaperAndFastDifferOnlyNextToTheBoundary) {
         // Same root rule: the same root where both trim.
         EXPECT_NEAR(fast[a][p].alpha_out, paper[a][p].alpha_out, 1e-6) << a << "," << p;
       }
-      if (trimmed(fast, a, p) != trimmed(paper, a, p))
+      if (trimmed(fast, a, p) != trimmed(paper, a, p)) {
         EXPECT_TRUE(on_boundary(fast, a, p) || on_boundary(paper, a, p)) << "airspeed " << a << ", pitch " << p;
-      if (trimmed(paper, a, p)) EXPECT_LT(paper[a][p].residual, 1e-12);
+      }
+      if (trimmed(paper, a, p)) {
+        EXPECT_LT(paper[a][p].residual, 1e-12);
+      }
     }
   EXPECT_GT(both, kN * kN / 5);
 }

@@ -1,7 +1,8 @@
 // Writer of one sweep's HDF5 file in the netCDF-4 shaped layout of
 // docs/hdf5-layout.md: groups /, /provenance, /designs, /static.
 // One writer thread owns the file; workers hand it finished results through
-// a bounded queue. Angles arrive in rad and are written in degrees.
+// a bounded queue. Trim angles arrive in rad and are written in degrees;
+// envelopes arrive in the grid's file units (pitch in degrees, m/s).
 #pragma once
 
 #include <cstddef>
@@ -66,7 +67,8 @@ class SweepWriter {
   void submit_static_column(std::size_t design, std::size_t airspeed_index,
                             std::vector<engine::TrimPoint> column);
 
-  /// Records the envelope of a design (written at finish()). Thread-safe.
+  /// Records the envelope of a design (written at finish()), extracted on
+  /// the file-unit grid (pitch in degrees, airspeed in m/s). Thread-safe.
   void submit_envelope(std::size_t design, engine::Envelope envelope);
 
   /// Drains the queue, writes envelopes, provenance and root attributes,

@@ -1,0 +1,283 @@
+#!/usr/bin/python3
+"""Checks that a tailsweep sweep file has the layout of docs/hdf5-layout.md
+(groups /, /provenance, /designs, /static) and opens without a custom reader
+in h5py, h5netcdf and xarray (and so pandas through to_dataframe()).
+
+    /usr/bin/python3 tests/tools/test_envelope_file.py OUT.h5 [unittest args]
+
+Asserts on layout, not on values, so that it passes on the synthetic file of
+tests/outputs/write_synthetic_file.cpp and on a file from a real run alike.
+Exits nonzero on failure.
+"""
+import sys
+import unittest
+
+import h5py
+import numpy as np
+import xarray as xr
+
+PATH = None  # set from argv in main
+
+GRID = ("design", "pitch", "airspeed")
+ROW = ("design", "pitch")
+STATIC_VARIABLES = {
+    # name: (dimensions, units, kind) ; kind "f" float with NaN fill
+    "trimmed": (GRID, "1", "u"),
+    "status": (GRID, "1", "i"),
+    "alpha_out": (GRID, "degree", "f"),
+    "alpha_in": (GRID, "degree", "f"),
+    "elevon": (GRID, "degree", "f"),
+    "thrust": (GRID, "N", "f"),
+    "flight_path": (GRID, "degree", "f"),
+    "residual": (GRID, "N2", "f"),
+    "iterations": (GRID, "1", "i"),
+    "v_min": (ROW, "m s-1", "f"),
+    "v_max": (ROW, "m s-1", "f"),
+    "intervals": (ROW, "1", "i"),
+    "boundary_row_size": (("design",), "1", "i"),
+    "boundary_pitch": (("boundary_point",), "degree", "f"),
+    "boundary_airspeed": (("boundary_point",), "m s-1", "f"),
+}
+STATIC_COORDINATES = {"design": "1", "pitch": "degree", "airspeed": "m s-1", "boundary_point": "1"}
+STATUS_MEANINGS = ["not_run", "trimmed", "no_trim", "undecided", "error"]
+ORDER_FLAGS = h5py.h5p.CRT_ORDER_TRACKED | h5py.h5p.CRT_ORDER_INDEXED
+GROUPS = ("/", "provenance", "designs", "static")
+
+
+def text(value):
+    """An attribute as str: h5py gives bytes for fixed-length (NC_CHAR) text."""
+    if isinstance(value, (bytes, np.bytes_)):
+        return value.decode("utf-8")
+    return str(value)
+
+
+def links_in_creation_order(group):
+    names = []
+    group.id.links.iterate(lambda name: names.append(name.decode()), idx_type=h5py.h5.INDEX_CRT_ORDER)
+    return names
+
+
+def is_scale(dataset):
+    return h5py.h5ds.is_scale(dataset.id)
+
+
+def open_group(group, **kwargs):
+    return xr.open_dataset(PATH, group=group, engine="h5netcdf", **kwargs)
+
+
+class Hdf5Layout(unittest.TestCase):
+    """What h5py sees: attributes, creation order, dimension scales, storage."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.file = h5py.File(PATH, "r")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.file.close()
+
+    def datasets(self, group):
+        return [(name, obj) for name, obj in self.file[group].items() if isinstance(obj, h5py.Dataset)]
+
+    def test_root_attributes(self):
+        attrs = self.file.attrs
+        self.assertEqual(text(attrs["Conventions"]), "CF-1.8")
+        self.assertIn(text(attrs["run_status"]), ("complete", "partial"))
+        self.assertEqual(text(attrs["format_version"]), "1.0")
+        for name in ("title", "source", "created"):
+            self.assertIn(name, attrs)
+        self.assertTrue(np.issubdtype(np.asarray(attrs["seed"]).dtype, np.integer))
+
+    def test_groups_are_present_in_layout_order(self):
+        names = links_in_creation_order(self.file)
+        self.assertEqual([g for g in names if g in GROUPS[1:]], list(GROUPS[1:]))
+
+    def test_groups_and_datasets_track_creation_order(self):
+        for group in GROUPS:
+            with self.subTest(group=group):
+                gcpl = self.file[group].id.get_create_plist()
+                self.assertEqual(gcpl.get_link_creation_order(), ORDER_FLAGS)
+                self.assertEqual(gcpl.get_attr_creation_order(), ORDER_FLAGS)
+            if group == "/":
+                continue
+            for name, dataset in self.datasets(group):
+                with self.subTest(dataset=f"{group}/{name}"):
+                    dcpl = dataset.id.get_create_plist()
+                    self.assertTrue(dcpl.get_attr_creation_order() & h5py.h5p.CRT_ORDER_TRACKED)
+
+    def test_every_axis_has_one_dimension_scale_of_its_own_group(self):
+        for group in ("designs", "static"):
+            for name, dataset in self.datasets(group):
+                with self.subTest(dataset=f"{group}/{name}"):
+                    if is_scale(dataset):
+                        self.assertEqual(dataset.ndim, 1)
+                        continue
+                    self.assertGreater(dataset.ndim, 0)
+                    for axis, dim in enumerate(dataset.dims):
+                        self.assertEqual(len(dim), 1, f"axis {axis}")
+                        self.assertEqual(dim[0].parent.name, self.file[group].name)
+
+    def test_coordinates_are_strictly_monotonic_without_fill_value(self):
+        for group in ("designs", "static"):
+            for name, dataset in self.datasets(group):
+                if not is_scale(dataset):
+                    continue
+                with self.subTest(coordinate=f"{group}/{name}"):
+                    values = dataset[()]
+                    if values.size > 1:
+                        steps = np.diff(values)
+                        self.assertTrue(np.all(steps > 0) or np.all(steps < 0))
+                    self.assertNotIn("_FillValue", dataset.attrs)
+
+    def test_fill_value_attribute_matches_the_hdf5_fill_value(self):
+        for group in ("designs", "static"):
+            for name, dataset in self.datasets(group):
+                if "_FillValue" not in dataset.attrs:
+                    continue
+                with self.subTest(variable=f"{group}/{name}"):
+                    attribute = np.asarray(dataset.attrs["_FillValue"])
+                    self.assertEqual(attribute.dtype, dataset.dtype)
+                    fill = np.asarray(dataset.fillvalue, dtype=dataset.dtype)
+                    self.assertTrue(np.array_equal(attribute, fill, equal_nan=True))
+
+    def test_arrays_are_chunked_and_compressed_within_the_chunk_bounds(self):
+        for group in ("designs", "static"):
+            for name, dataset in self.datasets(group):
+                with self.subTest(dataset=f"{group}/{name}"):
+                    self.assertIsNotNone(dataset.chunks)
+                    self.assertTrue(dataset.shuffle)
+                    self.assertEqual(dataset.compression, "gzip")
+                    self.assertIn(dataset.compression_opts, (1, 2, 3, 4))
+                    chunk_bytes = int(np.prod(dataset.chunks)) * dataset.dtype.itemsize
+                    self.assertLessEqual(chunk_bytes, 1 << 20)
+                    if tuple(dataset.chunks) != dataset.shape:
+                        self.assertGreaterEqual(chunk_bytes, 10 << 10)
+
+    def test_static_variables_have_their_dimensions_and_units(self):
+        static = self.file["static"]
+        for name, (dims, units, _) in STATIC_VARIABLES.items():
+            with self.subTest(variable=name):
+                dataset = static[name]
+                self.assertEqual(tuple(d[0].name.split("/")[-1] for d in dataset.dims), dims)
+                self.assertEqual(text(dataset.attrs["units"]), units)
+                self.assertIn("long_name", dataset.attrs)
+
+    def test_large_texts_are_scalar_string_datasets(self):
+        provenance = self.file["provenance"]
+        for name in ("spec_json", "vehicle_json", "build", "host", "started", "finished"):
+            with self.subTest(name=name):
+                self.assertEqual(provenance[name].shape, ())
+                self.assertIsNotNone(h5py.check_string_dtype(provenance[name].dtype))
+
+
+class XarrayAccess(unittest.TestCase):
+    """What a downstream user sees through h5netcdf, xarray and pandas."""
+
+    def test_static_group_has_its_dimensions_coordinates_and_units(self):
+        with open_group("static") as ds, h5py.File(PATH, "r") as f:
+            self.assertEqual(set(ds.dims), set(GRID) | {"boundary_point"})
+            for name, units in STATIC_COORDINATES.items():
+                with self.subTest(coordinate=name):
+                    self.assertIn(name, ds.coords)
+                    np.testing.assert_array_equal(ds[name].values, f["static"][name][()])
+                    self.assertEqual(ds[name].attrs["units"], units)
+            for name, (dims, units, _) in STATIC_VARIABLES.items():
+                with self.subTest(variable=name):
+                    self.assertEqual(ds[name].dims, dims)
+                    self.assertEqual(ds[name].attrs["units"], units)
+                    self.assertIn("long_name", ds[name].attrs)
+            np.testing.assert_array_equal(ds["boundary_point"].values, np.arange(ds.dims["boundary_point"]))
+
+    def test_float_variables_are_nan_where_no_trim_was_run(self):
+        with open_group("static") as ds, open_group("static", mask_and_scale=False) as raw:
+            not_run = raw["status"].values == 0
+            for name, (dims, _, kind) in STATIC_VARIABLES.items():
+                if kind != "f":
+                    continue
+                with self.subTest(variable=name):
+                    self.assertTrue(np.isnan(raw[name].attrs["_FillValue"]))
+                    if dims == GRID:
+                        self.assertTrue(np.all(np.isnan(ds[name].values[not_run])))
+            # a pitch row without a trim has no v_min / v_max
+            no_trim_row = raw["intervals"].values == 0
+            self.assertTrue(np.all(np.isnan(ds["v_min"].values[no_trim_row])))
+            self.assertTrue(np.all(np.isnan(ds["v_max"].values[no_trim_row])))
+
+    def test_status_flags_decode_to_their_meanings(self):
+        with open_group("static", mask_and_scale=False) as raw:
+            status = raw["status"]
+            values = np.asarray(status.attrs["flag_values"])
+            meanings = status.attrs["flag_meanings"].split()
+            self.assertEqual(meanings, STATUS_MEANINGS)
+            np.testing.assert_array_equal(values, np.arange(len(STATUS_MEANINGS)))
+            self.assertTrue(np.isin(status.values, values).all())
+            decoded = np.asarray(meanings)[np.searchsorted(values, status.values)]
+            np.testing.assert_array_equal(decoded == "trimmed", raw["trimmed"].values == 1)
+
+    def test_static_grid_converts_to_a_dataframe(self):
+        with open_group("static") as ds:
+            grid = ds.drop_dims("boundary_point").to_dataframe()
+            self.assertEqual(list(grid.index.names), list(GRID))
+            self.assertEqual(len(grid), ds.dims["design"] * ds.dims["pitch"] * ds.dims["airspeed"])
+            for name in ("thrust", "alpha_out", "status", "v_min"):
+                self.assertIn(name, grid.columns)
+            boundary = ds[["boundary_pitch", "boundary_airspeed"]].to_dataframe()
+            self.assertEqual(len(boundary), ds.dims["boundary_point"])
+
+    def test_boundary_is_a_contiguous_ragged_array_of_closed_polylines(self):
+        with open_group("static") as ds:
+            rows = ds["boundary_row_size"]
+            self.assertEqual(rows.attrs["sample_dimension"], "boundary_point")
+            sizes = rows.values.astype(int)
+            self.assertEqual(sizes.sum(), ds.dims["boundary_point"])
+            starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+            pitch = ds["boundary_pitch"].values
+            airspeed = ds["boundary_airspeed"].values
+            for design, (start, size) in enumerate(zip(starts, sizes)):
+                if size == 0:
+                    continue
+                with self.subTest(design=design):
+                    self.assertEqual(pitch[start], pitch[start + size - 1])
+                    self.assertEqual(airspeed[start], airspeed[start + size - 1])
+
+    def test_designs_group_describes_every_design(self):
+        with open_group("designs") as designs, open_group("static") as static:
+            self.assertEqual(set(designs.dims), {"design"})
+            self.assertEqual(designs.dims["design"], static.dims["design"])
+            np.testing.assert_array_equal(designs["design"].values, static["design"].values)
+            np.testing.assert_array_equal(designs["design_id"].values, designs["design"].values)
+            for name, variable in designs.variables.items():
+                with self.subTest(variable=name):
+                    self.assertIn("units", variable.attrs)
+                    self.assertIn("long_name", variable.attrs)
+
+    def test_provenance_group_holds_texts_and_counts(self):
+        with open_group("provenance", decode_timedelta=False) as ds:
+            for name in ("spec_json", "vehicle_json", "build", "host", "started", "finished"):
+                with self.subTest(name=name):
+                    self.assertIsInstance(ds[name].values.item(), str)
+            for name in ("threads", "ranks", "wall_s"):
+                with self.subTest(name=name):
+                    self.assertEqual(ds[name].dims, ())
+                    self.assertIn("units", ds[name].attrs)
+            self.assertEqual(ds["wall_s"].attrs["units"], "s")
+            for name in ds.data_vars:
+                if name.startswith("jobs_"):
+                    self.assertTrue(np.issubdtype(ds[name].dtype, np.integer))
+
+    def test_root_attributes_read_as_text(self):
+        with xr.open_dataset(PATH, engine="h5netcdf") as root:
+            self.assertEqual(root.attrs["Conventions"], "CF-1.8")
+            self.assertIn(root.attrs["run_status"], ("complete", "partial"))
+
+
+def main():
+    global PATH
+    if len(sys.argv) < 2:
+        sys.exit(f"usage: {sys.argv[0]} FILE.h5 [unittest arguments]")
+    PATH = sys.argv[1]
+    unittest.main(argv=[sys.argv[0]] + sys.argv[2:], verbosity=2)
+
+
+if __name__ == "__main__":
+    main()
