@@ -117,11 +117,11 @@ std::vector<Segment> trace_curve(const model::Vehicle& v, double airspeed, const
   return segments;
 }
 
-/// Seeds where the curve crosses `pitch`, ordered by |alpha_out|.
-std::vector<TrimVariables> seeds_at(const std::vector<Segment>& segments, double pitch,
-                                    double elevon_limit) {
+/// Seeds where the curve crosses `pitch`, ordered by |alpha_out|, into `seeds`.
+void seeds_at(const std::vector<Segment>& segments, double pitch, double elevon_limit,
+              std::vector<TrimVariables>& seeds) {
   constexpr double kElevonMargin = 0.05;  // rad: seeds just outside still polish onto the bound
-  std::vector<TrimVariables> seeds;
+  seeds.clear();
   for (const Segment& s : segments) {
     const double lo = std::min(s.a.pitch, s.b.pitch);
     const double hi = std::max(s.a.pitch, s.b.pitch);
@@ -133,7 +133,6 @@ std::vector<TrimVariables> seeds_at(const std::vector<Segment>& segments, double
     if (std::abs(x.elevon) <= elevon_limit + kElevonMargin) seeds.push_back(x);
   }
   std::sort(seeds.begin(), seeds.end(), preferred_root);
-  return seeds;
 }
 
 /// The curve point whose pitch is nearest `pitch` (start of the infeasibility search).
@@ -159,6 +158,7 @@ std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed
   const std::vector<Segment> segments = trace_curve(v, airspeed, o);
   std::vector<TrimPoint> out;
   out.reserve(pitch.size());
+  std::vector<TrimVariables> seeds;
   for (std::size_t j = 0; j < pitch.size(); ++j) {
     const double th = pitch[j];
     std::int32_t iterations = 0;
@@ -166,7 +166,8 @@ std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed
     // preferred root if it starts at a smaller |alpha_out| than the root.
     NewtonResult root;
     bool found = false;
-    for (const TrimVariables& seed : seeds_at(segments, th, o.elevon_limit_rad)) {
+    seeds_at(segments, th, o.elevon_limit_rad, seeds);
+    for (const TrimVariables& seed : seeds) {
       if (found && !preferred_root(seed, root.x)) break;
       const NewtonResult r = damped_newton(v, airspeed, th, box, seed, o.polish_tolerance,
                                            o.newton_max_iterations);

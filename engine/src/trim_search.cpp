@@ -40,24 +40,6 @@ TrimVariables random_start(const TrimBox& box, std::uint64_t seed, std::uint64_t
   return x;
 }
 
-TrimStatus classify(const TrimOptions& o, const std::function<NewtonResult(int)>& attempt,
-                    NewtonResult& best, std::int32_t& iterations) {
-  best.J = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < o.max_tries; ++k) {
-    const NewtonResult r = attempt(k);
-    iterations += r.iterations;
-    if (!r.finite) {
-      if (!std::isfinite(best.J)) best = r;
-      continue;
-    }
-    if (r.J < best.J) best = r;
-    if (best.J < o.polish_tolerance) return TrimStatus::kTrimmed;
-    if (best.J > o.no_trim_threshold && k + 1 >= o.no_trim_tries) return TrimStatus::kNoTrim;
-  }
-  if (!std::isfinite(best.J)) return TrimStatus::kError;
-  return TrimStatus::kUndecided;
-}
-
 TrimPoint make_point(const model::Vehicle& v, double airspeed, double pitch, const NewtonResult& r,
                      TrimStatus status, std::int32_t iterations) {
   TrimPoint p;

@@ -2,8 +2,9 @@
 // classification loop, per-point random starts and the stored values.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
-#include <functional>
+#include <limits>
 
 #include "damped_newton.hpp"
 #include "tailsweep/engine/trim.hpp"
@@ -16,8 +17,22 @@ namespace tailsweep::engine::internal {
 /// no_trim_threshold after no_trim_tries attempts: no trim; otherwise search
 /// again, up to max_tries, then undecided. The best attempt is returned in
 /// `best`; `iterations` accumulates.
-TrimStatus classify(const TrimOptions& o, const std::function<NewtonResult(int)>& attempt,
-                    NewtonResult& best, std::int32_t& iterations);
+template <class Attempt>  // NewtonResult attempt(int k)
+TrimStatus classify(const TrimOptions& o, Attempt&& attempt, NewtonResult& best, std::int32_t& iterations) {
+  best.J = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < o.max_tries; ++k) {
+    const NewtonResult r = attempt(k);
+    iterations += r.iterations;
+    if (!r.finite) {
+      if (!std::isfinite(best.J)) best = r;
+      continue;
+    }
+    if (r.J < best.J) best = r;
+    if (best.J < o.polish_tolerance) return TrimStatus::kTrimmed;
+    if (best.J > o.no_trim_threshold && k + 1 >= o.no_trim_tries) return TrimStatus::kNoTrim;
+  }
+  return std::isfinite(best.J) ? TrimStatus::kUndecided : TrimStatus::kError;
+}
 
 /// A uniformly random start in the box, reproducible from (seed, point, k).
 TrimVariables random_start(const TrimBox& box, std::uint64_t seed, std::uint64_t point, int k);

@@ -143,6 +143,16 @@ std::string read_string(hid_t file_type, hid_t space,
   return text;
 }
 
+/// Transfer properties of every write: a 64 KiB type-conversion buffer
+/// instead of HDF5's 1 MiB, which is zeroed on every converting write
+/// (strings) and costs more than the conversion itself.
+Handle write_transfer_plist() {
+  constexpr std::size_t kConversionBuffer = 64u * 1024;
+  Handle dxpl = make_handle("H5Pcreate(dataset transfer)", H5Pcreate, H5P_DATASET_XFER);
+  call_checked("H5Pset_buffer", H5Pset_buffer, dxpl.id(), kConversionBuffer, nullptr, nullptr);
+  return dxpl;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- internal
@@ -188,7 +198,8 @@ void write_selection(hid_t dataset, std::span<const hsize_t> start, std::span<co
   if (count == 0) return;
   const hsize_t n = count;
   Handle mem_space = create_space({&n, 1});
-  call_checked(what, H5Dwrite, dataset, mem_type, mem_space.id(), file_space.id(), H5P_DEFAULT,
+  const Handle dxpl = write_transfer_plist();
+  call_checked(what, H5Dwrite, dataset, mem_type, mem_space.id(), file_space.id(), dxpl.id(),
                data);
 }
 
@@ -317,7 +328,9 @@ Handle create_dataset(hid_t location, const std::string& name, hid_t type,
   std::size_t chunk_bytes = element_size;
   std::size_t n_chunks = 1;  // at the current extent, at least one
   if (!dims.empty()) {
-    const std::vector<hsize_t> chunk = chunk_dims_for(dims, max_dims, element_size);
+    assert(options.chunk_dims.empty() || options.chunk_dims.size() == dims.size());
+    const std::vector<hsize_t> chunk =
+        options.chunk_dims.empty() ? chunk_dims_for(dims, max_dims, element_size) : options.chunk_dims;
     for (std::size_t i = 0; i < chunk.size(); ++i) {
       chunk_bytes *= chunk[i];
       n_chunks *= std::max<hsize_t>((dims[i] + chunk[i] - 1) / chunk[i], 1);
@@ -350,13 +363,19 @@ std::vector<hsize_t> dataset_dims(hid_t dataset) {
   return dims;
 }
 
+void write_chunk(hid_t dataset, std::span<const hsize_t> offset, std::span<const unsigned char> bytes) {
+  call_checked("H5Dwrite_chunk " + object_name(dataset), H5Dwrite_chunk, dataset, H5P_DEFAULT, 0u,
+               offset.data(), bytes.size(), bytes.data());
+}
+
 Handle write_string_dataset(hid_t location, const std::string& name, std::string_view text) {
   Handle type = vlen_string_type();
   Handle dataset = create_dataset(location, name, type.id(), {}, nullptr);
   const std::string copy(text);  // null-terminated, as a vlen string buffer must be
   const char* pointer = copy.c_str();
-  call_checked("H5Dwrite " + name, H5Dwrite, dataset.id(), type.id(), H5S_ALL, H5S_ALL,
-               H5P_DEFAULT, &pointer);
+  const Handle dxpl = write_transfer_plist();
+  call_checked("H5Dwrite " + name, H5Dwrite, dataset.id(), type.id(), H5S_ALL, H5S_ALL, dxpl.id(),
+               &pointer);
   return dataset;
 }
 

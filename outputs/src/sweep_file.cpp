@@ -12,6 +12,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <optional>
@@ -23,6 +24,7 @@
 
 #include "tailsweep/model/units.hpp"
 #include "tailsweep/outputs/h5.hpp"
+#include "chunk_codec.hpp"
 
 namespace tailsweep::outputs {
 namespace {
@@ -33,12 +35,19 @@ using engine::TrimStatus;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::string_view kFormatVersion = "1.0";
 
-/// Chunk cache of each [design, pitch, airspeed] dataset: with chunks of at
-/// most 256 KiB, at least 64 chunks stay cached, so that columns arriving in
-/// any order from designs in flight do not evict half-written chunks (which
-/// HDF5 would then compress, reread and compress again). Capped at the
-/// dataset's size; HDF5 fills it lazily.
-constexpr std::size_t kGridChunkCacheBytes = 16u << 20;
+/// Grid variables are chunked [1, pitch, block] and written a block of
+/// airspeed columns at a time, once all its columns have arrived: whole
+/// chunks, compressed as they complete, never rewritten. The block is as
+/// wide as a 1-byte variable needs for a 10 KiB chunk, and at least as wide
+/// as a 64 KiB chunk of doubles.
+/// Deflate level of the grid chunks (the fastest; see docs/hdf5-layout.md).
+constexpr int kDeflateLevel = 1;
+
+std::size_t block_width(std::size_t n_pitch, std::size_t n_airspeed) {
+  const std::size_t for_bytes = (10u * 1024 + n_pitch - 1) / std::max<std::size_t>(n_pitch, 1);
+  const std::size_t for_doubles = (64u * 1024) / (8 * std::max<std::size_t>(n_pitch, 1));
+  return std::clamp<std::size_t>(std::max(for_bytes, for_doubles), 1, std::max<std::size_t>(n_airspeed, 1));
+}
 
 /// CF metadata of a variable.
 struct Metadata {
@@ -191,6 +200,38 @@ void write_grid_column(hid_t dataset, const Column& column, const GridVariable<T
   write_hyperslab<T>(dataset, start, extent, values);
 }
 
+/// Columns of one design and airspeed block, gathered until complete;
+/// points are [pitch][column in block].
+struct Block {
+  std::size_t received = 0;
+  std::vector<TrimPoint> points;
+  std::vector<bool> present;
+};
+
+/// Number of [design, pitch, airspeed] variables.
+constexpr std::size_t kGridVariables = 3 + kFloatGrid.size();
+
+/// A complete block, every variable's chunk encoded by the filter pipeline.
+struct EncodedBlock {
+  std::size_t design;
+  std::size_t first_column;
+  std::array<std::vector<unsigned char>, kGridVariables> chunks;
+};
+
+/// The chunk [1, n_pitch, chunk_width] of `variable` for a complete block
+/// (the last block of a row may be narrower than its chunk: the rest of the
+/// chunk lies outside the dataset and is never read), shuffled and deflated.
+template <class T>
+std::vector<unsigned char> encode_chunk(const Block& block, std::size_t n_pitch, std::size_t chunk_width,
+                                        const GridVariable<T>& variable) {
+  const std::size_t width = block.present.size();
+  std::vector<T> values(n_pitch * chunk_width, variable.fill.value_or(T{}));
+  for (std::size_t p = 0; p < n_pitch; ++p)
+    for (std::size_t c = 0; c < width; ++c) values[p * chunk_width + c] = variable.value(block.points[p * width + c]);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+  return internal::shuffle_deflate({bytes, values.size() * sizeof(T)}, sizeof(T), kDeflateLevel);
+}
+
 /// 0, 1, ..., n-1 as int32 (index coordinates).
 std::vector<std::int32_t> indices(std::size_t n) {
   std::vector<std::int32_t> values(n);
@@ -226,7 +267,23 @@ struct SweepWriter::Impl {
 
   /// Body of the writer thread: writes columns until the stop signal.
   void run();
-  void write_column(const Column& column);
+  /// Worker side: files the column into its block; a block made complete
+  /// is encoded here, on the worker, and queued for the writer.
+  void add_column(Column column);
+  /// Writer side: stores the encoded chunks of a block.
+  void write_block(const EncodedBlock& block);
+  /// After the writer stopped: writes the columns of blocks that never
+  /// completed (an interrupted or partial run), column by column.
+  void flush_incomplete_blocks();
+  /// Calls fn(k, dataset, GridVariable) for the k-th [design, pitch,
+  /// airspeed] variable, k < kGridVariables.
+  template <class Fn>
+  void for_each_grid_variable(Fn&& fn) {
+    fn(0, trimmed_.id(), kTrimmed);
+    fn(1, status_.id(), kStatus);
+    for (std::size_t i = 0; i < kFloatGrid.size(); ++i) fn(2 + i, float_grid_[i].id(), kFloatGrid[i]);
+    fn(2 + kFloatGrid.size(), iterations_.id(), kIterations);
+  }
 
   /// Throws the first error of the writer thread, if any; and logic_error
   /// once finish() has begun.
@@ -243,6 +300,9 @@ struct SweepWriter::Impl {
   std::size_t n_designs_ = 0;
   std::size_t n_pitch_ = 0;
   std::size_t n_airspeed_ = 0;
+  std::size_t block_width_ = 1;
+  std::mutex blocks_mutex_;                                        // guards pending_
+  std::map<std::pair<std::size_t, std::size_t>, Block> pending_;  // (design, block index)
 
   Handle file_;
   Handle provenance_;     // created empty so that groups are in layout order
@@ -256,7 +316,7 @@ struct SweepWriter::Impl {
   Handle v_max_;
   Handle intervals_;
 
-  tbb::concurrent_bounded_queue<std::optional<Column>> queue_;  // nullopt: stop
+  tbb::concurrent_bounded_queue<std::optional<EncodedBlock>> queue_;  // nullopt: stop
   std::mutex mutex_;                                          // guards error_, envelopes_
   std::exception_ptr error_;
   std::vector<std::optional<engine::Envelope>> envelopes_;
@@ -268,7 +328,8 @@ SweepWriter::Impl::Impl(const std::string& path, const DesignTable& designs,
                         const StaticAxes& axes, std::size_t queue_capacity)
     : n_designs_(designs.count),
       n_pitch_(axes.pitch_deg.size()),
-      n_airspeed_(axes.airspeed_mps.size()) {
+      n_airspeed_(axes.airspeed_mps.size()),
+      block_width_(block_width(n_pitch_, n_airspeed_)) {
   validate(designs);
   validate_axis(axes.pitch_deg, "StaticAxes.pitch_deg");
   validate_axis(axes.airspeed_mps, "StaticAxes.airspeed_mps");
@@ -303,7 +364,8 @@ template <class T>
 Handle SweepWriter::Impl::create_grid_variable(const GridVariable<T>& variable, hid_t pitch,
                                                hid_t airspeed) {
   DatasetOptions options;
-  options.chunk_cache_bytes = kGridChunkCacheBytes;
+  options.chunk_dims = {1, std::max<hsize_t>(n_pitch_, 1), block_width_};
+  options.deflate_level = kDeflateLevel;
   return create_variable<T>(static_.id(), variable.name, {static_design_.id(), pitch, airspeed},
                             variable.metadata, variable.fill, options);
 }
@@ -341,7 +403,7 @@ void SweepWriter::Impl::create_static(const StaticAxes& axes) {
 }
 
 void SweepWriter::Impl::run() {
-  std::optional<Column> item;
+  std::optional<EncodedBlock> item;
   for (;;) {
     try {
       queue_.pop(item);
@@ -355,7 +417,7 @@ void SweepWriter::Impl::run() {
       if (error_) continue;
     }
     try {
-      write_column(*item);
+      write_block(*item);
     } catch (...) {
       const std::lock_guard lock(mutex_);
       error_ = std::current_exception();
@@ -363,13 +425,53 @@ void SweepWriter::Impl::run() {
   }
 }
 
-void SweepWriter::Impl::write_column(const Column& column) {
-  write_grid_column(trimmed_.id(), column, kTrimmed);
-  write_grid_column(status_.id(), column, kStatus);
-  for (std::size_t i = 0; i < kFloatGrid.size(); ++i) {
-    write_grid_column(float_grid_[i].id(), column, kFloatGrid[i]);
+void SweepWriter::Impl::add_column(Column column) {
+  const std::size_t index = column.airspeed_index / block_width_;
+  const std::size_t first = index * block_width_;
+  const std::size_t width = std::min(block_width_, n_airspeed_ - first);
+  Block complete;
+  {
+    const std::lock_guard lock(blocks_mutex_);
+    Block& block = pending_[{column.design, index}];
+    if (block.points.empty()) {
+      block.points.resize(n_pitch_ * width);
+      block.present.assign(width, false);
+    }
+    const std::size_t c = column.airspeed_index - first;
+    for (std::size_t p = 0; p < n_pitch_; ++p) block.points[p * width + c] = column.points[p];
+    if (!block.present[c]) ++block.received;
+    block.present[c] = true;
+    if (block.received < width) return;
+    complete = std::move(block);
+    pending_.erase({column.design, index});
   }
-  write_grid_column(iterations_.id(), column, kIterations);
+  EncodedBlock encoded{column.design, first, {}};
+  for_each_grid_variable([&](std::size_t k, hid_t, const auto& variable) {
+    encoded.chunks[k] = encode_chunk(complete, n_pitch_, block_width_, variable);
+  });
+  queue_.push(std::move(encoded));
+}
+
+void SweepWriter::Impl::write_block(const EncodedBlock& block) {
+  const std::array<hsize_t, 3> offset{block.design, 0, block.first_column};
+  for_each_grid_variable([&](std::size_t k, hid_t dataset, const auto&) {
+    write_chunk(dataset, offset, block.chunks[k]);
+  });
+}
+
+void SweepWriter::Impl::flush_incomplete_blocks() {
+  for (const auto& [key, block] : pending_) {
+    const std::size_t width = block.present.size();
+    for (std::size_t c = 0; c < width; ++c) {
+      if (!block.present[c]) continue;
+      Column column{key.first, key.second * block_width_ + c, std::vector<TrimPoint>(n_pitch_)};
+      for (std::size_t p = 0; p < n_pitch_; ++p) column.points[p] = block.points[p * width + c];
+      for_each_grid_variable([&](std::size_t, hid_t dataset, const auto& variable) {
+        write_grid_column(dataset, column, variable);
+      });
+    }
+  }
+  pending_.clear();
 }
 
 void SweepWriter::Impl::check_accepting(const char* caller) {
@@ -469,6 +571,11 @@ void SweepWriter::Impl::close_objects() noexcept {
 }
 
 void SweepWriter::Impl::abandon() noexcept {
+  try {
+    if (!error_) flush_incomplete_blocks();  // keep what finished
+  } catch (...) {
+    // Best effort: the file is marked partial below either way.
+  }
   close_objects();
   if (!file_) return;
   try {
@@ -501,7 +608,7 @@ void SweepWriter::submit_static_column(std::size_t design, std::size_t airspeed_
                                 std::to_string(impl_->n_pitch_) + " pitches");
   }
   impl_->check_accepting("submit_static_column");
-  impl_->queue_.push(Column{design, airspeed_index, std::move(column)});
+  impl_->add_column(Column{design, airspeed_index, std::move(column)});
 }
 
 void SweepWriter::submit_envelope(std::size_t design, engine::Envelope envelope) {
@@ -534,6 +641,7 @@ void SweepWriter::finish(const RunInfo& info) {
   impl_->stop_writer();
   try {
     if (impl_->error_) std::rethrow_exception(impl_->error_);
+    impl_->flush_incomplete_blocks();
     impl_->write_envelopes();
     impl_->write_provenance(info);
     impl_->write_root_attributes(info);

@@ -382,10 +382,12 @@ TEST(SweepWriter, RethrowsWriterThreadErrorsFromSubmitAndFinish) {
   H5Fget_obj_ids(H5F_OBJ_ALL, H5F_OBJ_DATASET, ids.size(), ids.data());
   for (hid_t id : ids) H5Dclose(id);
 
+  // Columns reach the writer a block of airspeeds at a time: submit whole rows.
   bool submit_threw = false;
   for (int attempt = 0; attempt < 2000 && !submit_threw; ++attempt) {
     try {
-      writer.submit_static_column(0, 0, synthetic_column(0, 0, 4));
+      for (std::size_t a = 0; a < small_axes().airspeed_mps.size(); ++a)
+        writer.submit_static_column(0, a, synthetic_column(0, a, small_axes().pitch_deg.size()));
     } catch (const Error&) {
       submit_threw = true;
     }

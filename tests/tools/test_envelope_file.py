@@ -150,7 +150,11 @@ class Hdf5Layout(unittest.TestCase):
                     self.assertIn(dataset.compression_opts, (1, 2, 3, 4))
                     chunk_bytes = int(np.prod(dataset.chunks)) * dataset.dtype.itemsize
                     self.assertLessEqual(chunk_bytes, 1 << 20)
-                    if tuple(dataset.chunks) != dataset.shape:
+                    # A chunk may be under 10 KiB only where it already spans every
+                    # axis but the slowest (one design's whole slab).
+                    chunks, shape = tuple(dataset.chunks), dataset.shape
+                    one_slab = len(shape) >= 2 and chunks[1:] == shape[1:]
+                    if chunks != shape and not one_slab:
                         self.assertGreaterEqual(chunk_bytes, 10 << 10)
 
     def test_static_variables_have_their_dimensions_and_units(self):

@@ -101,7 +101,9 @@ struct DatasetOptions {
   /// except that a zero-length axis becomes H5S_UNLIMITED so that it can be
   /// chunked.
   std::vector<hsize_t> max_dims;
-  int deflate_level = 4;              ///< 1..4 (docs/hdf5-layout.md)
+  /// Chunk extents per axis; empty: chunk_dims_for.
+  std::vector<hsize_t> chunk_dims;
+  int deflate_level = 1;              ///< 1..4 (docs/hdf5-layout.md); 1: fastest, output is small anyway
   /// Chunk cache of the returned handle, bytes, capped at the dataset's
   /// chunks at creation; 0: HDF5's default (1 MiB).
   std::size_t chunk_cache_bytes = 0;
@@ -152,6 +154,11 @@ void write_hyperslab(hid_t dataset, std::span<const hsize_t> start, std::span<co
   internal::write_selection(dataset, start, extent, internal::native_type<T>(), values.data(),
                             values.size());
 }
+
+/// Stores one chunk, already encoded by all of the dataset's filters, at
+/// chunk `offset` (element coordinates of its first element), bypassing the
+/// filter pipeline (H5Dwrite_chunk).
+void write_chunk(hid_t dataset, std::span<const hsize_t> offset, std::span<const unsigned char> bytes);
 
 /// Creates the scalar dataset `name` holding `value`; returns it (for attributes).
 template <Numeric T>

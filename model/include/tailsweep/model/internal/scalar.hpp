@@ -26,12 +26,21 @@ inline S safe_sqrt(const S& x) {
 }
 
 /// Angle of the planar vector (a, b) from the a axis, atan2(b, a); zero for a
-/// zero vector (a region without flow carries no force).
+/// zero vector (a region without flow carries no force). For AD scalars the
+/// derivative is formed here: Eigen's own atan2 returns a dynamic-size
+/// derivative and so allocates on every call.
 template <class S>
 inline S angle_of(const S& a, const S& b) {
   using std::atan2;
   if (value(a) == 0.0 && value(b) == 0.0) return S(0.0);
-  return S(atan2(b, a));
+  if constexpr (std::is_arithmetic_v<S>) {
+    return atan2(b, a);
+  } else {
+    const double av = a.value(), bv = b.value();
+    S r(atan2(bv, av));
+    r.derivatives() = (av * b.derivatives() - bv * a.derivatives()) / (av * av + bv * bv);
+    return r;
+  }
 }
 
 /// Logistic-type factor e / (1 + e) with e = exp(x), exponent clipped so that
