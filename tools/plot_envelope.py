@@ -151,8 +151,8 @@ def main(argv=None):
     for ax, mapped in zip(axes.flat[1:], MAPPED):
         draw_map(fig, ax, data, *mapped)
     partial = " (partial run)" if data["run_status"] == "partial" else ""
-    fig.suptitle(f"{data['title']}{partial}\ndesign {args.design}: " + ", ".join(data["parameters"]),
-                 fontsize=12)
+    design = ", ".join(data["parameters"]) or "base vehicle"
+    fig.suptitle(f"{data['title']}{partial}\ndesign {args.design}: {design}", fontsize=12)
     fig.savefig(args.output, dpi=120)
     return 0
 

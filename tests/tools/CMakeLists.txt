@@ -1,0 +1,42 @@
+# End-to-end tests of the `tailsweep` command line and of the Python tools
+# on a file written by a real run.
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/small.h5)
+set(_data ${PROJECT_SOURCE_DIR}/tests/data)
+
+add_test(NAME tools.run_writes_a_file
+         COMMAND tailsweep run ${_data}/small-envelope.json -o ${_out} --overwrite --threads 2)
+set_tests_properties(tools.run_writes_a_file PROPERTIES FIXTURES_SETUP tools_small_file
+                     PASS_REGULAR_EXPRESSION "points.*100.0%.*\nwrote .*small.h5")
+
+add_test(NAME tools.run_refuses_to_overwrite COMMAND tailsweep run ${_data}/small-envelope.json -o ${_out})
+set_tests_properties(tools.run_refuses_to_overwrite PROPERTIES FIXTURES_REQUIRED tools_small_file
+                     PASS_REGULAR_EXPRESSION "exists; pass --overwrite to replace it")
+
+add_test(NAME tools.validate_counts_jobs COMMAND tailsweep validate ${_data}/small-envelope.json)
+set_tests_properties(tools.validate_counts_jobs PROPERTIES
+                     PASS_REGULAR_EXPRESSION "2 design\\(s\\) x 23 pitch x 27 airspeed = 1242 trim points in 54 static jobs")
+
+add_test(NAME tools.validate_rejects_a_bad_spec COMMAND tailsweep validate ${_data}/bad-spec.json)
+set_tests_properties(tools.validate_rejects_a_bad_spec PROPERTIES
+                     PASS_REGULAR_EXPRESSION "spec: axes.pitch.num: 0: must be an integer >= 1")
+
+add_test(NAME tools.vehicle_defaults_prints_the_reference_vehicle COMMAND tailsweep vehicle --defaults)
+set_tests_properties(tools.vehicle_defaults_prints_the_reference_vehicle PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\"m\": 0.87,.*\"T_cap\": 6.25")
+
+add_test(NAME tools.vehicle_check_rejects_a_bad_file COMMAND tailsweep vehicle --check ${_data}/bad-vehicle.json)
+set_tests_properties(tools.vehicle_check_rejects_a_bad_file PROPERTIES
+                     PASS_REGULAR_EXPRESSION "f_in = 1.4: wing fraction in the slipstream must be in \\[0, 1\\]")
+
+add_test(NAME tools.python_reads_engine_file
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py ${_out})
+add_test(NAME tools.plot_envelope_draws_engine_file
+         COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_envelope.py ${_out} --design 1
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/small-envelope.png)
+add_test(NAME tools.compare_envelopes_finds_a_file_equal_to_itself
+         COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py ${_out} ${_out})
+set_tests_properties(tools.python_reads_engine_file tools.plot_envelope_draws_engine_file
+                     tools.compare_envelopes_finds_a_file_equal_to_itself
+                     PROPERTIES FIXTURES_REQUIRED tools_small_file)
+set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPERTIES
+                     PASS_REGULAR_EXPRESSION "classified differently: 0 ")
