@@ -47,8 +47,8 @@ def main():
     both = ta & tb
     if both.any():
         d_alpha = np.abs(a.alpha_out.values[both] - b.alpha_out.values[both])
-        print(f"points trimmed in both: {both.sum()}; same root (|d alpha_out| < 1e-6 deg): "
-              f"{(d_alpha < 1e-6).sum()}, max |d alpha_out| = {d_alpha.max():.3g} deg")
+        print(f"points trimmed in both: {both.sum()}; same root (|d alpha_out| < 1e-3 deg): "
+              f"{(d_alpha < 1e-3).sum()}, max |d alpha_out| = {d_alpha.max():.3g} deg")
     for name, ds in (("A", a), ("B", b)):
         flags = dict(zip(ds.status.attrs["flag_values"], ds.status.attrs["flag_meanings"].split()))
         counts = {flags[v]: int((ds.status.values == v).sum()) for v in flags if (ds.status.values == v).any()}

@@ -5,7 +5,8 @@
 // curve is traced once per airspeed over an alpha_out grid (roots in the
 // throttle bracketed on a grid and refined), every pitch of the column is
 // seeded from the curve where it crosses that pitch, and each seed is
-// polished by damped Newton with the exact Jacobian. Pitches the curve does
+// polished by damped Newton with the exact Jacobian, as is the neighbouring
+// pitch's root (continuation along the column). Pitches the curve does
 // not reach get a cheap infeasibility search: damped Newton from the
 // nearest curve point, then from deterministic random starts, classified by
 // the paper's thresholds. Nothing here is random in the run-to-run sense.
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "tailsweep/model/autodiff.hpp"
 
@@ -159,6 +161,7 @@ std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed
   std::vector<TrimPoint> out;
   out.reserve(pitch.size());
   std::vector<TrimVariables> seeds;
+  std::optional<TrimVariables> previous_root;  // of the neighbouring pitch: continuation
   for (std::size_t j = 0; j < pitch.size(); ++j) {
     const double th = pitch[j];
     std::int32_t iterations = 0;
@@ -177,7 +180,20 @@ std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed
         found = true;
       }
     }
+    // Continuation from the neighbouring pitch's root catches attached-flow
+    // roots that the curve grid is too coarse to seed near the stall.
+    if (previous_root && (!found || preferred_root(*previous_root, root.x))) {
+      const NewtonResult r = damped_newton(v, airspeed, th, box, *previous_root, o.polish_tolerance,
+                                           o.newton_max_iterations);
+      iterations += r.iterations;
+      if (r.finite && r.J < o.polish_tolerance && (!found || preferred_root(r.x, root.x))) {
+        root = r;
+        found = true;
+      }
+    }
+    previous_root.reset();
     if (found) {
+      previous_root = root.x;
       out.push_back(make_point(v, airspeed, th, root, TrimStatus::kTrimmed, iterations));
       continue;
     }
