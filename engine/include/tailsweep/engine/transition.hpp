@@ -1,0 +1,143 @@
+// Transition optimisation (docs/model.md section 6): piecewise-constant
+// elevon and thrust commands over n equal intervals plus the free final
+// time, integrated with fixed-step RK4, exact gradients by forward
+// sensitivities through the integrator, solved by NLopt's SLSQP.
+// Angles in rad, state X = [u, w, q, x, z, theta] in the body/inertial
+// frames of docs/model.md section 1.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tailsweep/model/actuators.hpp"
+#include "tailsweep/model/dynamics.hpp"
+#include "tailsweep/model/vehicle.hpp"
+
+namespace tailsweep::engine {
+
+/// What a transition asks (values are the HDF5 `objective` flags).
+enum class Objective : std::uint8_t {
+  kForwardJ1 = 0,     ///< hover to level-flight trim at final_airspeed, fast
+  kForwardJ2 = 1,     ///< forward J1 plus a penalty on altitude change
+  kForwardJ3 = 2,     ///< hover to a target altitude gain at level-flight pitch, fast
+  kBackwardJ1 = 3,    ///< level flight to hover, with an effort term: just finish
+  kBackwardJ2 = 4,    ///< backward J1 plus a penalty on altitude change
+  kBackwardJ3 = 5,    ///< backward J1 with a heavy time weight
+  kHoverClimb = 6,    ///< vertical climb to climb_speed with |theta| held small
+  kForwardFlight = 7, ///< level-flight acceleration to final_airspeed (paper 3.5.2)
+};
+
+inline constexpr std::array<std::string_view, 8> kObjectiveNames{
+    "forward_J1", "forward_J2", "forward_J3", "backward_J1", "backward_J2", "backward_J3",
+    "hover_climb", "forward_flight"};
+
+std::string_view to_string(Objective o);
+std::optional<Objective> parse_objective(std::string_view name);
+
+/// Outcome of one optimisation (values are the HDF5 `status` flags).
+enum class TransitionStatus : std::int8_t {
+  kNotRun = 0,
+  kConverged = 1,     ///< optimiser converged, every constraint held, target reached
+  kNotConverged = 2,  ///< optimiser stopped (iterations) or missed its target
+  kInfeasible = 3,    ///< a bound or path constraint is violated at the answer
+  kTimeLimit = 4,     ///< stopped by the wall-time limit
+  kError = 5,         ///< exception or NaN
+};
+
+const char* to_string(TransitionStatus s);
+
+/// Weights and targets of an objective; defaults come from
+/// default_weights(objective). Weights are >= 0.
+struct ObjectiveWeights {
+  std::array<double, 6> terminal{};  ///< W_1 diagonal on [u, w, q, x, z, theta], SI^-2
+  double time = 1.0;                 ///< W_t, 1/s
+  double altitude = 0.0;             ///< on the integral of (z - z_0)^2 dt, 1/(m^2 s)
+  double smoothness = 0.0;           ///< on sum of squared command steps (normalised)
+  double effort = 0.0;               ///< on sum of squared thrust commands / (m g)^2
+};
+
+ObjectiveWeights default_weights(Objective o);
+
+/// Options of one transition job. Angles in rad, speeds m/s, times s.
+struct TransitionOptions {
+  Objective objective = Objective::kForwardJ1;
+  model::ActuatorMode actuator = model::ActuatorMode::kLag;
+  model::State<double> initial{};    ///< X(0); x, z usually 0
+  int intervals = 20;                ///< n, piecewise-constant command intervals
+  int substeps = 10;                 ///< N_t RK4 steps per interval
+  double final_airspeed = 12.0;      ///< forward J1/J2, forward flight target, m/s
+  double climb_speed = -8.0;         ///< hover climb target w_f (< 0 climbs), m/s
+  double altitude_gain = 10.0;       ///< forward J3 target h(t_f) - h(0), m
+  double pitch_min = -1.7453292519943295;  ///< path bound on theta, rad (-100 deg)
+  double pitch_max = 0.17453292519943295;  ///< path bound on theta, rad (10 deg)
+  double hover_pitch_limit = 0.17453292519943295;  ///< hover climb |theta| bound, rad
+  std::optional<ObjectiveWeights> weights;  ///< none: default_weights(objective)
+  double min_final_time = 0.2;       ///< s
+  double max_final_time = 20.0;      ///< s
+  int max_iterations = 500;          ///< optimiser iterations (NLopt evaluations)
+  double time_limit_s = 30.0;        ///< wall-time limit of the job, s
+  double tolerance = 1e-9;           ///< relative objective tolerance of the optimiser
+  double target_tolerance = 0.05;    ///< final-error norm counted as reaching the target
+
+  /// Empty if valid, else a message naming the first violated option.
+  std::string validate() const;
+};
+
+/// Piecewise-constant commands: elevon (rad) and total thrust (N).
+struct Commands {
+  std::vector<double> elevon;
+  std::vector<double> thrust;
+  double final_time = 0;  ///< s
+};
+
+/// The trajectory at every sub-step (and t = 0).
+struct Trajectory {
+  std::vector<double> time;            ///< s
+  std::vector<model::State<double>> state;
+  std::vector<double> thrust_cmd, elevon_cmd;  ///< N, rad
+  std::vector<double> thrust, elevon;          ///< realised (acting thrust), N, rad
+  std::vector<double> thrust_limit;            ///< N
+  std::vector<double> alpha_in, alpha_out, airspeed;  ///< rad, rad, m/s
+};
+
+/// Result of one optimisation.
+struct TransitionResult {
+  TransitionStatus status = TransitionStatus::kNotRun;
+  std::string message;                 ///< why, when not converged
+  Commands commands;
+  Trajectory trajectory;
+  model::State<double> target{};       ///< X_f (x, z entries unused unless weighted)
+  double final_time = 0;               ///< s
+  double final_error = 0;              ///< |W-weighted state error|: sqrt of sum over weighted entries, SI
+  double dh_final = 0;                 ///< h(t_f) - h(0), m
+  double dh_max_loss = 0;              ///< max over t of h(0) - h(t), >= 0, m
+  double alpha_in_max = 0, alpha_out_max = 0;  ///< max |alpha|, rad
+  double q_max = 0;                    ///< max |q|, rad/s
+  bool feasible = false;               ///< every bound and path constraint held
+  double objective_value = 0;
+  int iterations = 0;                  ///< optimiser iterations (gradient evaluations)
+  int evaluations = 0;                 ///< simulations
+  double wall_s = 0;
+};
+
+/// The objective's target state X_f and the realised actuators at t = 0
+/// (thrust N, elevon rad). Forward targets come from the trim engine (level
+/// flight, flight-path angle 0). Throws std::runtime_error if a target trim
+/// does not exist for this vehicle.
+struct TransitionSetup {
+  model::State<double> target{};
+  double thrust0 = 0, elevon0 = 0;
+  Commands guess;  ///< the objective's default initial guess
+};
+TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOptions& o);
+
+/// Solves one transition. `warm_start` (same interval count) replaces the
+/// default guess. Never throws for an expected failure: the status says.
+TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o,
+                                  const Commands* warm_start = nullptr);
+
+}  // namespace tailsweep::engine

@@ -1,0 +1,161 @@
+// The transition driver: NLopt SLSQP on the discretised problem, with one
+// simulation shared by the objective and constraint callbacks of an
+// iterate, then the result summary. Exceptions stop at the NLopt boundary.
+#include "tailsweep/engine/transition.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <nlopt.hpp>
+
+#include "transition_problem.hpp"
+
+namespace tailsweep::engine {
+namespace {
+
+using internal::Evaluation;
+using internal::Problem;
+
+/// The callbacks' shared state: the last iterate evaluated.
+struct Context {
+  const Problem* problem;
+  std::vector<double> x;
+  Evaluation eval;
+  bool has_gradients = false;
+  bool valid = false;
+  int evaluations = 0;
+  int gradient_evaluations = 0;
+
+  const Evaluation& at(const double* xs, bool need_gradients) {
+    const int n = problem->layout.size();
+    const bool same = valid && std::equal(xs, xs + n, x.begin());
+    if (!same || (need_gradients && !has_gradients)) {
+      x.assign(xs, xs + n);
+      internal::evaluate(*problem, x, need_gradients, eval);
+      ++evaluations;
+      if (need_gradients) ++gradient_evaluations;
+      has_gradients = need_gradients;
+      valid = true;
+      if (!eval.finite) throw std::runtime_error("the simulation diverged (non-finite state)");
+    }
+    return eval;
+  }
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<Context*>(data);
+  const Evaluation& e = c->at(x, grad != nullptr);
+  if (grad) std::copy(e.cost_grad.begin(), e.cost_grad.begin() + n, grad);
+  return e.cost;
+}
+
+void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<Context*>(data);
+  const Evaluation& e = c->at(x, grad != nullptr);
+  std::copy(e.constraints.begin(), e.constraints.begin() + m, result);
+  if (grad) std::copy(e.constraint_jac.begin(), e.constraint_jac.begin() + static_cast<std::size_t>(m) * n, grad);
+}
+
+void summarise(const Problem& p, const std::vector<double>& x, TransitionResult& r) {
+  r.commands = p.unpack(x);
+  r.final_time = r.commands.final_time;
+  r.trajectory = internal::simulate(p, x);
+  r.target = p.setup.target;
+  const Trajectory& t = r.trajectory;
+  const model::State<double>& last = t.state.back();
+  double err2 = 0;
+  for (int j = 0; j < model::kStateSize; ++j)
+    if (p.weights.terminal[j] > 0) err2 += (last[j] - r.target[j]) * (last[j] - r.target[j]);
+  r.final_error = std::sqrt(err2);
+  const double z0 = t.state.front()[model::kZ];
+  r.dh_final = -(last[model::kZ] - z0);
+  r.dh_max_loss = 0;
+  for (std::size_t i = 0; i < t.time.size(); ++i) {
+    r.dh_max_loss = std::max(r.dh_max_loss, t.state[i][model::kZ] - z0);
+    r.alpha_in_max = std::max(r.alpha_in_max, std::abs(t.alpha_in[i]));
+    r.alpha_out_max = std::max(r.alpha_out_max, std::abs(t.alpha_out[i]));
+    r.q_max = std::max(r.q_max, std::abs(t.state[i][model::kQ]));
+  }
+  Evaluation e;
+  internal::evaluate(p, x, false, e);
+  constexpr double kFeasibility = 1e-6;  // rad or N
+  r.feasible = e.finite && std::all_of(e.constraints.begin(), e.constraints.end(),
+                                       [](double g) { return g <= kFeasibility; });
+  r.objective_value = e.cost;
+}
+
+}  // namespace
+
+TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  TransitionResult r;
+  if (const std::string e = o.validate(); !e.empty()) {
+    r.status = TransitionStatus::kError;
+    r.message = e;
+    return r;
+  }
+  try {
+    const Problem p(v, o);
+    const Commands& guess = warm_start ? *warm_start : p.setup.guess;
+    if (static_cast<int>(guess.elevon.size()) != o.intervals || static_cast<int>(guess.thrust.size()) != o.intervals)
+      throw std::invalid_argument("warm start has " + std::to_string(guess.elevon.size()) + " intervals, the job " +
+                                  std::to_string(o.intervals));
+    std::vector<double> x = p.pack(guess);
+    Context ctx{&p, {}, {}, false, false, 0, 0};
+    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(x.size()));
+    opt.set_lower_bounds(p.lower_bounds());
+    opt.set_upper_bounds(p.upper_bounds());
+    opt.set_min_objective(objective, &ctx);
+    opt.add_inequality_mconstraint(constraints, &ctx, std::vector<double>(p.constraint_count(), 1e-9));
+    opt.set_ftol_rel(o.tolerance);
+    opt.set_xtol_rel(1e-10);
+    opt.set_maxeval(o.max_iterations);
+    opt.set_maxtime(std::max(o.time_limit_s - elapsed(), 1e-3));
+    double cost = 0;
+    nlopt::result nr = nlopt::FAILURE;
+    std::string stop_message;
+    try {
+      nr = opt.optimize(x, cost);
+    } catch (const nlopt::roundoff_limited&) {
+      nr = nlopt::ROUNDOFF_LIMITED;
+      stop_message = "optimiser stopped on round-off";
+    } catch (const std::runtime_error& e) {  // includes the callbacks' own, rethrown by NLopt
+      nr = nlopt::FAILURE;
+      stop_message = e.what();
+    }
+    summarise(p, x, r);
+    r.iterations = ctx.gradient_evaluations;
+    r.evaluations = ctx.evaluations;
+    const bool reached = r.final_error <= o.target_tolerance;
+    const bool optimiser_ok = nr == nlopt::SUCCESS || nr == nlopt::FTOL_REACHED || nr == nlopt::XTOL_REACHED ||
+                              nr == nlopt::STOPVAL_REACHED || nr == nlopt::ROUNDOFF_LIMITED;
+    std::ostringstream m;
+    if (nr == nlopt::MAXTIME_REACHED) {
+      r.status = TransitionStatus::kTimeLimit;
+      m << "wall-time limit of " << o.time_limit_s << " s reached";
+    } else if (!r.feasible) {
+      r.status = TransitionStatus::kInfeasible;
+      m << "a pitch or thrust path constraint is violated at the answer";
+    } else if (!optimiser_ok) {
+      r.status = TransitionStatus::kNotConverged;
+      m << (nr == nlopt::MAXEVAL_REACHED ? "iteration limit reached" : "optimiser failed");
+      if (!stop_message.empty()) m << ": " << stop_message;
+    } else if (!reached) {
+      r.status = TransitionStatus::kNotConverged;
+      m << "target not reached: final error " << r.final_error << " above " << o.target_tolerance;
+    } else {
+      r.status = TransitionStatus::kConverged;
+    }
+    r.message = m.str();
+  } catch (const std::exception& e) {
+    r.status = TransitionStatus::kError;
+    r.message = e.what();
+  }
+  r.wall_s = elapsed();
+  return r;
+}
+
+}  // namespace tailsweep::engine

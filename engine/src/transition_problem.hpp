@@ -1,0 +1,56 @@
+// The discretised transition problem (private to the engine): decision
+// vector, simulation with forward sensitivities through RK4, cost and path
+// constraints with their exact gradients.
+#pragma once
+
+#include <vector>
+
+#include "tailsweep/engine/transition.hpp"
+
+namespace tailsweep::engine::internal {
+
+/// Decision vector layout, scaled to O(1): x[k] = de_k / de_max,
+/// x[n + k] = T_k / T_scale, x[2n] = t_f (s).
+struct Layout {
+  int n = 0;                ///< intervals
+  int substeps = 0;         ///< RK4 steps per interval
+  double elevon_scale = 0;  ///< rad per unit
+  double thrust_scale = 0;  ///< N per unit
+  int size() const { return 2 * n + 1; }
+  int steps() const { return n * substeps; }
+};
+
+/// Everything one evaluation needs, fixed for a job.
+struct Problem {
+  const model::Vehicle* vehicle = nullptr;
+  TransitionOptions options;
+  ObjectiveWeights weights;
+  TransitionSetup setup;
+  Layout layout;
+  double pitch_lo = 0, pitch_hi = 0;  ///< path bounds on theta actually applied, rad
+
+  Problem(const model::Vehicle& v, const TransitionOptions& o);
+  int constraint_count() const { return 3 * layout.steps(); }
+  std::vector<double> lower_bounds() const;
+  std::vector<double> upper_bounds() const;
+  std::vector<double> pack(const Commands& c) const;
+  Commands unpack(const std::vector<double>& x) const;
+};
+
+/// One simulation of x: cost, constraints (<= 0) and, when asked, their
+/// gradients (cost_grad[size], constraint_jac[m][size] row-major).
+struct Evaluation {
+  double cost = 0;
+  std::vector<double> cost_grad;
+  std::vector<double> constraints;
+  std::vector<double> constraint_jac;
+  bool finite = true;
+};
+
+/// Simulates and evaluates. `with_gradients`: fill the gradient arrays.
+void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out);
+
+/// Simulates x and records the trajectory at every sub-step.
+Trajectory simulate(const Problem& p, const std::vector<double>& x);
+
+}  // namespace tailsweep::engine::internal
