@@ -27,6 +27,7 @@ struct Context {
   bool valid = false;
   int evaluations = 0;
   int gradient_evaluations = 0;
+  double scale = 1.0;  ///< objective multiplier given to the optimiser
 
   const Evaluation& at(const double* xs, bool need_gradients) {
     const int n = problem->layout.size();
@@ -47,8 +48,9 @@ struct Context {
 double objective(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
   const Evaluation& e = c->at(x, grad != nullptr);
-  if (grad) std::copy(e.cost_grad.begin(), e.cost_grad.begin() + n, grad);
-  return e.cost;
+  if (grad)
+    for (unsigned i = 0; i < n; ++i) grad[i] = c->scale * e.cost_grad[i];
+  return c->scale * e.cost;
 }
 
 void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
@@ -104,7 +106,10 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
       throw std::invalid_argument("warm start has " + std::to_string(guess.elevon.size()) + " intervals, the job " +
                                   std::to_string(o.intervals));
     std::vector<double> x = p.pack(guess);
-    Context ctx{&p, {}, {}, false, false, 0, 0};
+    Context ctx{&p, {}, {}, false, false, 0, 0, 1.0};
+    // SLSQP's line search fails on objectives of order 1e4 (a far guess):
+    // hand it the objective relative to its value at the guess.
+    ctx.scale = 1.0 / std::max(1.0, ctx.at(x.data(), false).cost);
     nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(x.size()));
     opt.set_lower_bounds(p.lower_bounds());
     opt.set_upper_bounds(p.upper_bounds());

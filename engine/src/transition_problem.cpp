@@ -1,8 +1,10 @@
 // Simulation of a command sequence with forward sensitivities: each RK4
 // step is differentiated by forward-mode AD with respect to its start state,
-// the (at most two) commands its stages use and the step size, and the
+// its command and its step size, and the
 // sensitivity matrix S = dX/dx is carried along, S <- A S + B. Cost and path
-// constraints take their gradients from the rows of S. Allocation happens
+// constraints take their gradients from the rows of S. The thrust limit is
+// not a constraint: the model clips the acting thrust to it (docs/model.md
+// eq. 4.2), so a command above the limit acts as the limit. Allocation happens
 // once per evaluation, not per step.
 #include "transition_problem.hpp"
 
@@ -48,47 +50,43 @@ std::array<S, NX> extended_rates(const model::Vehicle& v, const std::array<S, NX
   return d;
 }
 
-/// Where each of the four RK4 stages takes its command from: the start
-/// actuators (-1) or interval j.
-struct StageSources {
-  std::array<int, 4> interval{};
-  int a = -1, b = -1;  ///< the distinct intervals used (b = -1 if one)
+/// One RK4 step of the schedule: its size (s), how the size moves with t_f,
+/// and where its command comes from (interval j, or -1: the actuators at t = 0).
+struct Step {
+  double h;
+  double dh_dtf;
+  int source;
 };
 
-/// Stage times t, t + h/2, t + h/2, t + h; `delay` shifts them back by tau.
-StageSources stage_sources(const Problem& p, int step, double h, double tf) {
-  StageSources s;
+/// Uniform steps aligned with the command intervals; in `delay` mode each
+/// interval starts with one step of length tau still under the previous
+/// command (or the start actuators), so that every switch of the delayed
+/// command falls on a step boundary and the problem stays smooth in t_f.
+std::vector<Step> step_schedule(const Problem& p, double tf) {
   const Layout& L = p.layout;
-  if (p.options.actuator != model::ActuatorMode::kDelay) {
-    s.interval.fill(step / L.substeps);
-  } else {
-    const double t = step * h;
-    const double offsets[4] = {0.0, 0.5 * h, 0.5 * h, h};
-    const double interval_length = tf / L.n;
-    for (int k = 0; k < 4; ++k) {
-      const double td = t + offsets[k] - p.vehicle->tau;
-      s.interval[k] = td < 0 ? -1 : std::min(static_cast<int>(td / interval_length), L.n - 1);
-    }
+  std::vector<Step> out;
+  out.reserve(L.steps);
+  const bool delay = p.options.actuator == model::ActuatorMode::kDelay;
+  const double tau = delay ? p.vehicle->tau : 0.0;
+  const double h = (tf / L.n - tau) / L.substeps;
+  const double dh_dtf = 1.0 / (L.n * L.substeps);
+  for (int k = 0; k < L.n; ++k) {
+    if (delay) out.push_back({tau, 0.0, k - 1});
+    for (int i = 0; i < L.substeps; ++i) out.push_back({h, dh_dtf, k});
   }
-  for (int j : s.interval) {
-    if (j < 0 || j == s.a || j == s.b) continue;
-    (s.a < 0 ? s.a : s.b) = j;
-  }
-  return s;
+  return out;
 }
 
 /// Per-evaluation workspace and the integration loop, for NX states.
 template <int NX>
 class Simulator {
  public:
-  static constexpr int kAd = NX + 5;  // state, command a (de, T), command b, step size
+  static constexpr int kAd = NX + 3;  // state, command (de, T), step size
   using D = model::Dual<kAd>;
   using Vec = std::array<double, NX>;
 
-  Simulator(const Problem& p, const std::vector<double>& x) : p_(p), x_(x), L_(p.layout) {
-    tf_ = x[2 * L_.n];
-    h_ = tf_ / L_.steps();
-  }
+  Simulator(const Problem& p, const std::vector<double>& x)
+      : p_(p), x_(x), L_(p.layout), schedule_(step_schedule(p, x[2 * p.layout.n])) {}
 
   double elevon(int j) const { return j < 0 ? p_.setup.elevon0 : x_[j] * L_.elevon_scale; }
   double thrust(int j) const { return j < 0 ? p_.setup.thrust0 : x_[L_.n + j] * L_.thrust_scale; }
@@ -103,73 +101,53 @@ class Simulator {
     return s;
   }
 
-  /// One RK4 step in double.
-  Vec step(const Vec& s, const StageSources& src) const {
-    std::array<Vec, 4> k;
-    Vec y = s;
+  /// One RK4 step of size h under one command, in any scalar.
+  template <class S>
+  static std::array<S, NX> rk4(const model::Vehicle& v, const std::array<S, NX>& s, const S& de, const S& T,
+                               const S& h) {
+    std::array<std::array<S, NX>, 4> k;
+    std::array<S, NX> y = s;
     const double c[4] = {0.0, 0.5, 0.5, 1.0};
     for (int st = 0; st < 4; ++st) {
       if (st > 0)
-        for (int i = 0; i < NX; ++i) y[i] = s[i] + c[st] * h_ * k[st - 1][i];
-      k[st] = extended_rates<NX>(*p_.vehicle, y, elevon(src.interval[st]), thrust(src.interval[st]));
+        for (int i = 0; i < NX; ++i) y[i] = s[i] + (c[st] * h) * k[st - 1][i];
+      k[st] = extended_rates<NX>(v, y, de, T);
     }
-    Vec out;
-    for (int i = 0; i < NX; ++i) out[i] = s[i] + h_ / 6.0 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
+    std::array<S, NX> out;
+    for (int i = 0; i < NX; ++i) out[i] = s[i] + h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     return out;
   }
 
-  /// One RK4 step with its Jacobian: A = d out / d s, Ba, Bb = d out /
-  /// d (de, T) of commands a and b, Bh = d out / d h.
-  Vec step_jacobian(const Vec& s, const StageSources& src, Eigen::Matrix<double, NX, NX>& A,
-                    Eigen::Matrix<double, NX, 2>& Ba, Eigen::Matrix<double, NX, 2>& Bb,
-                    Eigen::Matrix<double, NX, 1>& Bh) const {
-    std::array<D, NX> y0;
-    for (int i = 0; i < NX; ++i) y0[i] = D(s[i], kAd, i);
-    const D de_a(elevon(src.a), kAd, NX), T_a(thrust(src.a), kAd, NX + 1);
-    const D de_b(elevon(src.b), kAd, NX + 2), T_b(thrust(src.b), kAd, NX + 3);
-    const D h(h_, kAd, NX + 4);
-    const auto command = [&](int j, D& de, D& T) {
-      if (j < 0) {
-        de = D(p_.setup.elevon0);
-        T = D(p_.setup.thrust0);
-      } else if (j == src.a) {
-        de = de_a;
-        T = T_a;
-      } else {
-        de = de_b;
-        T = T_b;
-      }
-    };
-    std::array<std::array<D, NX>, 4> k;
-    std::array<D, NX> y = y0;
-    const double c[4] = {0.0, 0.5, 0.5, 1.0};
-    for (int st = 0; st < 4; ++st) {
-      if (st > 0)
-        for (int i = 0; i < NX; ++i) y[i] = y0[i] + (c[st] * h) * k[st - 1][i];
-      D de, T;
-      command(src.interval[st], de, T);
-      k[st] = extended_rates<NX>(*p_.vehicle, y, de, T);
-    }
+  Vec step(const Vec& s, const Step& st) const {
+    return rk4<double>(*p_.vehicle, s, elevon(st.source), thrust(st.source), st.h);
+  }
+
+  /// One RK4 step with its Jacobian: A = d out / d s, B = d out / d (de, T),
+  /// Bh = d out / d h.
+  Vec step_jacobian(const Vec& s, const Step& st, Eigen::Matrix<double, NX, NX>& A,
+                    Eigen::Matrix<double, NX, 2>& B, Eigen::Matrix<double, NX, 1>& Bh) const {
+    std::array<D, NX> y;
+    for (int i = 0; i < NX; ++i) y[i] = D(s[i], kAd, i);
+    const D de(elevon(st.source), kAd, NX), T(thrust(st.source), kAd, NX + 1), h(st.h, kAd, NX + 2);
+    const std::array<D, NX> r = rk4<D>(*p_.vehicle, y, de, T, h);
     Vec out;
     for (int i = 0; i < NX; ++i) {
-      const D r = y0[i] + h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
-      out[i] = r.value();
-      const auto& g = r.derivatives();
+      out[i] = r[i].value();
+      const auto& g = r[i].derivatives();
       for (int j = 0; j < NX; ++j) A(i, j) = g[j];
-      Ba(i, 0) = g[NX];
-      Ba(i, 1) = g[NX + 1];
-      Bb(i, 0) = g[NX + 2];
-      Bb(i, 1) = g[NX + 3];
-      Bh(i) = g[NX + 4];
+      B(i, 0) = g[NX];
+      B(i, 1) = g[NX + 1];
+      Bh(i) = g[NX + 2];
     }
     return out;
   }
 
   void evaluate(bool grad, Evaluation& e) {
-    const int n = L_.n, N = L_.steps(), nv = L_.size();
+    const int n = L_.n, nv = L_.size();
     const Problem& p = p_;
     const ObjectiveWeights& w = p.weights;
     const double z0 = p.options.initial[kZ];
+    const double tf = x_[2 * n];
     e.cost = 0;
     e.constraints.assign(p.constraint_count(), 0.0);
     if (grad) {
@@ -178,40 +156,21 @@ class Simulator {
     }
     Eigen::Matrix<double, NX, Eigen::Dynamic> S = Eigen::Matrix<double, NX, Eigen::Dynamic>::Zero(NX, nv);
     Eigen::Matrix<double, NX, NX> A;
-    Eigen::Matrix<double, NX, 2> Ba, Bb;
+    Eigen::Matrix<double, NX, 2> B;
     Eigen::Matrix<double, NX, 1> Bh;
-    const double dh_dtf = 1.0 / N;
     Vec s = initial();
-    for (int i = 0; i < N; ++i) {
-      const StageSources src = stage_sources(p, i, h_, tf_);
-      // Thrust limit at the step start, for the command acting then.
-      {
-        const int j = src.interval[0];
-        model::Dual<1> ua(-s[kW], 1, 0);
-        const model::Dual<1> lim = model::thrust_limit(*p.vehicle, ua);
-        double* c = &e.constraints[3 * i + 2];
-        *c = thrust(j) - lim.value();
-        if (grad) {
-          double* row = &e.constraint_jac[static_cast<std::size_t>(3 * i + 2) * nv];
-          if (j >= 0) row[n + j] += L_.thrust_scale;
-          const double dlim_dw = -lim.derivatives()[0];
-          for (int c2 = 0; c2 < nv; ++c2) row[c2] -= dlim_dw * S(kW, c2);
-        }
-      }
+    for (std::size_t i = 0; i < schedule_.size(); ++i) {
+      const Step& st = schedule_[i];
       if (grad) {
-        s = step_jacobian(s, src, A, Ba, Bb, Bh);
+        s = step_jacobian(s, st, A, B, Bh);
         S = A * S;
-        if (src.a >= 0) {
-          S.col(src.a) += Ba.col(0) * L_.elevon_scale;
-          S.col(n + src.a) += Ba.col(1) * L_.thrust_scale;
+        if (st.source >= 0) {
+          S.col(st.source) += B.col(0) * L_.elevon_scale;
+          S.col(n + st.source) += B.col(1) * L_.thrust_scale;
         }
-        if (src.b >= 0) {
-          S.col(src.b) += Bb.col(0) * L_.elevon_scale;
-          S.col(n + src.b) += Bb.col(1) * L_.thrust_scale;
-        }
-        S.col(2 * n) += Bh * dh_dtf;
+        S.col(2 * n) += Bh * st.dh_dtf;
       } else {
-        s = step(s, src);
+        s = step(s, st);
       }
       for (double v : s)
         if (!std::isfinite(v)) {
@@ -219,21 +178,21 @@ class Simulator {
           return;
         }
       // Pitch path bounds after the step.
-      e.constraints[3 * i] = s[kTheta] - p.pitch_hi;
-      e.constraints[3 * i + 1] = p.pitch_lo - s[kTheta];
+      e.constraints[2 * i] = s[kTheta] - p.pitch_hi;
+      e.constraints[2 * i + 1] = p.pitch_lo - s[kTheta];
       // Altitude-change integral.
       const double dz = s[kZ] - z0;
-      e.cost += w.altitude * dz * dz * h_;
+      e.cost += w.altitude * dz * dz * st.h;
       if (grad) {
-        double* r0 = &e.constraint_jac[static_cast<std::size_t>(3 * i) * nv];
-        double* r1 = &e.constraint_jac[static_cast<std::size_t>(3 * i + 1) * nv];
+        double* r0 = &e.constraint_jac[2 * i * nv];
+        double* r1 = &e.constraint_jac[(2 * i + 1) * nv];
         for (int c = 0; c < nv; ++c) {
           r0[c] = S(kTheta, c);
           r1[c] = -S(kTheta, c);
         }
         if (w.altitude > 0) {
-          for (int c = 0; c < nv; ++c) e.cost_grad[c] += w.altitude * 2 * dz * h_ * S(kZ, c);
-          e.cost_grad[2 * n] += w.altitude * dz * dz * dh_dtf;
+          for (int c = 0; c < nv; ++c) e.cost_grad[c] += w.altitude * 2 * dz * st.h * S(kZ, c);
+          e.cost_grad[2 * n] += w.altitude * dz * dz * st.dh_dtf;
         }
       }
     }
@@ -246,7 +205,7 @@ class Simulator {
         for (int c = 0; c < nv; ++c) e.cost_grad[c] += w.terminal[j] * 2 * err * S(j, c);
     }
     // Time, smoothness and effort act on the decision vector directly.
-    e.cost += w.time * tf_;
+    e.cost += w.time * tf;
     if (grad) e.cost_grad[2 * n] += w.time;
     for (int k = 0; k + 1 < n; ++k) {
       for (int off : {0, n}) {
@@ -267,11 +226,11 @@ class Simulator {
   }
 
   Trajectory record() const {
-    const int N = L_.steps();
     Trajectory tr;
     Vec s = initial();
-    const auto push = [&](int step_index, const Vec& state, int source) {
-      tr.time.push_back(step_index * h_);
+    double t = 0;
+    const auto push = [&](const Vec& state, int source) {
+      tr.time.push_back(t);
       model::State<double> b;
       for (int i = 0; i < model::kStateSize; ++i) b[i] = state[i];
       tr.state.push_back(b);
@@ -292,17 +251,13 @@ class Simulator {
       tr.alpha_out.push_back(a.out.alpha);
       tr.airspeed.push_back(a.out.speed);
     };
-    // Commands shown at a sample are those acting from it on (the last
+    // The command shown at a sample is the one acting from it on (the last
     // sample repeats the last command).
-    const auto source_at = [&](int i) {
-      const StageSources src = stage_sources(p_, std::min(i, N - 1), h_, tf_);
-      if (p_.options.actuator == model::ActuatorMode::kDelay) return src.interval[0];
-      return std::min(i, N - 1) / L_.substeps;
-    };
-    push(0, s, source_at(0));
-    for (int i = 0; i < N; ++i) {
-      s = step(s, stage_sources(p_, i, h_, tf_));
-      push(i + 1, s, source_at(i + 1));
+    push(s, schedule_.front().source);
+    for (std::size_t i = 0; i < schedule_.size(); ++i) {
+      s = step(s, schedule_[i]);
+      t += schedule_[i].h;
+      push(s, schedule_[std::min(i + 1, schedule_.size() - 1)].source);
     }
     return tr;
   }
@@ -311,7 +266,7 @@ class Simulator {
   const Problem& p_;
   const std::vector<double>& x_;
   Layout L_;
-  double tf_ = 0, h_ = 0;
+  std::vector<Step> schedule_;
 };
 
 }  // namespace
@@ -321,6 +276,8 @@ Problem::Problem(const model::Vehicle& v, const TransitionOptions& o)
       setup(transition_setup(v, o)) {
   layout.n = o.intervals;
   layout.substeps = o.substeps;
+  const bool delay = o.actuator == model::ActuatorMode::kDelay;
+  layout.steps = o.intervals * (o.substeps + (delay ? 1 : 0));
   layout.elevon_scale = model::deg_to_rad(25.0);
   layout.thrust_scale = 2.0 * std::min(v.T_cap, v.T_static);
   pitch_lo = o.pitch_min;
@@ -337,7 +294,9 @@ std::vector<double> Problem::lower_bounds() const {
     lb[k] = -1.0;
     lb[layout.n + k] = 0.0;
   }
-  lb[2 * layout.n] = options.min_final_time;
+  // In `delay` mode every interval must outlast the delay.
+  const double delay_floor = options.actuator == model::ActuatorMode::kDelay ? 1.01 * layout.n * vehicle->tau : 0.0;
+  lb[2 * layout.n] = std::max(options.min_final_time, delay_floor);
   return lb;
 }
 

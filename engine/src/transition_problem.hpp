@@ -17,7 +17,9 @@ struct Layout {
   double elevon_scale = 0;  ///< rad per unit
   double thrust_scale = 0;  ///< N per unit
   int size() const { return 2 * n + 1; }
-  int steps() const { return n * substeps; }
+  /// RK4 steps: n * substeps, plus one step of length tau per interval in
+  /// `delay` mode (the delayed command switches on a step boundary).
+  int steps = 0;
 };
 
 /// Everything one evaluation needs, fixed for a job.
@@ -30,7 +32,8 @@ struct Problem {
   double pitch_lo = 0, pitch_hi = 0;  ///< path bounds on theta actually applied, rad
 
   Problem(const model::Vehicle& v, const TransitionOptions& o);
-  int constraint_count() const { return 3 * layout.steps(); }
+  /// Pitch path bounds after every sub-step: theta - hi <= 0, lo - theta <= 0.
+  int constraint_count() const { return 2 * layout.steps; }
   std::vector<double> lower_bounds() const;
   std::vector<double> upper_bounds() const;
   std::vector<double> pack(const Commands& c) const;
