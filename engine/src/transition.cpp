@@ -45,6 +45,13 @@ struct Context {
   }
 };
 
+void terminal_constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<Context*>(data);
+  const Evaluation& e = c->at(x, grad != nullptr);
+  std::copy(e.terminal.begin(), e.terminal.begin() + m, result);
+  if (grad) std::copy(e.terminal_jac.begin(), e.terminal_jac.begin() + static_cast<std::size_t>(m) * n, grad);
+}
+
 double objective(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
   const Evaluation& e = c->at(x, grad != nullptr);
@@ -82,9 +89,10 @@ void summarise(const Problem& p, const std::vector<double>& x, TransitionResult&
   }
   Evaluation e;
   internal::evaluate(p, x, false, e);
-  constexpr double kFeasibility = 1e-6;  // rad or N
-  r.feasible = e.finite && std::all_of(e.constraints.begin(), e.constraints.end(),
-                                       [](double g) { return g <= kFeasibility; });
+  constexpr double kFeasibility = 1e-6;  // rad
+  r.feasible = e.finite && std::all_of(r.trajectory.state.begin(), r.trajectory.state.end(), [&](const auto& s) {
+    return s[model::kTheta] >= p.pitch_lo - kFeasibility && s[model::kTheta] <= p.pitch_hi + kFeasibility;
+  });
   r.objective_value = e.cost;
 }
 
@@ -115,6 +123,8 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     opt.set_upper_bounds(p.upper_bounds());
     opt.set_min_objective(objective, &ctx);
     opt.add_inequality_mconstraint(constraints, &ctx, std::vector<double>(p.constraint_count(), 1e-9));
+    if (o.hard_terminal)
+      opt.add_equality_mconstraint(terminal_constraints, &ctx, std::vector<double>(p.terminal_index.size(), 1e-8));
     opt.set_ftol_rel(o.tolerance);
     opt.set_xtol_rel(1e-10);
     opt.set_maxeval(o.max_iterations);

@@ -81,7 +81,10 @@ std::vector<Step> step_schedule(const Problem& p, double tf) {
 template <int NX>
 class Simulator {
  public:
-  static constexpr int kAd = NX + 3;  // state, command (de, T), step size
+  // AD seeds: the states the dynamics depend on (all but the positions x, z,
+  // which only integrate), the command (de, T) and the step size.
+  static constexpr int kDynamic = NX - 2;
+  static constexpr int kAd = kDynamic + 3;
   using D = model::Dual<kAd>;
   using Vec = std::array<double, NX>;
 
@@ -127,17 +130,22 @@ class Simulator {
   Vec step_jacobian(const Vec& s, const Step& st, Eigen::Matrix<double, NX, NX>& A,
                     Eigen::Matrix<double, NX, 2>& B, Eigen::Matrix<double, NX, 1>& Bh) const {
     std::array<D, NX> y;
-    for (int i = 0; i < NX; ++i) y[i] = D(s[i], kAd, i);
-    const D de(elevon(st.source), kAd, NX), T(thrust(st.source), kAd, NX + 1), h(st.h, kAd, NX + 2);
+    std::array<int, NX> seed{};  // AD slot of each state, -1 for x and z
+    for (int i = 0, slot = 0; i < NX; ++i) {
+      seed[i] = (i == model::kX || i == kZ) ? -1 : slot++;
+      y[i] = seed[i] < 0 ? D(s[i]) : D(s[i], kAd, seed[i]);
+    }
+    const D de(elevon(st.source), kAd, kDynamic), T(thrust(st.source), kAd, kDynamic + 1),
+        h(st.h, kAd, kDynamic + 2);
     const std::array<D, NX> r = rk4<D>(*p_.vehicle, y, de, T, h);
     Vec out;
     for (int i = 0; i < NX; ++i) {
       out[i] = r[i].value();
       const auto& g = r[i].derivatives();
-      for (int j = 0; j < NX; ++j) A(i, j) = g[j];
-      B(i, 0) = g[NX];
-      B(i, 1) = g[NX + 1];
-      Bh(i) = g[NX + 2];
+      for (int j = 0; j < NX; ++j) A(i, j) = seed[j] < 0 ? (i == j ? 1.0 : 0.0) : g[seed[j]];
+      B(i, 0) = g[kDynamic];
+      B(i, 1) = g[kDynamic + 1];
+      Bh(i) = g[kDynamic + 2];
     }
     return out;
   }
@@ -177,32 +185,37 @@ class Simulator {
           e.finite = false;
           return;
         }
-      // Pitch path bounds after the step.
-      e.constraints[2 * i] = s[kTheta] - p.pitch_hi;
-      e.constraints[2 * i + 1] = p.pitch_lo - s[kTheta];
+      // Pitch path bounds after the step, as one smooth constraint:
+      // (theta - mid)^2 - half^2 <= 0 holds exactly where lo <= theta <= hi.
+      const double mid = 0.5 * (p.pitch_lo + p.pitch_hi), half = 0.5 * (p.pitch_hi - p.pitch_lo);
+      const double off = s[kTheta] - mid;
+      e.constraints[i] = off * off - half * half;
       // Altitude-change integral.
       const double dz = s[kZ] - z0;
       e.cost += w.altitude * dz * dz * st.h;
       if (grad) {
-        double* r0 = &e.constraint_jac[2 * i * nv];
-        double* r1 = &e.constraint_jac[(2 * i + 1) * nv];
-        for (int c = 0; c < nv; ++c) {
-          r0[c] = S(kTheta, c);
-          r1[c] = -S(kTheta, c);
-        }
+        double* row = &e.constraint_jac[i * nv];
+        for (int c = 0; c < nv; ++c) row[c] = 2 * off * S(kTheta, c);
         if (w.altitude > 0) {
           for (int c = 0; c < nv; ++c) e.cost_grad[c] += w.altitude * 2 * dz * st.h * S(kZ, c);
           e.cost_grad[2 * n] += w.altitude * dz * dz * st.dh_dtf;
         }
       }
     }
-    // Terminal state error.
-    for (int j = 0; j < model::kStateSize; ++j) {
-      if (w.terminal[j] == 0) continue;
+    // Terminal state error: in the cost, and as the targets' residuals.
+    const std::size_t nt = p.terminal_index.size();
+    e.terminal.assign(nt, 0.0);
+    if (grad) e.terminal_jac.assign(nt * nv, 0.0);
+    for (std::size_t t = 0; t < nt; ++t) {
+      const int j = p.terminal_index[t];
       const double err = s[j] - p.setup.target[j];
+      e.terminal[t] = err;
       e.cost += w.terminal[j] * err * err;
       if (grad)
-        for (int c = 0; c < nv; ++c) e.cost_grad[c] += w.terminal[j] * 2 * err * S(j, c);
+        for (int c = 0; c < nv; ++c) {
+          e.cost_grad[c] += w.terminal[j] * 2 * err * S(j, c);
+          e.terminal_jac[t * nv + c] = S(j, c);
+        }
     }
     // Time, smoothness and effort act on the decision vector directly.
     e.cost += w.time * tf;
@@ -280,6 +293,8 @@ Problem::Problem(const model::Vehicle& v, const TransitionOptions& o)
   layout.steps = o.intervals * (o.substeps + (delay ? 1 : 0));
   layout.elevon_scale = model::deg_to_rad(25.0);
   layout.thrust_scale = 2.0 * std::min(v.T_cap, v.T_static);
+  for (int j = 0; j < model::kStateSize; ++j)
+    if (weights.terminal[j] > 0) terminal_index.push_back(j);
   pitch_lo = o.pitch_min;
   pitch_hi = o.pitch_max;
   if (o.objective == Objective::kHoverClimb) {

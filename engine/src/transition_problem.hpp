@@ -32,8 +32,10 @@ struct Problem {
   double pitch_lo = 0, pitch_hi = 0;  ///< path bounds on theta actually applied, rad
 
   Problem(const model::Vehicle& v, const TransitionOptions& o);
-  /// Pitch path bounds after every sub-step: theta - hi <= 0, lo - theta <= 0.
-  int constraint_count() const { return 2 * layout.steps; }
+  /// Pitch path bound after every sub-step: (theta - mid)^2 - half^2 <= 0.
+  int constraint_count() const { return layout.steps; }
+  /// State components with a terminal weight (the target's components).
+  std::vector<int> terminal_index;
   std::vector<double> lower_bounds() const;
   std::vector<double> upper_bounds() const;
   std::vector<double> pack(const Commands& c) const;
@@ -47,6 +49,10 @@ struct Evaluation {
   std::vector<double> cost_grad;
   std::vector<double> constraints;
   std::vector<double> constraint_jac;
+  /// Final-state error X_j(t_f) - X_f,j of each weighted component j
+  /// (terminal_index), and its Jacobian, row-major.
+  std::vector<double> terminal;
+  std::vector<double> terminal_jac;
   bool finite = true;
 };
 

@@ -68,7 +68,7 @@ struct TransitionOptions {
   model::ActuatorMode actuator = model::ActuatorMode::kLag;
   model::State<double> initial{};    ///< X(0); x, z usually 0
   int intervals = 20;                ///< n, piecewise-constant command intervals
-  int substeps = 10;                 ///< N_t RK4 steps per interval
+  int substeps = 5;                  ///< N_t RK4 steps per interval
   double final_airspeed = 12.0;      ///< forward J1/J2, forward flight target, m/s
   double climb_speed = -8.0;         ///< hover climb target w_f (< 0 climbs), m/s
   double altitude_gain = 10.0;       ///< forward J3 target h(t_f) - h(0), m
@@ -79,8 +79,10 @@ struct TransitionOptions {
   double min_final_time = 0.2;       ///< s
   double max_final_time = 20.0;      ///< s
   int max_iterations = 500;          ///< optimiser iterations (NLopt evaluations)
+  bool hard_terminal = false;        ///< also impose the weighted final-state components
+                                     ///< as equality constraints (exact end state)
   double time_limit_s = 30.0;        ///< wall-time limit of the job, s
-  double tolerance = 1e-9;           ///< relative objective tolerance of the optimiser
+  double tolerance = 1e-6;           ///< relative objective tolerance of the optimiser
   double target_tolerance = 0.05;    ///< final-error norm counted as reaching the target
 
   /// Empty if valid, else a message naming the first violated option.
