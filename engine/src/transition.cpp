@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlopt.hpp>
 
@@ -139,7 +141,8 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
       stop_message = "optimiser stopped on round-off";
     } catch (const std::runtime_error& e) {  // includes the callbacks' own, rethrown by NLopt
       nr = nlopt::FAILURE;
-      stop_message = e.what();
+      const std::string what = e.what();
+      stop_message = what == "nlopt failure" ? "SLSQP found no descent step" : what;
     }
     summarise(p, x, r);
     r.iterations = ctx.gradient_evaluations;
@@ -147,23 +150,25 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     const bool reached = r.final_error <= o.target_tolerance;
     const bool optimiser_ok = nr == nlopt::SUCCESS || nr == nlopt::FTOL_REACHED || nr == nlopt::XTOL_REACHED ||
                               nr == nlopt::STOPVAL_REACHED || nr == nlopt::ROUNDOFF_LIMITED;
-    std::ostringstream m;
-    if (nr == nlopt::MAXTIME_REACHED) {
-      r.status = TransitionStatus::kTimeLimit;
-      m << "wall-time limit of " << o.time_limit_s << " s reached";
-    } else if (!r.feasible) {
-      r.status = TransitionStatus::kInfeasible;
-      m << "a pitch or thrust path constraint is violated at the answer";
-    } else if (!optimiser_ok) {
-      r.status = TransitionStatus::kNotConverged;
-      m << (nr == nlopt::MAXEVAL_REACHED ? "iteration limit reached" : "optimiser failed");
-      if (!stop_message.empty()) m << ": " << stop_message;
-    } else if (!reached) {
-      r.status = TransitionStatus::kNotConverged;
-      m << "target not reached: final error " << r.final_error << " above " << o.target_tolerance;
-    } else {
-      r.status = TransitionStatus::kConverged;
+    // Status by precedence: time limit, a violated path bound, an optimiser
+    // that did not finish, a missed target. The message lists every reason.
+    std::vector<std::string> why;
+    if (nr == nlopt::MAXTIME_REACHED) why.push_back("wall-time limit of " + std::to_string(o.time_limit_s) + " s reached");
+    if (!r.feasible) why.push_back("a pitch path bound is violated at the answer");
+    if (!reached) {
+      std::ostringstream t;
+      t << "target not reached: final error " << r.final_error << " above " << o.target_tolerance;
+      why.push_back(t.str());
     }
+    if (nr == nlopt::MAXEVAL_REACHED) why.push_back("iteration limit of " + std::to_string(o.max_iterations) + " reached");
+    else if (!optimiser_ok && nr != nlopt::MAXTIME_REACHED)
+      why.push_back("optimiser stopped without convergence (" + (stop_message.empty() ? std::string("SLSQP failure") : stop_message) + ")");
+    if (nr == nlopt::MAXTIME_REACHED) r.status = TransitionStatus::kTimeLimit;
+    else if (!r.feasible) r.status = TransitionStatus::kInfeasible;
+    else if (!optimiser_ok || !reached) r.status = TransitionStatus::kNotConverged;
+    else r.status = TransitionStatus::kConverged;
+    std::ostringstream m;
+    for (std::size_t i = 0; i < why.size(); ++i) m << (i ? "; " : "") << why[i];
     r.message = m.str();
   } catch (const std::exception& e) {
     r.status = TransitionStatus::kError;

@@ -1,0 +1,214 @@
+// Transition optimisation: exact gradients, integration accuracy, bounds,
+// targets and the paper's qualitative findings, failure handling.
+#include "tailsweep/engine/transition.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "../../engine/src/transition_problem.hpp"
+#include "tailsweep/model/units.hpp"
+
+namespace tailsweep::engine {
+namespace {
+
+using model::deg_to_rad;
+
+TransitionOptions options(Objective o, model::ActuatorMode m = model::ActuatorMode::kLag) {
+  TransitionOptions t;
+  t.objective = o;
+  t.actuator = m;
+  if (o == Objective::kBackwardJ1 || o == Objective::kBackwardJ2 || o == Objective::kBackwardJ3)
+    t.initial = {0, -15, 0, 0, 0, deg_to_rad(-85)};
+  return t;
+}
+
+/// Largest |h(t) - h(0)| along a trajectory, m.
+double max_altitude_change(const TransitionResult& r) {
+  double m = 0;
+  for (const auto& s : r.trajectory.state) m = std::max(m, std::abs(s[model::kZ] - r.trajectory.state[0][model::kZ]));
+  return m;
+}
+
+TEST(Transition, GradientsMatchCentralDifferencesAtRandomPoints) {
+  const model::Vehicle v;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (model::ActuatorMode mode : {model::ActuatorMode::kIdeal, model::ActuatorMode::kLag, model::ActuatorMode::kDelay}) {
+    SCOPED_TRACE(std::string(model::to_string(mode)));
+    TransitionOptions o = options(Objective::kForwardJ2, mode);
+    o.intervals = 8;
+    const internal::Problem p(v, o);
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<double> x(p.layout.size());
+      for (int k = 0; k < p.layout.n; ++k) {
+        x[k] = -0.8 + 1.6 * U(rng);
+        x[p.layout.n + k] = 0.3 + 0.4 * U(rng);
+      }
+      x.back() = 1.0 + U(rng);
+      internal::Evaluation e, ep, em;
+      internal::evaluate(p, x, true, e);
+      ASSERT_TRUE(e.finite);
+      // h = 1e-6 on O(1) scaled variables: truncation ~ h^2 f''' and
+      // round-off ~ 1e-16 |f| / h stay below the 1e-6 relative tolerance.
+      const double h = 1e-6;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        std::vector<double> xp = x, xm = x;
+        xp[i] += h;
+        xm[i] -= h;
+        internal::evaluate(p, xp, false, ep);
+        internal::evaluate(p, xm, false, em);
+        const double fd = (ep.cost - em.cost) / (2 * h);
+        EXPECT_NEAR(e.cost_grad[i], fd, 1e-6 * std::max(1.0, std::abs(fd))) << "d cost / d x" << i;
+        for (int c = 0; c < p.constraint_count(); c += 7) {
+          const double fdc = (ep.constraints[c] - em.constraints[c]) / (2 * h);
+          EXPECT_NEAR(e.constraint_jac[c * x.size() + i], fdc, 1e-6 * std::max(1.0, std::abs(fdc)))
+              << "constraint " << c << " / x" << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(Transition, ForwardJ1ReachesItsLevelFlightTrimWithinTheBounds) {
+  const model::Vehicle v;
+  const TransitionOptions o = options(Objective::kForwardJ1);
+  const TransitionResult r = solve_transition(v, o);
+  ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
+  EXPECT_TRUE(r.feasible);
+  EXPECT_LT(r.final_error, o.target_tolerance);
+  // The target is level flight: flight-path angle theta + 90 deg - alpha = 0.
+  const double alpha = std::atan2(r.target[model::kU], -r.target[model::kW]);
+  EXPECT_NEAR(r.target[model::kTheta] + deg_to_rad(90) - alpha, 0.0, 1e-9);
+  EXPECT_NEAR(std::hypot(r.target[model::kU], r.target[model::kW]), o.final_airspeed, 1e-9);
+  for (std::size_t i = 0; i < r.trajectory.time.size(); ++i) {
+    EXPECT_GE(r.trajectory.state[i][model::kTheta], o.pitch_min - 1e-6);
+    EXPECT_LE(r.trajectory.state[i][model::kTheta], o.pitch_max + 1e-6);
+    EXPECT_LE(r.trajectory.thrust[i], r.trajectory.thrust_limit[i] + 1e-12);
+    EXPECT_GE(r.trajectory.thrust[i], 0.0);
+    EXPECT_LE(std::abs(r.trajectory.elevon[i]), deg_to_rad(25) + 1e-12);
+  }
+  for (double de : r.commands.elevon) EXPECT_LE(std::abs(de), deg_to_rad(25) + 1e-12);
+  EXPECT_EQ(r.trajectory.time.size(), static_cast<std::size_t>(o.intervals * o.substeps + 1));
+  EXPECT_NEAR(r.trajectory.time.back(), r.final_time, 1e-12);
+}
+
+TEST(Transition, HalvingTheStepChangesTheFinalTimeByLessThanHalfAPercent) {
+  const model::Vehicle v;
+  for (Objective ob : {Objective::kForwardJ1, Objective::kHoverClimb}) {
+    SCOPED_TRACE(std::string(to_string(ob)));
+    TransitionOptions o = options(ob);
+    const TransitionResult coarse = solve_transition(v, o);
+    ASSERT_EQ(coarse.status, TransitionStatus::kConverged) << coarse.message;
+    o.substeps *= 2;
+    const TransitionResult fine = solve_transition(v, o, &coarse.commands);  // same local minimum
+    ASSERT_EQ(fine.status, TransitionStatus::kConverged) << fine.message;
+    EXPECT_LT(std::abs(fine.final_time - coarse.final_time), 0.005 * fine.final_time);
+  }
+}
+
+TEST(Transition, BackwardJ1EndsInHover) {
+  const model::Vehicle v;
+  const TransitionOptions o = options(Objective::kBackwardJ1);
+  const TransitionResult r = solve_transition(v, o);
+  ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
+  const auto& s = r.trajectory.state.back();
+  EXPECT_LT(std::hypot(s[model::kU], s[model::kW]), o.target_tolerance);
+  EXPECT_LT(std::abs(s[model::kTheta]), o.target_tolerance);
+  EXPECT_TRUE(r.feasible);
+}
+
+TEST(Transition, HoverClimbTakesLongerWithActuatorLag) {
+  // model.md section 8: 8 m/s climb after 2.07 s with lag, 2.01 s ideal.
+  const model::Vehicle v;
+  TransitionOptions o = options(Objective::kHoverClimb);
+  o.climb_speed = -8;
+  const TransitionResult lag8 = solve_transition(v, o);
+  o.actuator = model::ActuatorMode::kIdeal;
+  const TransitionResult ideal8 = solve_transition(v, o);
+  ASSERT_EQ(lag8.status, TransitionStatus::kConverged) << lag8.message;
+  ASSERT_EQ(ideal8.status, TransitionStatus::kConverged) << ideal8.message;
+  EXPECT_NEAR(lag8.final_time, 2.07, 0.03);
+  EXPECT_NEAR(ideal8.final_time, 2.01, 0.03);
+  // With full thrust from the start the lag costs about 1 / w_T.
+  EXPECT_NEAR(lag8.final_time - ideal8.final_time, 1 / v.w_T, 0.02);
+
+  o.climb_speed = -12;
+  const TransitionResult ideal12 = solve_transition(v, o);
+  o.actuator = model::ActuatorMode::kLag;
+  const TransitionResult lag12 = solve_transition(v, o);
+  ASSERT_EQ(lag12.status, TransitionStatus::kConverged) << lag12.message;
+  ASSERT_EQ(ideal12.status, TransitionStatus::kConverged) << ideal12.message;
+  EXPECT_GT(lag12.final_time, ideal12.final_time);
+  for (const auto& s : lag12.trajectory.state) EXPECT_LE(std::abs(s[model::kTheta]), o.hover_pitch_limit + 1e-6);
+}
+
+TEST(Transition, ClimbToFifteenMetresPerSecondIsReportedAsNotReached) {
+  // The static envelope's climb limit is about 12.3 m/s at theta = 0.
+  const model::Vehicle v;
+  TransitionOptions o = options(Objective::kHoverClimb);
+  o.climb_speed = -15;
+  const TransitionResult r = solve_transition(v, o);
+  EXPECT_NE(r.status, TransitionStatus::kConverged);
+  EXPECT_GT(r.final_error, o.target_tolerance);
+  EXPECT_NE(r.message.find("target not reached"), std::string::npos) << r.message;
+}
+
+TEST(Transition, AltitudePenaltyReducesTheAltitudeChange) {
+  const model::Vehicle v;
+  const TransitionResult j1 = solve_transition(v, options(Objective::kForwardJ1));
+  const TransitionResult j2 = solve_transition(v, options(Objective::kForwardJ2));
+  ASSERT_EQ(j1.status, TransitionStatus::kConverged) << j1.message;
+  ASSERT_EQ(j2.status, TransitionStatus::kConverged) << j2.message;
+  EXPECT_LT(max_altitude_change(j2), max_altitude_change(j1));
+  EXPECT_GE(j2.final_time, j1.final_time - 1e-3);  // the penalty costs time, it saves none
+}
+
+TEST(Transition, ATimeLimitStopsTheJobWithAStatus) {
+  const model::Vehicle v;
+  TransitionOptions o = options(Objective::kForwardJ1);
+  o.time_limit_s = 1e-3;
+  const TransitionResult r = solve_transition(v, o);
+  EXPECT_EQ(r.status, TransitionStatus::kTimeLimit);
+  EXPECT_NE(r.message.find("wall-time limit"), std::string::npos);
+  EXPECT_LT(r.wall_s, 1.0);
+}
+
+TEST(Transition, AnImpossibleCaseFailsWithAMessage) {
+  // Far too little thrust to leave hover: the forward target cannot be met.
+  model::Vehicle v;
+  v.T_cap = 2.0;
+  v.T_static = 2.5;
+  const TransitionResult r = solve_transition(v, options(Objective::kForwardJ1));
+  EXPECT_NE(r.status, TransitionStatus::kConverged);
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST(TransitionOptions, RejectsBadInputNamingTheOption) {
+  TransitionOptions o;
+  EXPECT_EQ(o.validate(), "");
+  o.intervals = 0;
+  EXPECT_NE(o.validate().find("transition.intervals = 0"), std::string::npos);
+  o = {};
+  o.initial[model::kTheta] = deg_to_rad(30);
+  EXPECT_NE(o.validate().find("outside the path bounds"), std::string::npos);
+  o = {};
+  ObjectiveWeights w = default_weights(o.objective);
+  w.time = -1;
+  o.weights = w;
+  EXPECT_NE(o.validate().find("transition.weights.time = -1"), std::string::npos);
+  EXPECT_EQ(solve_transition(model::Vehicle{}, o).status, TransitionStatus::kError);
+}
+
+TEST(Objectives, NamesRoundTrip) {
+  for (std::size_t i = 0; i < kObjectiveNames.size(); ++i) {
+    const auto o = parse_objective(kObjectiveNames[i]);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_EQ(to_string(*o), kObjectiveNames[i]);
+  }
+  EXPECT_FALSE(parse_objective("forward_J4").has_value());
+}
+
+}  // namespace
+}  // namespace tailsweep::engine
