@@ -40,7 +40,10 @@ endif()
 add_library(tailsweep_settings INTERFACE)
 target_compile_features(tailsweep_settings INTERFACE cxx_std_20)
 target_compile_options(tailsweep_settings INTERFACE -Wall -Wextra -Wpedantic
-                       $<$<BOOL:${TAILSWEEP_WERROR}>:-Werror>)
+                       $<$<BOOL:${TAILSWEEP_WERROR}>:-Werror>
+                       # GCC 12 reports -Wrestrict on std::string concatenation
+                       # that cannot overlap (GCC bug 105651).
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 # tailsweep_layer(NAME SOURCES... DEPS ...): one library per layer.
 function(tailsweep_layer name)

@@ -95,19 +95,17 @@ ObjectiveWeights default_weights(Objective o) {
       w.terminal = {0, 0, 10, 0, 10, 1000};  // altitude and level pitch, not speed
       break;
     case Objective::kBackwardJ1:
-      w.time = 0.1;
-      w.smoothness = 0.1;
-      w.effort = 1.0;
-      break;
     case Objective::kBackwardJ2:
+      // Hover must be met closely even against the effort and altitude terms.
+      w.terminal = {1000, 1000, 100, 0, 0, 10000};
       w.time = 0.1;
       w.smoothness = 0.1;
       w.effort = 1.0;
-      w.altitude = 1.0;
+      w.altitude = o == Objective::kBackwardJ2 ? 0.01 : 0.0;  // the climb is tens of metres
       break;
     case Objective::kBackwardJ3:
+      w.terminal = {1000, 1000, 100, 0, 0, 10000};
       w.time = 10.0;
-      w.smoothness = 1e-3;
       break;
   }
   return w;

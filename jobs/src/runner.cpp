@@ -18,6 +18,7 @@
 
 #include "build_info.hpp"
 #include "tailsweep/engine/envelope.hpp"
+#include "tailsweep/engine/transition.hpp"
 #include "tailsweep/jobs/progress.hpp"
 #include "tailsweep/model/units.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
@@ -63,7 +64,9 @@ std::vector<engine::TrimPoint> failed_column(std::size_t n) {
 
 }  // namespace
 
-std::size_t static_job_count(const Spec& spec) { return spec.design_count() * spec.airspeed_mps.size(); }
+std::size_t static_job_count(const Spec& spec) {
+  return spec.has_static() ? spec.design_count() * spec.airspeed_mps.size() : 0;
+}
 
 RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options) {
   namespace fs = std::filesystem;
@@ -77,62 +80,89 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   const std::size_t n_design = spec.design_count();
   const std::size_t n_air = spec.airspeed_mps.size();
   const std::size_t n_pitch = spec.pitch_rad.size();
-  const std::size_t n_jobs = n_design * n_air;
+  const std::size_t n_static = static_job_count(spec);
+  const std::size_t n_cases = spec.transition_count();
+  const std::size_t n_jobs = n_cases + n_static;  // transitions first: the long jobs start early
 
   outputs::StaticAxes axes;
   axes.airspeed_mps = spec.airspeed_mps;
   for (double p : spec.pitch_rad) axes.pitch_deg.push_back(model::rad_to_deg(p));
-  outputs::SweepWriter writer(part, design_table(spec), axes);
+  outputs::SweepWriter writer(part, design_table(spec), axes, outputs::TransitionAxes{n_cases});
 
   std::vector<model::Vehicle> vehicles(n_design);
   for (std::size_t d = 0; d < n_design; ++d) vehicles[d] = spec.design_vehicle(d);
   // trimmed[d][p * n_air + a], written by the job owning (d, a) only.
   std::vector<std::vector<std::uint8_t>> trimmed(n_design, std::vector<std::uint8_t>(n_pitch * n_air, 0));
-  std::vector<std::array<std::int64_t, 5>> counts(n_jobs, std::array<std::int64_t, 5>{});
+  std::vector<std::array<std::int64_t, 5>> counts(n_static, std::array<std::int64_t, 5>{});
+  std::vector<engine::TransitionStatus> case_status(n_cases, engine::TransitionStatus::kNotRun);
 
   std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
   std::optional<Progress> progress;
   if (options.progress) {
     const bool tty = options.progress_stream == nullptr && is_terminal(2);
-    progress.emplace(err, "points", spec.point_count(), tty,
+    // Static-only sweeps count trim points, mixed ones count jobs.
+    progress.emplace(err, n_cases ? "jobs" : "points", n_cases ? n_jobs : spec.point_count(), tty,
                      std::chrono::milliseconds(tty ? 200 : 5000));
   }
+
+  const auto run_transition = [&](std::size_t c) {
+    const std::size_t per_design = spec.transitions.size();
+    const std::size_t d = c / per_design;
+    const TransitionCaseSpec& cs = spec.transitions[c % per_design];
+    outputs::TransitionCase out{d, cs.options.objective, cs.options.actuator, cs.options.initial, cs.target_value, {}};
+    try {
+      out.result = engine::solve_transition(vehicles[d], cs.options);
+    } catch (const std::exception& e) {
+      out.result.status = engine::TransitionStatus::kError;
+      out.result.message = e.what();
+    }
+    case_status[c] = out.result.status;
+    writer.submit_transition(c, out);
+    if (progress) progress->add(1);
+  };
+  const auto run_column = [&](std::size_t job) {
+    const std::size_t d = job / n_air;
+    const std::size_t a = job % n_air;
+    std::vector<engine::TrimPoint> column;
+    try {
+      column = engine::trim_airspeed_column(vehicles[d], spec.airspeed_mps[a], spec.pitch_rad, spec.trim,
+                                            static_cast<std::uint64_t>(job) * n_pitch);
+    } catch (const std::exception&) {
+      column = failed_column(n_pitch);
+    }
+    for (std::size_t p = 0; p < n_pitch; ++p) {
+      trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
+      ++counts[job][static_cast<int>(column[p].status)];
+    }
+    writer.submit_static_column(d, a, std::move(column));
+    if (progress) progress->add(n_cases ? 1 : n_pitch);
+  };
 
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_jobs, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t job = r.begin(); job != r.end(); ++job) {
-        const std::size_t d = job / n_air;
-        const std::size_t a = job % n_air;
-        std::vector<engine::TrimPoint> column;
-        try {
-          column = engine::trim_airspeed_column(vehicles[d], spec.airspeed_mps[a], spec.pitch_rad, spec.trim,
-                                                static_cast<std::uint64_t>(job) * n_pitch);
-        } catch (const std::exception&) {
-          column = failed_column(n_pitch);
-        }
-        for (std::size_t p = 0; p < n_pitch; ++p) {
-          trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
-          ++counts[job][static_cast<int>(column[p].status)];
-        }
-        writer.submit_static_column(d, a, std::move(column));
-        if (progress) progress->add(n_pitch);
+        if (job < n_cases)
+          run_transition(job);
+        else
+          run_column(job - n_cases);
       }
     }, tbb::simple_partitioner());
   });
   progress.reset();
 
-  std::vector<double> pitch_deg = axes.pitch_deg;
-  for (std::size_t d = 0; d < n_design; ++d)
-    writer.submit_envelope(d, engine::extract_envelope(trimmed[d], pitch_deg, spec.airspeed_mps));
+  for (std::size_t d = 0; d < n_design && n_static; ++d)
+    writer.submit_envelope(d, engine::extract_envelope(trimmed[d], axes.pitch_deg, spec.airspeed_mps));
 
   RunSummary summary;
   summary.jobs = n_jobs;
   std::array<std::int64_t, 5> total{};
   for (const auto& c : counts)
     for (int i = 0; i < 5; ++i) total[i] += c[i];
-  for (int i = 1; i < 5; ++i) summary.point_counts[engine::to_string(static_cast<engine::TrimStatus>(i))] = total[i];
+  if (n_static)
+    for (int i = 1; i < 5; ++i) summary.point_counts[engine::to_string(static_cast<engine::TrimStatus>(i))] = total[i];
+  for (engine::TransitionStatus st : case_status) ++summary.case_counts[engine::to_string(st)];
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   outputs::RunInfo info;
@@ -148,6 +178,7 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   info.threads = threads;
   info.wall_s = summary.wall_s;
   info.job_counts = summary.point_counts;
+  for (const auto& [status, n] : summary.case_counts) info.job_counts["transition_" + status] = n;
   info.complete = true;
   writer.finish(info);
   fs::rename(part, out_path);

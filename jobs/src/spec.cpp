@@ -9,64 +9,19 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "json_checks.hpp"
 #include "tailsweep/model/units.hpp"
+#include "transition_spec.hpp"
 
 namespace tailsweep::jobs {
 namespace {
 
+using internal::check_keys;
+using internal::fail;
+using internal::integer;
+using internal::number;
+using internal::path;
 using Json = nlohmann::ordered_json;
-
-[[noreturn]] void fail(const std::string& key, const std::string& what) {
-  throw std::invalid_argument("spec: " + key + ": " + what);
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-/// Rejects keys of `j` outside `allowed`, suggesting the nearest one.
-void check_keys(const Json& j, const std::string& where, const std::vector<std::string>& allowed) {
-  for (const auto& [key, value] : j.items()) {
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string best;
-    std::size_t best_d = 3;
-    for (const auto& a : allowed) {
-      const std::size_t d = edit_distance(key, a);
-      if (d < best_d) best_d = d, best = a;
-    }
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    fail(where.empty() ? key : where + "." + key,
-         "unknown key" + (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; accepted: " + list);
-  }
-}
-
-std::string path(const std::string& where, const std::string& key) {
-  return where.empty() ? key : where + "." + key;
-}
-
-double number(const Json& j, const std::string& key) {
-  if (!j.is_number()) fail(key, j.dump() + " is not a number");
-  const double x = j.get<double>();
-  if (!std::isfinite(x)) fail(key, "must be finite");
-  return x;
-}
-
-long long integer(const Json& j, const std::string& key) {
-  if (!j.is_number_integer()) fail(key, j.dump() + " is not an integer");
-  return j.get<long long>();
-}
 
 /// Axis values: a non-empty list, {start, stop, num} or {start, stop, step}.
 std::vector<double> axis_values(const Json& j, const std::string& key) {
@@ -185,7 +140,7 @@ model::Vehicle Spec::design_vehicle(std::size_t d) const {
 
 Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (!j.is_object()) fail("(top level)", "a spec must be a JSON object");
-  check_keys(j, "", {"title", "seed", "vehicle", "axes", "trim"});
+  check_keys(j, "", {"title", "seed", "vehicle", "axes", "trim", "transitions"});
   Spec s;
   s.source = j;
   if (j.contains("title")) {
@@ -202,19 +157,25 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (j.contains("trim")) parse_trim(j["trim"], s.trim);
   s.trim.seed = s.seed;
 
-  if (!j.contains("axes")) fail("axes", "missing: give at least axes.airspeed and axes.pitch");
-  const Json& axes = j["axes"];
+  if (j.contains("transitions")) s.transitions = internal::parse_transitions(j["transitions"]);
+  const bool has_transitions = !s.transitions.empty();
+  if (!j.contains("axes") && !has_transitions)
+    fail("axes", "missing: give axes.airspeed and axes.pitch, or transitions");
+  const Json axes = j.contains("axes") ? j["axes"] : Json::object();
   if (!axes.is_object()) fail("axes", "must be an object of axes");
   std::vector<std::string> allowed{"airspeed", "pitch"};
   for (const auto& p : model::parameter_table()) allowed.emplace_back(p.key);
   check_keys(axes, "axes", allowed);
-  for (const char* k : {"airspeed", "pitch"})
-    if (!axes.contains(k)) fail(std::string("axes.") + k, "missing (the static grid needs airspeed and pitch)");
-  s.airspeed_mps = axis_values(axes["airspeed"], "axes.airspeed");
-  if (s.airspeed_mps.front() < 0) fail("axes.airspeed", "airspeeds must be >= 0 m/s");
-  for (double p : axis_values(axes["pitch"], "axes.pitch")) {
-    if (p < -180 || p > 180) fail("axes.pitch", "pitch must lie in [-180, 180] degree");
-    s.pitch_rad.push_back(model::deg_to_rad(p));
+  const bool has_static = axes.contains("airspeed") || axes.contains("pitch") || !has_transitions;
+  if (has_static) {
+    for (const char* k : {"airspeed", "pitch"})
+      if (!axes.contains(k)) fail(std::string("axes.") + k, "missing (the static grid needs airspeed and pitch)");
+    s.airspeed_mps = axis_values(axes["airspeed"], "axes.airspeed");
+    if (s.airspeed_mps.front() < 0) fail("axes.airspeed", "airspeeds must be >= 0 m/s");
+    for (double p : axis_values(axes["pitch"], "axes.pitch")) {
+      if (p < -180 || p > 180) fail("axes.pitch", "pitch must lie in [-180, 180] degree");
+      s.pitch_rad.push_back(model::deg_to_rad(p));
+    }
   }
   for (const auto& [key, value] : axes.items()) {
     if (key == "airspeed" || key == "pitch") continue;

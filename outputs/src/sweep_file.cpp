@@ -1,7 +1,10 @@
 // SweepWriter (tailsweep/outputs/sweep_file.hpp): the constructor lays out
-// /provenance, /designs and /static (docs/hdf5-layout.md); a writer thread
-// owns the file while workers submit static trim columns; finish() writes
-// the envelopes, the provenance and the root attributes and closes the file.
+// /provenance, /designs, /static and, with transition cases, /transitions
+// and /trajectories (docs/hdf5-layout.md); a writer thread owns the file
+// while workers submit static trim columns and transition cases (whose
+// trajectories it appends in case order); finish() writes the envelopes,
+// the /transitions rows, /messages, the provenance and the root attributes
+// and closes the file.
 #include "tailsweep/outputs/sweep_file.hpp"
 
 #include <tbb/concurrent_queue.h>
@@ -21,6 +24,7 @@
 #include <string_view>
 #include <thread>
 #include <utility>
+#include <variant>
 
 #include "tailsweep/model/units.hpp"
 #include "tailsweep/outputs/h5.hpp"
@@ -55,15 +59,20 @@ struct Metadata {
   std::string_view long_name;
 };
 
-/// A [design, pitch, airspeed] variable: one element per trim point.
-template <class T>
-struct GridVariable {
+/// A variable with one element per `Row` (a trim point, a transition case,
+/// a trajectory sample).
+template <class T, class Row>
+struct Variable {
   const char* name;
   Metadata metadata;
-  std::optional<T> fill;        ///< HDF5 fill and _FillValue of never-written points;
+  std::optional<T> fill;        ///< HDF5 fill and _FillValue of never-written elements;
                                 ///< none where 0 is a value (HDF5's default fill, 0)
-  T (*value)(const TrimPoint&);  ///< the element, in file units
+  T (*value)(const Row&);       ///< the element, in file units
 };
+
+/// A [design, pitch, airspeed] variable: one element per trim point.
+template <class T>
+using GridVariable = Variable<T, TrimPoint>;
 
 constexpr GridVariable<std::uint8_t> kTrimmed{
     "trimmed", {"1", "trim found (1) or not (0)"}, std::nullopt,
@@ -179,14 +188,22 @@ Handle create_variable(hid_t group, const std::string& name, std::initializer_li
 /// no _FillValue, as CF wants of coordinates.
 template <Numeric T>
 Handle create_coordinate(hid_t group, const std::string& name, std::span<const T> values,
-                         const Metadata& metadata) {
+                         const Metadata& metadata, const DatasetOptions& options = {}) {
   const hsize_t size = values.size();
-  Handle coordinate = create_dataset<T>(group, name, {&size, 1});
+  Handle coordinate = create_dataset<T>(group, name, {&size, 1}, std::nullopt, options);
   write_dataset<T>(coordinate.id(), values);
   set_attribute(coordinate.id(), "units", metadata.units);
   set_attribute(coordinate.id(), "long_name", metadata.long_name);
   set_dimension_scale(coordinate.id(), name);
   return coordinate;
+}
+
+/// Sets the CF `flag_values` and `flag_meanings` (space separated) of an
+/// enumeration variable.
+template <Numeric T>
+void set_flags(hid_t variable, std::span<const T> values, std::string_view meanings) {
+  set_attribute<T>(variable, "flag_values", values);
+  set_attribute(variable, "flag_meanings", meanings);
 }
 
 /// Writes `column` as the hyperslab [design, :, airspeed_index] of the grid
@@ -254,24 +271,291 @@ void write_text_variable(hid_t group, const std::string& name, std::string_view 
   set_attribute(variable.id(), "long_name", long_name);
 }
 
+// ---------------------------------------------------------------- transitions
+
+using engine::TransitionStatus;
+
+/// Trajectories are appended to /trajectories in whole chunks of this many
+/// samples (64 KiB of doubles); the remainder of the last one at finish().
+constexpr hsize_t kObsChunk = 8192;
+
+/// Names joined by single spaces (CF flag_meanings).
+template <class Range>
+std::string joined(const Range& names) {
+  std::string text;
+  for (const auto& name : names) {
+    if (!text.empty()) text += ' ';
+    text += name;
+  }
+  return text;
+}
+
+/// 0, 1, ..., n-1 as the flag values of an enumeration of n members.
+template <class T>
+std::vector<T> flag_values(std::size_t n) {
+  std::vector<T> values(n);
+  std::iota(values.begin(), values.end(), T{0});
+  return values;
+}
+
+constexpr std::size_t kActuatorModes = 3;     // model::ActuatorMode ideal lag delay
+constexpr std::size_t kTransitionStatuses = 6;  // engine::TransitionStatus not_run .. error
+
+std::string actuator_meanings() {
+  std::vector<std::string_view> names;
+  for (std::size_t m = 0; m < kActuatorModes; ++m)
+    names.push_back(model::to_string(static_cast<model::ActuatorMode>(m)));
+  return joined(names);
+}
+
+std::string transition_status_meanings() {
+  std::vector<std::string_view> names;
+  for (std::size_t s = 0; s < kTransitionStatuses; ++s)
+    names.emplace_back(engine::to_string(static_cast<TransitionStatus>(s)));
+  return joined(names);
+}
+
+/// A /transitions variable: one element per case.
+template <class T>
+using CaseVariable = Variable<T, TransitionCase>;
+
+constexpr CaseVariable<std::int32_t> kCaseDesign{
+    "design", {"1", "design index of the case (into /designs)"}, std::nullopt,
+    [](const TransitionCase& c) { return static_cast<std::int32_t>(c.design); }};
+constexpr CaseVariable<std::int8_t> kCaseObjective{
+    "objective", {"1", "objective of the transition"}, std::nullopt,
+    [](const TransitionCase& c) { return static_cast<std::int8_t>(c.objective); }};
+constexpr CaseVariable<std::int8_t> kCaseActuator{
+    "actuator_mode", {"1", "actuator model: ideal, first-order lag or pure delay"}, std::nullopt,
+    [](const TransitionCase& c) { return static_cast<std::int8_t>(c.actuator); }};
+
+/// Initial state and target; angles converted from rad to degree.
+constexpr std::array<CaseVariable<double>, 7> kCaseInitial{{
+    {"u0", {"m s-1", "initial body-axis velocity u"}, kNaN,
+     [](const TransitionCase& c) { return c.initial[model::kU]; }},
+    {"w0", {"m s-1", "initial body-axis velocity w"}, kNaN,
+     [](const TransitionCase& c) { return c.initial[model::kW]; }},
+    {"q0", {"degree s-1", "initial pitch rate q"}, kNaN,
+     [](const TransitionCase& c) { return model::rad_to_deg(c.initial[model::kQ]); }},
+    {"x0", {"m", "initial inertial position x"}, kNaN,
+     [](const TransitionCase& c) { return c.initial[model::kX]; }},
+    {"z0", {"m", "initial inertial position z (down)"}, kNaN,
+     [](const TransitionCase& c) { return c.initial[model::kZ]; }},
+    {"theta0", {"degree", "initial pitch angle theta (0: hover, -90 degree: level flight)"}, kNaN,
+     [](const TransitionCase& c) { return model::rad_to_deg(c.initial[model::kTheta]); }},
+    {"target",
+     {"1",
+      "target of the objective: final airspeed in m s-1 (forward_J1, forward_J2, "
+      "forward_flight), climb speed w_f in m s-1, < 0 climbs (hover_climb), altitude gain in m "
+      "(forward_J3); not used by backward_J1..J3"},
+     kNaN, [](const TransitionCase& c) { return c.target_value; }},
+}};
+
+/// Summary of the optimised transition; angles converted from rad to degree.
+constexpr std::array<CaseVariable<double>, 7> kCaseSummary{{
+    {"t_final", {"s", "final time t_f of the transition"}, kNaN,
+     [](const TransitionCase& c) { return c.result.final_time; }},
+    {"final_error", {"1", "norm of the weighted final-state error, SI"}, kNaN,
+     [](const TransitionCase& c) { return c.result.final_error; }},
+    {"dh_final", {"m", "altitude change h(t_f) - h(0)"}, kNaN,
+     [](const TransitionCase& c) { return c.result.dh_final; }},
+    {"dh_max_loss", {"m", "largest altitude loss, max over t of h(0) - h(t)"}, kNaN,
+     [](const TransitionCase& c) { return c.result.dh_max_loss; }},
+    {"alpha_in_max", {"degree", "largest |alpha_in|, angle of attack in the slipstream"}, kNaN,
+     [](const TransitionCase& c) { return model::rad_to_deg(c.result.alpha_in_max); }},
+    {"alpha_out_max", {"degree", "largest |alpha_out|, free-stream angle of attack"}, kNaN,
+     [](const TransitionCase& c) { return model::rad_to_deg(c.result.alpha_out_max); }},
+    {"q_max", {"degree s-1", "largest |q|, pitch rate"}, kNaN,
+     [](const TransitionCase& c) { return model::rad_to_deg(c.result.q_max); }},
+}};
+
+constexpr CaseVariable<std::uint8_t> kCaseFeasible{
+    "feasible", {"1", "every bound and path constraint held (1) or not (0)"}, std::nullopt,
+    [](const TransitionCase& c) -> std::uint8_t { return c.result.feasible ? 1 : 0; }};
+constexpr std::array<std::uint8_t, 2> kFeasibleFlagValues{0, 1};
+constexpr std::string_view kFeasibleFlagMeanings = "infeasible feasible";
+
+constexpr CaseVariable<std::int8_t> kCaseStatus{
+    "status", {"1", "outcome of the transition optimisation"}, 0,
+    [](const TransitionCase& c) { return static_cast<std::int8_t>(c.result.status); }};
+
+constexpr std::array<CaseVariable<std::int32_t>, 2> kCaseCounts{{
+    {"iterations", {"1", "optimiser iterations (gradient evaluations)"}, std::nullopt,
+     [](const TransitionCase& c) { return static_cast<std::int32_t>(c.result.iterations); }},
+    {"evaluations", {"1", "simulations of the trajectory"}, std::nullopt,
+     [](const TransitionCase& c) { return static_cast<std::int32_t>(c.result.evaluations); }},
+}};
+
+constexpr std::array<CaseVariable<double>, 2> kCaseCost{{
+    {"wall_s", {"s", "wall-clock time of the case"}, kNaN,
+     [](const TransitionCase& c) { return c.result.wall_s; }},
+    {"objective_value", {"1", "value of the objective function at the answer"}, kNaN,
+     [](const TransitionCase& c) { return c.result.objective_value; }},
+}};
+
+/// One sample of a trajectory: element `index` of each of its arrays.
+struct Sample {
+  const engine::Trajectory& trajectory;
+  std::size_t index;
+  const model::State<double>& state() const { return trajectory.state[index]; }
+};
+
+/// The [obs] variables of /trajectories; angles converted from rad to degree.
+constexpr std::array<Variable<double, Sample>, 16> kTrajectoryVariables{{
+    {"time", {"s", "time since the start of the transition"}, kNaN,
+     [](const Sample& s) { return s.trajectory.time[s.index]; }},
+    {"u", {"m s-1", "body-axis velocity u"}, kNaN, [](const Sample& s) { return s.state()[model::kU]; }},
+    {"w", {"m s-1", "body-axis velocity w"}, kNaN, [](const Sample& s) { return s.state()[model::kW]; }},
+    {"q", {"degree s-1", "pitch rate q"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.state()[model::kQ]); }},
+    {"x", {"m", "inertial position x (horizontal)"}, kNaN,
+     [](const Sample& s) { return s.state()[model::kX]; }},
+    {"z", {"m", "inertial position z (down)"}, kNaN,
+     [](const Sample& s) { return s.state()[model::kZ]; }},
+    {"h", {"m", "altitude h = -z"}, kNaN, [](const Sample& s) { return -s.state()[model::kZ]; }},
+    {"theta", {"degree", "pitch angle theta (0: hover, -90 degree: level flight)"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.state()[model::kTheta]); }},
+    {"V", {"m s-1", "airspeed V"}, kNaN, [](const Sample& s) { return s.trajectory.airspeed[s.index]; }},
+    {"alpha_in", {"degree", "angle of attack in the propeller slipstream"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.trajectory.alpha_in[s.index]); }},
+    {"alpha_out", {"degree", "free-stream angle of attack"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.trajectory.alpha_out[s.index]); }},
+    {"thrust_cmd", {"N", "commanded total thrust"}, kNaN,
+     [](const Sample& s) { return s.trajectory.thrust_cmd[s.index]; }},
+    {"thrust", {"N", "realised (acting) total thrust"}, kNaN,
+     [](const Sample& s) { return s.trajectory.thrust[s.index]; }},
+    {"thrust_limit", {"N", "largest thrust available at the sample"}, kNaN,
+     [](const Sample& s) { return s.trajectory.thrust_limit[s.index]; }},
+    {"elevon_cmd", {"degree", "commanded elevon deflection"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.trajectory.elevon_cmd[s.index]); }},
+    {"elevon", {"degree", "realised elevon deflection"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.trajectory.elevon[s.index]); }},
+}};
+
+/// The trajectory of one case in file units, one array per [obs] variable.
+struct EncodedTrajectory {
+  std::size_t case_index;
+  std::array<std::vector<double>, kTrajectoryVariables.size()> columns;
+};
+
+/// Number of samples of `t`; throws std::invalid_argument unless every
+/// array of `t` has one element per sample.
+std::size_t sample_count(const engine::Trajectory& t, std::size_t case_index) {
+  const std::size_t n = t.time.size();
+  for (std::size_t size : {t.state.size(), t.thrust_cmd.size(), t.elevon_cmd.size(), t.thrust.size(),
+                           t.elevon.size(), t.thrust_limit.size(), t.alpha_in.size(),
+                           t.alpha_out.size(), t.airspeed.size()}) {
+    if (size != n) {
+      throw std::invalid_argument("submit_transition(case " + std::to_string(case_index) +
+                                  "): the trajectory's arrays must all have time.size() = " +
+                                  std::to_string(n) + " elements, one has " + std::to_string(size));
+    }
+  }
+  if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    throw std::invalid_argument("submit_transition(case " + std::to_string(case_index) +
+                                "): more than 2^31-1 samples");
+  }
+  return n;
+}
+
+EncodedTrajectory encode_trajectory(std::size_t case_index, const engine::Trajectory& t) {
+  EncodedTrajectory encoded{case_index, {}};
+  for (std::size_t k = 0; k < kTrajectoryVariables.size(); ++k) {
+    std::vector<double>& column = encoded.columns[k];
+    column.resize(t.time.size());
+    for (std::size_t i = 0; i < column.size(); ++i) column[i] = kTrajectoryVariables[k].value({t, i});
+  }
+  return encoded;
+}
+
+/// Creates the [case] variable of `variable` over the coordinate `cases` and
+/// writes it: the value of each recorded row, the fill value (or 0) where a
+/// case was never submitted.
+template <class T>
+Handle write_case_variable(hid_t group, hid_t cases, const CaseVariable<T>& variable,
+                           const std::vector<std::optional<TransitionCase>>& rows) {
+  std::vector<T> values(rows.size());
+  std::ranges::transform(rows, values.begin(), [&](const std::optional<TransitionCase>& row) {
+    return row ? variable.value(*row) : variable.fill.value_or(T{});
+  });
+  Handle dataset = create_variable<T>(group, variable.name, {cases}, variable.metadata, variable.fill);
+  write_dataset<T>(dataset.id(), values);
+  return dataset;
+}
+
+/// Grows the 1-D dataset `dataset` of extent `size` by `values`
+/// (H5Dset_extent, then a hyperslab write).
+template <Numeric T>
+void append(hid_t dataset, hsize_t size, std::span<const T> values) {
+  const hsize_t grown = size + values.size();
+  call_checked("H5Dset_extent", H5Dset_extent, dataset, &grown);
+  const hsize_t extent = values.size();
+  write_hyperslab<T>(dataset, {&size, 1}, {&extent, 1}, values);
+}
+
+/// Creates the 1-D variable-length UTF-8 string variable `name` (netCDF-4
+/// NC_STRING) over the coordinate `scale` and writes `texts` (one per
+/// element of the scale) to it. Text has no units.
+void write_text_array(hid_t group, const std::string& name, hid_t scale,
+                      const std::vector<std::string>& texts, std::string_view long_name) {
+  Handle type = make_handle("H5Tcopy(H5T_C_S1)", H5Tcopy, H5T_C_S1);
+  call_checked("H5Tset_size(variable)", H5Tset_size, type.id(), H5T_VARIABLE);
+  call_checked("H5Tset_cset", H5Tset_cset, type.id(), H5T_CSET_UTF8);
+  const hsize_t size = texts.size();
+  Handle dataset = create_dataset(group, name, type.id(), {&size, 1}, nullptr);
+  set_attribute(dataset.id(), "long_name", long_name);
+  attach_dimension_scale(dataset.id(), scale, 0);
+  if (texts.empty()) return;
+  std::vector<const char*> pointers;
+  for (const std::string& text : texts) pointers.push_back(text.c_str());
+  call_checked("H5Dwrite " + name, H5Dwrite, dataset.id(), type.id(), H5S_ALL, H5S_ALL,
+               H5P_DEFAULT, pointers.data());
+}
+
 }  // namespace
 
 struct SweepWriter::Impl {
   Impl(const std::string& path, const DesignTable& designs, const StaticAxes& axes,
-       std::size_t queue_capacity);
+       const TransitionAxes& transitions, std::size_t queue_capacity);
 
   void write_designs(const DesignTable& designs);
   void create_static(const StaticAxes& axes);
+  /// Whether the sweep has a static grid (else no /static group).
+  bool has_static() const { return n_pitch_ > 0 && n_airspeed_ > 0; }
   template <class T>
   Handle create_grid_variable(const GridVariable<T>& variable, hid_t pitch, hid_t airspeed);
 
-  /// Body of the writer thread: writes columns until the stop signal.
+  /// Creates /transitions (filled at finish()) and /trajectories with its
+  /// [obs] variables of extent 0.
+  void create_transition_groups();
+
+  /// Body of the writer thread: writes blocks and trajectories until the
+  /// stop signal.
   void run();
   /// Worker side: files the column into its block; a block made complete
   /// is encoded here, on the worker, and queued for the writer.
   void add_column(Column column);
   /// Writer side: stores the encoded chunks of a block.
   void write_block(const EncodedBlock& block);
+  /// Writer side: stages the trajectory if every earlier case has arrived
+  /// (with those of later cases waiting for it), else keeps it waiting;
+  /// appends the whole chunks staged.
+  void receive_trajectory(EncodedTrajectory trajectory);
+  /// Moves a trajectory to the end of the staged samples.
+  void stage(EncodedTrajectory& trajectory);
+  /// Appends the staged samples to /trajectories: whole chunks, or all of
+  /// them when `all` (the remainder at the end).
+  void append_staged(bool all);
+  /// After the writer stopped: appends every waiting trajectory in case
+  /// order (cases never submitted keep row_size 0), writes row_size,
+  /// row_start, the /transitions rows and /messages.
+  void write_transition_groups();
+  void write_transitions(const std::vector<std::int32_t>& message_ids);
+  /// Creates /messages from the distinct non-empty messages, in order of
+  /// first appearance by case index; returns each case's message_id (-1:
+  /// none).
+  std::vector<std::int32_t> write_messages();
+
   /// After the writer stopped: writes the columns of blocks that never
   /// completed (an interrupted or partial run), column by column.
   void flush_incomplete_blocks();
@@ -316,31 +600,61 @@ struct SweepWriter::Impl {
   Handle v_max_;
   Handle intervals_;
 
-  tbb::concurrent_bounded_queue<std::optional<EncodedBlock>> queue_;  // nullopt: stop
-  std::mutex mutex_;                                          // guards error_, envelopes_
+  std::size_t n_cases_ = 0;
+  Handle transitions_;       // /transitions, filled at finish()
+  Handle trajectories_;      // /trajectories
+  Handle trajectory_case_;   // its case coordinate
+  Handle row_size_;
+  Handle row_start_;
+  Handle obs_;               // the obs coordinate, extended with the variables
+  std::array<Handle, kTrajectoryVariables.size()> trajectory_variables_;
+  // Writer thread only (and finish() after it stopped):
+  std::size_t next_case_ = 0;                          // first case not yet staged
+  std::map<std::size_t, EncodedTrajectory> waiting_;   // arrived before an earlier case
+  std::array<std::vector<double>, kTrajectoryVariables.size()> staged_;
+  hsize_t obs_written_ = 0;
+
+  tbb::concurrent_bounded_queue<std::optional<std::variant<EncodedBlock, EncodedTrajectory>>>
+      queue_;  // nullopt: stop
+  std::mutex mutex_;  // guards error_, envelopes_, cases_, row_sizes_
   std::exception_ptr error_;
   std::vector<std::optional<engine::Envelope>> envelopes_;
+  std::vector<std::optional<TransitionCase>> cases_;  // rows of /transitions, trajectories cleared
+  std::vector<std::int32_t> row_sizes_;               // samples of each case's trajectory
   std::atomic<bool> accepting_{true};  // until finish() or the destructor begins
   std::thread writer_;                 // started last: nothing after it may throw
 };
 
 SweepWriter::Impl::Impl(const std::string& path, const DesignTable& designs,
-                        const StaticAxes& axes, std::size_t queue_capacity)
+                        const StaticAxes& axes, const TransitionAxes& transitions,
+                        std::size_t queue_capacity)
     : n_designs_(designs.count),
       n_pitch_(axes.pitch_deg.size()),
       n_airspeed_(axes.airspeed_mps.size()),
-      block_width_(block_width(n_pitch_, n_airspeed_)) {
+      block_width_(block_width(n_pitch_, n_airspeed_)),
+      n_cases_(transitions.cases) {
   validate(designs);
-  validate_axis(axes.pitch_deg, "StaticAxes.pitch_deg");
-  validate_axis(axes.airspeed_mps, "StaticAxes.airspeed_mps");
+  if (has_static()) {
+    validate_axis(axes.pitch_deg, "StaticAxes.pitch_deg");
+    validate_axis(axes.airspeed_mps, "StaticAxes.airspeed_mps");
+  } else if (n_pitch_ + n_airspeed_ > 0) {
+    throw std::invalid_argument("StaticAxes: give both pitch_deg and airspeed_mps, or neither");
+  }
   if (queue_capacity < 1) throw std::invalid_argument("SweepWriter queue_capacity = 0: must be >= 1");
+  if (n_cases_ > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    throw std::invalid_argument("TransitionAxes.cases = " + std::to_string(n_cases_) +
+                                ": must be below 2^31");
+  }
   queue_.set_capacity(static_cast<std::ptrdiff_t>(queue_capacity));
   envelopes_.resize(n_designs_);
+  cases_.resize(n_cases_);
+  row_sizes_.assign(n_cases_, 0);
 
   file_ = create_file(path);
   provenance_ = create_group(file_.id(), "provenance");
   write_designs(designs);
-  create_static(axes);
+  if (has_static()) create_static(axes);
+  if (n_cases_ > 0) create_transition_groups();
   writer_ = std::thread([this] { run(); });
 }
 
@@ -384,11 +698,9 @@ void SweepWriter::Impl::create_static(const StaticAxes& axes) {
     return create_grid_variable(variable, pitch.id(), airspeed.id());
   };
   trimmed_ = grid_variable(kTrimmed);
-  set_attribute<std::uint8_t>(trimmed_.id(), "flag_values", kTrimmedFlagValues);
-  set_attribute(trimmed_.id(), "flag_meanings", kTrimmedFlagMeanings);
+  set_flags<std::uint8_t>(trimmed_.id(), kTrimmedFlagValues, kTrimmedFlagMeanings);
   status_ = grid_variable(kStatus);
-  set_attribute<std::int8_t>(status_.id(), "flag_values", kStatusFlagValues);
-  set_attribute(status_.id(), "flag_meanings", kStatusFlagMeanings);
+  set_flags<std::int8_t>(status_.id(), kStatusFlagValues, kStatusFlagMeanings);
   for (std::size_t i = 0; i < kFloatGrid.size(); ++i) float_grid_[i] = grid_variable(kFloatGrid[i]);
   iterations_ = grid_variable(kIterations);
 
@@ -402,8 +714,36 @@ void SweepWriter::Impl::create_static(const StaticAxes& axes) {
       {"1", "number of trimmable airspeed intervals of the pitch row"}, std::nullopt);
 }
 
+void SweepWriter::Impl::create_transition_groups() {
+  transitions_ = create_group(file_.id(), "transitions");
+  trajectories_ = create_group(file_.id(), "trajectories");
+  const hid_t group = trajectories_.id();
+  set_attribute(group, "featureType", "trajectory");
+  trajectory_case_ = create_coordinate<std::int32_t>(group, "case", indices(n_cases_),
+                                                     {"1", "transition case index"});
+  DatasetOptions appended;  // extent 0, unlimited, grown a whole chunk at a time
+  appended.chunk_dims = {kObsChunk};
+  obs_ = create_coordinate<std::int64_t>(group, "obs", {},
+                                         {"1", "index of a trajectory sample"}, appended);
+  // CF contiguous ragged array: the samples of case k are the row_size[k]
+  // after those of cases 0..k-1.
+  row_size_ = create_variable<std::int32_t>(group, "row_size", {trajectory_case_.id()},
+                                            {"1", "number of trajectory samples of the case"},
+                                            std::nullopt);
+  set_attribute(row_size_.id(), "sample_dimension", "obs");
+  row_start_ = create_variable<std::int64_t>(
+      group, "row_start", {trajectory_case_.id()},
+      {"1", "index of the first sample of the case, the sum of the earlier row_size"},
+      std::nullopt);
+  for (std::size_t k = 0; k < kTrajectoryVariables.size(); ++k) {
+    const auto& variable = kTrajectoryVariables[k];
+    trajectory_variables_[k] = create_variable<double>(group, variable.name, {obs_.id()},
+                                                       variable.metadata, variable.fill, appended);
+  }
+}
+
 void SweepWriter::Impl::run() {
-  std::optional<EncodedBlock> item;
+  std::optional<std::variant<EncodedBlock, EncodedTrajectory>> item;
   for (;;) {
     try {
       queue_.pop(item);
@@ -417,7 +757,11 @@ void SweepWriter::Impl::run() {
       if (error_) continue;
     }
     try {
-      write_block(*item);
+      if (auto* block = std::get_if<EncodedBlock>(&*item)) {
+        write_block(*block);
+      } else {
+        receive_trajectory(std::get<EncodedTrajectory>(std::move(*item)));
+      }
     } catch (...) {
       const std::lock_guard lock(mutex_);
       error_ = std::current_exception();
@@ -457,6 +801,127 @@ void SweepWriter::Impl::write_block(const EncodedBlock& block) {
   for_each_grid_variable([&](std::size_t k, hid_t dataset, const auto&) {
     write_chunk(dataset, offset, block.chunks[k]);
   });
+}
+
+void SweepWriter::Impl::receive_trajectory(EncodedTrajectory trajectory) {
+  if (trajectory.case_index != next_case_) {
+    waiting_.emplace(trajectory.case_index, std::move(trajectory));
+    return;
+  }
+  stage(trajectory);
+  for (auto next = waiting_.begin(); next != waiting_.end() && next->first == next_case_;
+       next = waiting_.erase(next)) {
+    stage(next->second);
+  }
+  append_staged(false);
+}
+
+void SweepWriter::Impl::stage(EncodedTrajectory& trajectory) {
+  for (std::size_t k = 0; k < staged_.size(); ++k) {
+    staged_[k].insert(staged_[k].end(), trajectory.columns[k].begin(), trajectory.columns[k].end());
+  }
+  next_case_ = trajectory.case_index + 1;
+}
+
+void SweepWriter::Impl::append_staged(bool all) {
+  const hsize_t staged = staged_[0].size();
+  const hsize_t count = all ? staged : staged / kObsChunk * kObsChunk;
+  if (count == 0) return;
+  std::vector<std::int64_t> obs(count);
+  std::iota(obs.begin(), obs.end(), static_cast<std::int64_t>(obs_written_));
+  append<std::int64_t>(obs_.id(), obs_written_, obs);
+  for (std::size_t k = 0; k < staged_.size(); ++k) {
+    std::vector<double>& column = staged_[k];
+    append<double>(trajectory_variables_[k].id(), obs_written_, std::span(column).first(count));
+    column.erase(column.begin(), column.begin() + static_cast<std::ptrdiff_t>(count));
+  }
+  obs_written_ += count;
+}
+
+void SweepWriter::Impl::write_transition_groups() {
+  if (n_cases_ == 0) return;
+  // The cases that never arrived have no samples: the waiting ones follow.
+  for (auto& [index, trajectory] : waiting_) stage(trajectory);
+  waiting_.clear();
+  append_staged(true);
+  std::vector<std::int64_t> row_start(n_cases_);
+  std::exclusive_scan(row_sizes_.begin(), row_sizes_.end(), row_start.begin(), std::int64_t{0});
+  write_dataset<std::int32_t>(row_size_.id(), row_sizes_);
+  write_dataset<std::int64_t>(row_start_.id(), row_start);
+  write_transitions(write_messages());
+}
+
+std::vector<std::int32_t> SweepWriter::Impl::write_messages() {
+  std::vector<std::int32_t> ids(n_cases_, -1);
+  std::vector<std::string> texts;
+  std::map<std::string_view, std::int32_t> known;
+  for (std::size_t k = 0; k < n_cases_; ++k) {
+    if (!cases_[k] || cases_[k]->result.message.empty()) continue;
+    const std::string& text = cases_[k]->result.message;
+    const auto [it, inserted] = known.try_emplace(text, static_cast<std::int32_t>(texts.size()));
+    if (inserted) texts.push_back(text);
+    ids[k] = it->second;
+  }
+  Handle group = create_group(file_.id(), "messages");
+  Handle message = create_coordinate<std::int32_t>(group.id(), "message", indices(texts.size()),
+                                                   {"1", "message index (/transitions/message_id)"});
+  write_text_array(group.id(), "text", message.id(), texts,
+                   "text of a distinct message of the transition cases");
+  return ids;
+}
+
+void SweepWriter::Impl::write_transitions(const std::vector<std::int32_t>& message_ids) {
+  const hid_t group = transitions_.id();
+  Handle cases = create_coordinate<std::int32_t>(group, "case", indices(n_cases_),
+                                                 {"1", "transition case index"});
+  const hid_t c = cases.id();
+  write_case_variable(group, c, kCaseDesign, cases_);
+  Handle objective = write_case_variable(group, c, kCaseObjective, cases_);
+  set_flags<std::int8_t>(objective.id(), flag_values<std::int8_t>(engine::kObjectiveNames.size()),
+                         joined(engine::kObjectiveNames));
+  Handle actuator = write_case_variable(group, c, kCaseActuator, cases_);
+  set_flags<std::int8_t>(actuator.id(), flag_values<std::int8_t>(kActuatorModes), actuator_meanings());
+  for (const auto& variable : kCaseInitial) write_case_variable(group, c, variable, cases_);
+  for (const auto& variable : kCaseSummary) write_case_variable(group, c, variable, cases_);
+  Handle feasible = write_case_variable(group, c, kCaseFeasible, cases_);
+  set_flags<std::uint8_t>(feasible.id(), kFeasibleFlagValues, kFeasibleFlagMeanings);
+  Handle status = write_case_variable(group, c, kCaseStatus, cases_);
+  set_flags<std::int8_t>(status.id(), flag_values<std::int8_t>(kTransitionStatuses),
+                         transition_status_meanings());
+  // -1 (no message) is written for every case without one; no _FillValue.
+  Handle message_id = create_variable<std::int32_t>(
+      group, "message_id", {c}, {"1", "index of the case's message in /messages/text, -1: none"},
+      std::nullopt);
+  write_dataset<std::int32_t>(message_id.id(), message_ids);
+  for (const auto& variable : kCaseCounts) write_case_variable(group, c, variable, cases_);
+  for (const auto& variable : kCaseCost) write_case_variable(group, c, variable, cases_);
+
+  // Piecewise-constant commands [case, interval], NaN beyond a case's intervals.
+  std::size_t n_intervals = 0;
+  for (const auto& row : cases_) {
+    if (row) n_intervals = std::max({n_intervals, row->result.commands.elevon.size(),
+                                     row->result.commands.thrust.size()});
+  }
+  Handle interval = create_coordinate<std::int32_t>(group, "interval", indices(n_intervals),
+                                                    {"1", "command interval index"});
+  const auto write_commands = [&](const char* name, const Metadata& metadata, auto command) {
+    std::vector<double> values(n_cases_ * n_intervals, kNaN);
+    for (std::size_t k = 0; k < n_cases_; ++k) {
+      if (!cases_[k]) continue;
+      const std::vector<double>& steps = command(cases_[k]->result.commands);
+      for (std::size_t i = 0; i < steps.size(); ++i) values[k * n_intervals + i] = steps[i];
+    }
+    Handle variable = create_variable<double>(group, name, {c, interval.id()}, metadata, kNaN);
+    write_dataset<double>(variable.id(), values);
+  };
+  write_commands("elevon_cmd_k", {"degree", "elevon command of each interval"},
+                 [](const engine::Commands& commands) {
+                   std::vector<double> degrees(commands.elevon.size());
+                   std::ranges::transform(commands.elevon, degrees.begin(), model::rad_to_deg);
+                   return degrees;
+                 });
+  write_commands("thrust_cmd_k", {"N", "total thrust command of each interval"},
+                 [](const engine::Commands& commands) { return commands.thrust; });
 }
 
 void SweepWriter::Impl::flush_incomplete_blocks() {
@@ -563,6 +1028,11 @@ void SweepWriter::Impl::write_root_attributes(const RunInfo& info) {
 }
 
 void SweepWriter::Impl::close_objects() noexcept {
+  for (Handle& handle : trajectory_variables_) handle = Handle();
+  for (Handle* handle : {&obs_, &row_start_, &row_size_, &trajectory_case_, &trajectories_,
+                         &transitions_}) {
+    *handle = Handle();
+  }
   for (Handle* handle : {&intervals_, &v_max_, &v_min_, &iterations_, &status_, &trimmed_,
                          &static_design_, &static_, &provenance_}) {
     *handle = Handle();
@@ -572,7 +1042,10 @@ void SweepWriter::Impl::close_objects() noexcept {
 
 void SweepWriter::Impl::abandon() noexcept {
   try {
-    if (!error_) flush_incomplete_blocks();  // keep what finished
+    if (!error_) {  // keep what finished
+      flush_incomplete_blocks();
+      write_transition_groups();
+    }
   } catch (...) {
     // Best effort: the file is marked partial below either way.
   }
@@ -588,7 +1061,12 @@ void SweepWriter::Impl::abandon() noexcept {
 
 SweepWriter::SweepWriter(const std::string& path, const DesignTable& designs,
                          const StaticAxes& axes, std::size_t queue_capacity)
-    : impl_(std::make_unique<Impl>(path, designs, axes, queue_capacity)) {}
+    : SweepWriter(path, designs, axes, TransitionAxes{}, queue_capacity) {}
+
+SweepWriter::SweepWriter(const std::string& path, const DesignTable& designs,
+                         const StaticAxes& axes, const TransitionAxes& transitions,
+                         std::size_t queue_capacity)
+    : impl_(std::make_unique<Impl>(path, designs, axes, transitions, queue_capacity)) {}
 
 SweepWriter::~SweepWriter() {
   if (!impl_->accepting_.exchange(false)) return;  // finish() ran
@@ -630,6 +1108,30 @@ void SweepWriter::submit_envelope(std::size_t design, engine::Envelope envelope)
   impl_->envelopes_[design] = std::move(envelope);
 }
 
+void SweepWriter::submit_transition(std::size_t case_index, const TransitionCase& c) {
+  if (case_index >= impl_->n_cases_ || c.design >= impl_->n_designs_) {
+    throw std::invalid_argument("submit_transition(case " + std::to_string(case_index) +
+                                ", design " + std::to_string(c.design) + "): the file has " +
+                                std::to_string(impl_->n_cases_) + " cases, " +
+                                std::to_string(impl_->n_designs_) + " designs");
+  }
+  const std::size_t samples = sample_count(c.result.trajectory, case_index);
+  impl_->check_accepting("submit_transition");
+  EncodedTrajectory encoded = encode_trajectory(case_index, c.result.trajectory);
+  TransitionCase row = c;
+  row.result.trajectory = {};  // its samples travel to the writer thread
+  {
+    const std::lock_guard lock(impl_->mutex_);
+    if (impl_->cases_[case_index]) {
+      throw std::invalid_argument("submit_transition: case " + std::to_string(case_index) +
+                                  " was already submitted");
+    }
+    impl_->cases_[case_index] = std::move(row);
+    impl_->row_sizes_[case_index] = static_cast<std::int32_t>(samples);
+  }
+  impl_->queue_.push(std::move(encoded));
+}
+
 void SweepWriter::finish(const RunInfo& info) {
   for (const auto& [status, count] : info.job_counts) {
     if (!is_valid_name(status)) {
@@ -642,7 +1144,8 @@ void SweepWriter::finish(const RunInfo& info) {
   try {
     if (impl_->error_) std::rethrow_exception(impl_->error_);
     impl_->flush_incomplete_blocks();
-    impl_->write_envelopes();
+    if (impl_->has_static()) impl_->write_envelopes();
+    impl_->write_transition_groups();
     impl_->write_provenance(info);
     impl_->write_root_attributes(info);
     impl_->close_objects();

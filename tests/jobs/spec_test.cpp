@@ -102,6 +102,50 @@ TEST(Spec, RejectsBadSpecsNamingTheKey) {
             std::string::npos);
 }
 
+TEST(Spec, TransitionGroupsMultiplyOutIntoCases) {
+  const Spec s = parse_spec(Json::parse(R"({"transitions": [
+      {"objective": ["forward_J1", "forward_J2"], "actuator": ["lag", "ideal"], "initial": [0, 0, 0, 0, 0, 0]},
+      {"objective": "hover_climb", "climb_speed": [-8, -12, -15]},
+      {"objective": "backward_J1", "intervals": 12, "weights": {"time": 0.5}}]})"));
+  EXPECT_FALSE(s.has_static());
+  ASSERT_EQ(s.transitions.size(), 4u + 3u + 1u);
+  EXPECT_EQ(s.transitions[1].options.actuator, model::ActuatorMode::kIdeal);
+  EXPECT_EQ(s.transitions[2].options.objective, engine::Objective::kForwardJ2);
+  EXPECT_DOUBLE_EQ(s.transitions[5].target_value, -12);
+  const auto& back = s.transitions[7].options;
+  EXPECT_EQ(back.intervals, 12);
+  EXPECT_DOUBLE_EQ(back.initial[model::kW], -15);  // the paper's backward start by default
+  EXPECT_DOUBLE_EQ(back.initial[model::kTheta], model::deg_to_rad(-85));
+  ASSERT_TRUE(back.weights.has_value());
+  EXPECT_DOUBLE_EQ(back.weights->time, 0.5);
+  EXPECT_DOUBLE_EQ(back.weights->smoothness, engine::default_weights(engine::Objective::kBackwardJ1).smoothness);
+  EXPECT_EQ(s.transition_count(), 8u);
+}
+
+TEST(Spec, RejectsBadTransitionInputNamingTheKey) {
+  struct Case {
+    std::string group;
+    std::string must_contain;
+  };
+  const Case cases[] = {
+      {R"({"objective": "forward_J4"})", "spec: transitions[0].objective: \"forward_J4\": unknown objective; accepted: forward_J1"},
+      {R"({"objective": "forward_J1", "actuator": "slow"})", "spec: transitions[0].actuator: \"slow\": unknown actuator mode; accepted: ideal, lag, delay"},
+      {R"({"objective": "forward_J1", "initial": [0, 0, 0]})", "spec: transitions[0].initial: [0,0,0]: an initial state has 6 components"},
+      {R"({"objective": "forward_J1", "intervals": 0})", "spec: transitions[0].intervals: 0: must be in [1, 100000]"},
+      {R"({"objective": "forward_J1", "initial": [0, 0, 0, 0, 0, 30]})", "outside the path bounds"},
+      {R"({"objective": "forward_J1", "weights": {"time": -1}})", "transition.weights.time = -1: must be >= 0"},
+      {R"({"objective": "forward_J1", "weights": {"tme": 1}})", "spec: transitions[0].weights.tme: unknown key (did you mean 'time'?)"},
+      {R"({"objective": "forward_J1", "interval": 5})", "spec: transitions[0].interval: unknown key (did you mean 'intervals'?)"},
+      {R"({"objective": "forward_flight"})", "spec: transitions[0].initial: missing"},
+      {R"({"actuator": "lag"})", "spec: transitions[0].objective: missing"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.group);
+    const std::string msg = rejection(Json::parse(R"({"transitions": [)" + c.group + "]}"));
+    EXPECT_NE(msg.find(c.must_contain), std::string::npos) << msg;
+  }
+}
+
 TEST(Spec, RefusesGridsAbove1e8PointsUnlessAllowed) {
   Json j = minimal();
   j["axes"]["airspeed"] = {{"start", 0}, {"stop", 26}, {"num", 20000}};

@@ -3,9 +3,10 @@
 # from tests/CMakeLists.txt.
 tailsweep_test(outputs/h5_test.cpp LIBS tailsweep::outputs)
 tailsweep_test(outputs/sweep_file_test.cpp LIBS tailsweep::outputs)
+tailsweep_test(outputs/transition_file_test.cpp LIBS tailsweep::outputs)
 
 # A small synthetic sweep file, read back by the Python reader test and drawn
-# by the plot script (both must also work on files from a real run).
+# by the plot scripts (all must also work on files from a real run).
 add_executable(write_synthetic_file write_synthetic_file.cpp)
 target_link_libraries(write_synthetic_file PRIVATE tailsweep::outputs tailsweep_settings)
 set(_synthetic_file ${CMAKE_CURRENT_BINARY_DIR}/synthetic.h5)
@@ -18,6 +19,10 @@ if(TAILSWEEP_PYTHON)
   add_test(NAME outputs.plot_envelope_draws_file
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/plot_envelope.py
                    ${_synthetic_file} -o ${CMAKE_CURRENT_BINARY_DIR}/synthetic_envelope.png)
+  add_test(NAME outputs.plot_transition_draws_file
+           COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/plot_transition.py
+                   ${_synthetic_file} --case 0 -o ${CMAKE_CURRENT_BINARY_DIR}/synthetic_transition.png)
   set_tests_properties(outputs.python_reads_file outputs.plot_envelope_draws_file
+                       outputs.plot_transition_draws_file
                        PROPERTIES FIXTURES_REQUIRED outputs_synthetic_file)
 endif()

@@ -6,7 +6,7 @@ set(_data ${PROJECT_SOURCE_DIR}/tests/data)
 add_test(NAME tools.run_writes_a_file
          COMMAND tailsweep run ${_data}/small-envelope.json -o ${_out} --overwrite --threads 2)
 set_tests_properties(tools.run_writes_a_file PROPERTIES FIXTURES_SETUP tools_small_file
-                     PASS_REGULAR_EXPRESSION "points.*100.0%.*\nwrote .*small.h5")
+                     PASS_REGULAR_EXPRESSION "points.*100.0%.*\nwrote .*small.h5: 54 jobs in .* s; trims: error 0 no_trim")
 
 add_test(NAME tools.run_refuses_to_overwrite COMMAND tailsweep run ${_data}/small-envelope.json -o ${_out})
 set_tests_properties(tools.run_refuses_to_overwrite PROPERTIES FIXTURES_REQUIRED tools_small_file
@@ -14,7 +14,7 @@ set_tests_properties(tools.run_refuses_to_overwrite PROPERTIES FIXTURES_REQUIRED
 
 add_test(NAME tools.validate_counts_jobs COMMAND tailsweep validate ${_data}/small-envelope.json)
 set_tests_properties(tools.validate_counts_jobs PROPERTIES
-                     PASS_REGULAR_EXPRESSION "2 design\\(s\\) x 23 pitch x 27 airspeed = 1242 trim points in 54 static jobs")
+                     PASS_REGULAR_EXPRESSION "2 design\\(s\\) x 23 pitch x 27 airspeed = 1242 trim points in 54 static jobs; 0 transition job\\(s\\)")
 
 add_test(NAME tools.validate_rejects_a_bad_spec COMMAND tailsweep validate ${_data}/bad-spec.json)
 set_tests_properties(tools.validate_rejects_a_bad_spec PROPERTIES

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Checks that a tailsweep sweep file has the layout of docs/hdf5-layout.md
-(groups /, /provenance, /designs, /static) and opens without a custom reader
-in h5py, h5netcdf and xarray (and so pandas through to_dataframe()).
+(groups /, /provenance, /designs, /static and, when the sweep has
+transition cases, /transitions, /trajectories, /messages) and opens without
+a custom reader in h5py, h5netcdf and xarray (and so pandas through
+to_dataframe()).
 
     /usr/bin/python3 tests/tools/test_envelope_file.py OUT.h5 [unittest args]
 
@@ -42,6 +44,26 @@ STATIC_COORDINATES = {"design": "1", "pitch": "degree", "airspeed": "m s-1", "bo
 STATUS_MEANINGS = ["not_run", "trimmed", "no_trim", "undecided", "error"]
 ORDER_FLAGS = h5py.h5p.CRT_ORDER_TRACKED | h5py.h5p.CRT_ORDER_INDEXED
 GROUPS = ("/", "provenance", "designs", "static")
+# Groups of the transition work, in layout order: present only in sweeps with
+# transition cases (/comparison is not written yet).
+TRANSITION_GROUPS = ("transitions", "trajectories", "comparison", "messages")
+TRANSITION_VARIABLES = {
+    "design": "1", "objective": "1", "actuator_mode": "1", "u0": "m s-1", "w0": "m s-1",
+    "q0": "degree s-1", "x0": "m", "z0": "m", "theta0": "degree", "target": "1", "t_final": "s",
+    "final_error": "1", "dh_final": "m", "dh_max_loss": "m", "alpha_in_max": "degree",
+    "alpha_out_max": "degree", "q_max": "degree s-1", "feasible": "1", "status": "1",
+    "message_id": "1", "iterations": "1", "evaluations": "1", "wall_s": "s",
+    "objective_value": "1",
+}
+COMMAND_VARIABLES = {"elevon_cmd_k": "degree", "thrust_cmd_k": "N"}
+TRAJECTORY_VARIABLES = {
+    "time": "s", "u": "m s-1", "w": "m s-1", "q": "degree s-1", "x": "m", "z": "m", "h": "m",
+    "theta": "degree", "V": "m s-1", "alpha_in": "degree", "alpha_out": "degree",
+    "thrust_cmd": "N", "thrust": "N", "thrust_limit": "N", "elevon_cmd": "degree",
+    "elevon": "degree",
+}
+TRANSITION_STATUS_MEANINGS = ["not_run", "converged", "not_converged", "infeasible", "time_limit",
+                              "error"]
 
 
 def text(value):
@@ -55,6 +77,17 @@ def links_in_creation_order(group):
     names = []
     group.id.links.iterate(lambda name: names.append(name.decode()), idx_type=h5py.h5.INDEX_CRT_ORDER)
     return names
+
+
+def has_transitions():
+    with h5py.File(PATH, "r") as f:
+        return "transitions" in f
+
+
+def variable_groups(file):
+    """The groups holding variables: designs, static and those of the
+    transition work that the file has."""
+    return ("designs", "static") + tuple(g for g in TRANSITION_GROUPS if g in file)
 
 
 def is_scale(dataset):
@@ -91,9 +124,14 @@ class Hdf5Layout(unittest.TestCase):
     def test_groups_are_present_in_layout_order(self):
         names = links_in_creation_order(self.file)
         self.assertEqual([g for g in names if g in GROUPS[1:]], list(GROUPS[1:]))
+        present = [g for g in names if g in TRANSITION_GROUPS]
+        self.assertEqual(present, [g for g in TRANSITION_GROUPS if g in present])
+        if "transitions" in names:
+            self.assertIn("trajectories", names)
+            self.assertIn("messages", names)
 
     def test_groups_and_datasets_track_creation_order(self):
-        for group in GROUPS:
+        for group in GROUPS + variable_groups(self.file)[2:]:
             with self.subTest(group=group):
                 gcpl = self.file[group].id.get_create_plist()
                 self.assertEqual(gcpl.get_link_creation_order(), ORDER_FLAGS)
@@ -106,7 +144,7 @@ class Hdf5Layout(unittest.TestCase):
                     self.assertTrue(dcpl.get_attr_creation_order() & h5py.h5p.CRT_ORDER_TRACKED)
 
     def test_every_axis_has_one_dimension_scale_of_its_own_group(self):
-        for group in ("designs", "static"):
+        for group in variable_groups(self.file):
             for name, dataset in self.datasets(group):
                 with self.subTest(dataset=f"{group}/{name}"):
                     if is_scale(dataset):
@@ -118,7 +156,7 @@ class Hdf5Layout(unittest.TestCase):
                         self.assertEqual(dim[0].parent.name, self.file[group].name)
 
     def test_coordinates_are_strictly_monotonic_without_fill_value(self):
-        for group in ("designs", "static"):
+        for group in variable_groups(self.file):
             for name, dataset in self.datasets(group):
                 if not is_scale(dataset):
                     continue
@@ -130,7 +168,7 @@ class Hdf5Layout(unittest.TestCase):
                     self.assertNotIn("_FillValue", dataset.attrs)
 
     def test_fill_value_attribute_matches_the_hdf5_fill_value(self):
-        for group in ("designs", "static"):
+        for group in variable_groups(self.file):
             for name, dataset in self.datasets(group):
                 if "_FillValue" not in dataset.attrs:
                     continue
@@ -141,7 +179,7 @@ class Hdf5Layout(unittest.TestCase):
                     self.assertTrue(np.array_equal(attribute, fill, equal_nan=True))
 
     def test_arrays_are_chunked_and_compressed_within_the_chunk_bounds(self):
-        for group in ("designs", "static"):
+        for group in variable_groups(self.file):
             for name, dataset in self.datasets(group):
                 with self.subTest(dataset=f"{group}/{name}"):
                     self.assertIsNotNone(dataset.chunks)
@@ -172,6 +210,83 @@ class Hdf5Layout(unittest.TestCase):
             with self.subTest(name=name):
                 self.assertEqual(provenance[name].shape, ())
                 self.assertIsNotNone(h5py.check_string_dtype(provenance[name].dtype))
+
+
+class TransitionGroups(unittest.TestCase):
+    """/transitions, /trajectories, /messages through h5netcdf, xarray and pandas."""
+
+    def setUp(self):
+        if not has_transitions():
+            self.skipTest("the file has no transition cases")
+
+    def test_transitions_convert_to_a_dataframe_of_one_row_per_case(self):
+        with open_group("transitions") as ds:
+            self.assertEqual(set(ds.dims), {"case", "interval"})
+            np.testing.assert_array_equal(ds["case"].values, np.arange(ds.dims["case"]))
+            np.testing.assert_array_equal(ds["interval"].values, np.arange(ds.dims["interval"]))
+            for name, units in {**TRANSITION_VARIABLES, **COMMAND_VARIABLES}.items():
+                with self.subTest(variable=name):
+                    self.assertEqual(ds[name].dims, ("case",) if name in TRANSITION_VARIABLES
+                                     else ("case", "interval"))
+                    self.assertEqual(ds[name].attrs["units"], units)
+                    self.assertIn("long_name", ds[name].attrs)
+            cases = ds.drop_dims("interval").to_dataframe()
+            self.assertEqual(list(cases.index.names), ["case"])
+            self.assertEqual(len(cases), ds.dims["case"])
+            for name in TRANSITION_VARIABLES:
+                self.assertIn(name, cases.columns)
+            commands = ds[list(COMMAND_VARIABLES)].to_dataframe()
+            self.assertEqual(list(commands.index.names), ["case", "interval"])
+            self.assertEqual(len(commands), ds.dims["case"] * ds.dims["interval"])
+
+    def test_transition_enumerations_decode_to_their_meanings(self):
+        with open_group("transitions", mask_and_scale=False) as raw:
+            status = raw["status"]
+            self.assertEqual(status.attrs["flag_meanings"].split(), TRANSITION_STATUS_MEANINGS)
+            for name in ("status", "objective", "actuator_mode", "feasible"):
+                with self.subTest(variable=name):
+                    values = np.asarray(raw[name].attrs["flag_values"])
+                    meanings = raw[name].attrs["flag_meanings"].split()
+                    self.assertEqual(len(values), len(meanings))
+                    self.assertTrue(np.isin(raw[name].values, values).all())
+
+    def test_trajectories_are_a_contiguous_ragged_array_with_readable_slices(self):
+        with open_group("trajectories") as ds, open_group("transitions") as cases:
+            self.assertEqual(ds.attrs["featureType"], "trajectory")
+            self.assertEqual(set(ds.dims), {"case", "obs"})
+            self.assertEqual(ds.dims["case"], cases.dims["case"])
+            np.testing.assert_array_equal(ds["obs"].values, np.arange(ds.dims["obs"]))
+            rows = ds["row_size"]
+            self.assertEqual(rows.attrs["sample_dimension"], "obs")
+            sizes = rows.values.astype(np.int64)
+            self.assertEqual(sizes.sum(), ds.dims["obs"])
+            starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+            np.testing.assert_array_equal(ds["row_start"].values, starts)
+            for name, units in TRAJECTORY_VARIABLES.items():
+                with self.subTest(variable=name):
+                    self.assertEqual(ds[name].dims, ("obs",))
+                    self.assertEqual(ds[name].attrs["units"], units)
+            time = ds["time"].values
+            h = ds["h"].values
+            z = ds["z"].values
+            for case, (start, size) in enumerate(zip(starts, sizes)):
+                if size == 0:
+                    continue
+                with self.subTest(case=case):
+                    samples = ds.isel(obs=slice(start, start + size)).drop_dims("case").to_dataframe()
+                    self.assertEqual(len(samples), size)
+                    self.assertTrue(np.all(np.diff(time[start:start + size]) >= 0))
+                    np.testing.assert_allclose(h[start:start + size], -z[start:start + size])
+
+    def test_messages_are_distinct_texts_that_cases_point_at(self):
+        with open_group("messages") as messages, open_group("transitions") as cases:
+            self.assertEqual(set(messages.dims), {"message"})
+            texts = [str(t) for t in messages["text"].values]
+            np.testing.assert_array_equal(messages["message"].values, np.arange(len(texts)))
+            self.assertEqual(len(set(texts)), len(texts))
+            self.assertTrue(all(texts))
+            ids = cases["message_id"].values
+            self.assertTrue(np.all((ids >= -1) & (ids < len(texts))))
 
 
 class XarrayAccess(unittest.TestCase):

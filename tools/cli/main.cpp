@@ -70,14 +70,18 @@ int main(int argc, char** argv) {
       o.progress = !quiet;
       const std::string out = out_file.empty() ? default_output(spec_file) : out_file;
       const jobs::RunSummary s = jobs::run_sweep(spec, out, o);
-      std::cerr << "wrote " << out << ": " << s.jobs << " jobs in " << s.wall_s << " s;";
+      std::cerr << "wrote " << out << ": " << s.jobs << " jobs in " << s.wall_s << " s";
+      if (!s.point_counts.empty()) std::cerr << "; trims:";
       for (const auto& [status, n] : s.point_counts) std::cerr << " " << status << " " << n;
+      if (!s.case_counts.empty()) std::cerr << "; transitions:";
+      for (const auto& [status, n] : s.case_counts) std::cerr << " " << status << " " << n;
       std::cerr << "\n";
     } else if (*validate) {
       const jobs::Spec spec = read_spec(spec_file, allow_large);
       std::cout << spec_file << ": valid; " << spec.design_count() << " design(s) x " << spec.pitch_rad.size()
                 << " pitch x " << spec.airspeed_mps.size() << " airspeed = " << spec.point_count()
-                << " trim points in " << jobs::static_job_count(spec) << " static jobs\n";
+                << " trim points in " << jobs::static_job_count(spec) << " static jobs; "
+                << spec.transition_count() << " transition job(s)\n";
     } else if (*vehicle) {
       if (!defaults && vehicle_file.empty()) {
         std::cerr << "tailsweep vehicle: give --defaults or --check FILE\n";

@@ -78,7 +78,7 @@ struct TransitionOptions {
   std::optional<ObjectiveWeights> weights;  ///< none: default_weights(objective)
   double min_final_time = 0.2;       ///< s
   double max_final_time = 20.0;      ///< s
-  int max_iterations = 500;          ///< optimiser iterations (NLopt evaluations)
+  int max_iterations = 1500;         ///< optimiser iterations (NLopt evaluations)
   bool hard_terminal = false;        ///< also impose the weighted final-state components
                                      ///< as equality constraints (exact end state)
   double time_limit_s = 30.0;        ///< wall-time limit of the job, s

@@ -1,6 +1,7 @@
-// Runs a checked spec: static-trim jobs (one per design and airspeed, each
-// trimming every pitch) on a TBB task arena, results handed to the one
-// writer thread, envelopes extracted per design, provenance recorded.
+// Runs a checked spec: transition jobs (one per design and case) and
+// static-trim jobs (one per design and airspeed, each trimming every pitch)
+// on one TBB task arena, results handed to the one writer thread, envelopes
+// extracted per design, provenance recorded.
 #pragma once
 
 #include <cstdint>
@@ -20,12 +21,13 @@ struct RunOptions {
 };
 
 struct RunSummary {
-  std::map<std::string, std::int64_t> point_counts;  ///< by trim status name
+  std::map<std::string, std::int64_t> point_counts;  ///< trim points by status name
+  std::map<std::string, std::int64_t> case_counts;   ///< transition cases by status name
   std::size_t jobs = 0;
   double wall_s = 0;
 };
 
-/// Number of static jobs of a spec (designs x airspeeds).
+/// Number of static jobs of a spec (designs x airspeeds; 0 without a grid).
 std::size_t static_job_count(const Spec& spec);
 
 /// Runs the spec and writes `out_path` (first as `out_path`.part, renamed

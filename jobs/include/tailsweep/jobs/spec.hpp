@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
 #include "tailsweep/model/vehicle.hpp"
 
@@ -21,19 +22,31 @@ struct ParameterAxis {
   std::vector<double> values;
 };
 
+/// One transition case of every design: its options (angles in rad) and the
+/// objective's target value in file units (m/s or m; NaN for backward).
+struct TransitionCaseSpec {
+  engine::TransitionOptions options;
+  double target_value = 0;
+};
+
 /// A checked sweep spec.
 struct Spec {
   std::string title;
   std::uint64_t seed = 1;
   model::Vehicle base_vehicle;          ///< file + inline overrides
-  std::vector<double> airspeed_mps;     ///< static grid, strictly increasing
-  std::vector<double> pitch_rad;        ///< static grid, strictly increasing
+  std::vector<double> airspeed_mps;     ///< static grid, strictly increasing (empty: none)
+  std::vector<double> pitch_rad;        ///< static grid, strictly increasing (empty: none)
   std::vector<ParameterAxis> design_axes;  ///< product of all, first axis slowest
   engine::TrimOptions trim;
+  std::vector<TransitionCaseSpec> transitions;  ///< cases run for every design
   nlohmann::ordered_json source;        ///< the spec as written (provenance)
 
   std::size_t design_count() const;
   std::size_t point_count() const;      ///< designs x pitch x airspeed
+  bool has_static() const { return !airspeed_mps.empty(); }
+  /// Transition cases of the whole sweep: designs x transitions; case
+  /// design * transitions.size() + k is case k of that design.
+  std::size_t transition_count() const { return design_count() * transitions.size(); }
   /// Vehicle of design `d` (0-based, product order, first axis slowest).
   model::Vehicle design_vehicle(std::size_t d) const;
   /// Value (file units) of design axis `k` at design `d`.

@@ -1,8 +1,10 @@
 // Writer of one sweep's HDF5 file in the netCDF-4 shaped layout of
-// docs/hdf5-layout.md: groups /, /provenance, /designs, /static.
+// docs/hdf5-layout.md: groups /, /provenance, /designs, /static and, for
+// sweeps with transition cases, /transitions, /trajectories, /messages.
 // One writer thread owns the file; workers hand it finished results through
-// a bounded queue. Trim angles arrive in rad and are written in degrees;
-// envelopes arrive in the grid's file units (pitch in degrees, m/s).
+// a bounded queue. Trim and transition angles arrive in rad and are written
+// in degrees; envelopes arrive in the grid's file units (pitch in degrees,
+// m/s).
 #pragma once
 
 #include <cstddef>
@@ -13,7 +15,10 @@
 #include <vector>
 
 #include "tailsweep/engine/envelope.hpp"
+#include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
+#include "tailsweep/model/actuators.hpp"
+#include "tailsweep/model/dynamics.hpp"
 
 namespace tailsweep::outputs {
 
@@ -25,10 +30,31 @@ struct DesignTable {
   std::vector<std::vector<double>> values;     ///< values[k][design], file units
 };
 
-/// Coordinates of the static grid, in file units.
+/// Coordinates of the static grid, in file units; both empty: the sweep has
+/// no static grid and the file no /static group.
 struct StaticAxes {
   std::vector<double> pitch_deg;      ///< strictly monotonic
   std::vector<double> airspeed_mps;   ///< strictly monotonic
+};
+
+/// Transition cases of the sweep (groups /transitions, /trajectories,
+/// /messages); none: the file has none of these groups.
+struct TransitionAxes {
+  std::size_t cases = 0;  ///< number of transition cases, < 2^31
+};
+
+/// One finished transition case, as a worker hands it to the writer.
+/// Angles in rad, speeds m/s, positions m (z down), thrust N, times s.
+struct TransitionCase {
+  std::size_t design = 0;                     ///< index into /designs
+  engine::Objective objective = engine::Objective::kForwardJ1;
+  model::ActuatorMode actuator = model::ActuatorMode::kLag;
+  model::State<double> initial{};             ///< X(0) = [u, w, q, x, z, theta], SI, rad
+  /// The objective's target: final airspeed (m/s) for forward_J1, forward_J2
+  /// and forward_flight, climb speed w_f (m/s, < 0 climbs) for hover_climb,
+  /// altitude gain (m) for forward_J3; not used by the backward objectives.
+  double target_value = 0;
+  engine::TransitionResult result;            ///< commands, trajectory and summary
 };
 
 /// Provenance and root attributes written when the file is finished.
@@ -58,6 +84,11 @@ class SweepWriter {
   /// flight. Throws outputs::Error on HDF5 failures.
   SweepWriter(const std::string& path, const DesignTable& designs, const StaticAxes& axes,
               std::size_t queue_capacity = 64);
+  /// As above, and lays out /transitions and /trajectories for
+  /// `transitions.cases` cases (none when 0). `queue_capacity` bounds the
+  /// static blocks and trajectories in flight together.
+  SweepWriter(const std::string& path, const DesignTable& designs, const StaticAxes& axes,
+              const TransitionAxes& transitions, std::size_t queue_capacity = 64);
   ~SweepWriter();
   SweepWriter(const SweepWriter&) = delete;
   SweepWriter& operator=(const SweepWriter&) = delete;
@@ -71,8 +102,18 @@ class SweepWriter {
   /// the file-unit grid (pitch in degrees, airspeed in m/s). Thread-safe.
   void submit_envelope(std::size_t design, engine::Envelope envelope);
 
-  /// Drains the queue, writes envelopes, provenance and root attributes,
-  /// closes the file. Rethrows the first error of the writer thread.
+  /// Thread-safe; blocks while the queue is full. Records case `case_index`
+  /// (< TransitionAxes::cases, each at most once, in any order): its row of
+  /// /transitions is written at finish(), its trajectory is appended to
+  /// /trajectories once every earlier case has arrived (or at finish(), after
+  /// the cases that never arrived, which keep row_size 0). Throws
+  /// std::invalid_argument for a bad index, a repeated case or a trajectory
+  /// whose arrays differ in length; outputs::Error for an earlier failure of
+  /// the writer thread.
+  void submit_transition(std::size_t case_index, const TransitionCase& c);
+
+  /// Drains the queue, writes envelopes, transition cases, provenance and
+  /// root attributes, closes the file. Rethrows the first error of the writer thread.
   void finish(const RunInfo& info);
 
  private:

@@ -1,0 +1,177 @@
+// Transition groups of a spec: every key checked, lists multiplied out into
+// cases, each case's options validated before any work.
+#include "transition_spec.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "tailsweep/model/units.hpp"
+
+namespace tailsweep::jobs::internal {
+namespace {
+
+using engine::Objective;
+
+const std::vector<std::string> kGroupKeys{
+    "objective", "actuator", "initial", "final_airspeed", "climb_speed", "altitude_gain", "intervals",
+    "substeps", "weights", "pitch_min", "pitch_max", "hover_pitch_limit", "max_iterations", "time_limit",
+    "tolerance", "target_tolerance", "hard_terminal"};
+
+/// A value or a non-empty list of values, as a list.
+std::vector<Json> as_list(const Json& j, const std::string& key) {
+  if (!j.is_array()) return {j};
+  if (j.empty()) fail(key, "empty list");
+  return std::vector<Json>(j.begin(), j.end());
+}
+
+std::vector<double> numbers(const Json& j, const std::string& key) {
+  std::vector<double> out;
+  for (const Json& x : as_list(j, key)) out.push_back(number(x, key));
+  return out;
+}
+
+std::string names(auto const& list) {
+  std::string s;
+  for (const auto& n : list) s += (s.empty() ? "" : ", ") + std::string(n);
+  return s;
+}
+
+/// Initial states: one [u, w, q, x, z, theta] (m/s, m/s, deg/s, m, m, deg)
+/// or a list of them.
+std::vector<model::State<double>> initial_states(const Json& j, const std::string& key) {
+  const bool single = j.is_array() && !j.empty() && j[0].is_number();
+  std::vector<model::State<double>> out;
+  const Json list = single ? Json::array({j}) : j;
+  if (!list.is_array() || list.empty()) fail(key, "must be [u, w, q, x, z, theta] or a list of them");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string k = key + (single ? "" : "[" + std::to_string(i) + "]");
+    const Json& s = list[i];
+    if (!s.is_array() || s.size() != 6)
+      fail(k, s.dump() + ": an initial state has 6 components [u, w, q, x, z, theta] "
+                         "(m/s, m/s, deg/s, m, m, deg)");
+    model::State<double> x;
+    for (int c = 0; c < 6; ++c) x[c] = number(s[c], k + "[" + std::to_string(c) + "]");
+    x[model::kQ] = model::deg_to_rad(x[model::kQ]);
+    x[model::kTheta] = model::deg_to_rad(x[model::kTheta]);
+    out.push_back(x);
+  }
+  return out;
+}
+
+engine::ObjectiveWeights weights(const Json& j, const std::string& key, Objective o) {
+  if (!j.is_object()) fail(key, "must be an object {terminal, time, altitude, smoothness, effort}");
+  check_keys(j, key, {"terminal", "time", "altitude", "smoothness", "effort"});
+  engine::ObjectiveWeights w = engine::default_weights(o);
+  if (j.contains("terminal")) {
+    const Json& t = j["terminal"];
+    if (!t.is_array() || t.size() != 6) fail(key + ".terminal", "must be 6 weights on [u, w, q, x, z, theta]");
+    for (int c = 0; c < 6; ++c) w.terminal[c] = number(t[c], key + ".terminal[" + std::to_string(c) + "]");
+  }
+  for (auto [name, field] : {std::pair{"time", &w.time}, {"altitude", &w.altitude}, {"smoothness", &w.smoothness},
+                             {"effort", &w.effort}})
+    if (j.contains(name)) *field = number(j[name], key + "." + name);
+  return w;
+}
+
+bool is_backward(Objective o) {
+  return o == Objective::kBackwardJ1 || o == Objective::kBackwardJ2 || o == Objective::kBackwardJ3;
+}
+
+double target_value(const engine::TransitionOptions& o) {
+  switch (o.objective) {
+    case Objective::kHoverClimb: return o.climb_speed;
+    case Objective::kForwardJ3: return o.altitude_gain;
+    case Objective::kBackwardJ1:
+    case Objective::kBackwardJ2:
+    case Objective::kBackwardJ3: return std::numeric_limits<double>::quiet_NaN();
+    default: return o.final_airspeed;
+  }
+}
+
+void parse_group(const Json& g, const std::string& key, std::vector<TransitionCaseSpec>& out) {
+  if (!g.is_object()) fail(key, "a transition group must be an object");
+  check_keys(g, key, kGroupKeys);
+  if (!g.contains("objective")) fail(key + ".objective", "missing; accepted: " + names(engine::kObjectiveNames));
+  std::vector<Objective> objectives;
+  for (const Json& x : as_list(g["objective"], key + ".objective")) {
+    const auto o = x.is_string() ? engine::parse_objective(x.get<std::string>()) : std::nullopt;
+    if (!o) fail(key + ".objective", x.dump() + ": unknown objective; accepted: " + names(engine::kObjectiveNames));
+    objectives.push_back(*o);
+  }
+  std::vector<model::ActuatorMode> modes{model::ActuatorMode::kLag};
+  if (g.contains("actuator")) {
+    modes.clear();
+    for (const Json& x : as_list(g["actuator"], key + ".actuator")) {
+      const auto m = x.is_string() ? model::parse_actuator_mode(x.get<std::string>()) : std::nullopt;
+      if (!m) fail(key + ".actuator", x.dump() + ": unknown actuator mode; accepted: ideal, lag, delay");
+      modes.push_back(*m);
+    }
+  }
+  engine::TransitionOptions base;
+  const auto integer_option = [&](const char* k, int& field, long long lo) {
+    if (!g.contains(k)) return;
+    const long long x = integer(g[k], key + "." + k);
+    if (x < lo || x > 100000) fail(key + "." + k, std::to_string(x) + ": must be in [" + std::to_string(lo) + ", 100000]");
+    field = static_cast<int>(x);
+  };
+  integer_option("intervals", base.intervals, 1);
+  integer_option("substeps", base.substeps, 1);
+  integer_option("max_iterations", base.max_iterations, 1);
+  for (auto [k, field, degrees] : {std::tuple{"pitch_min", &base.pitch_min, true}, {"pitch_max", &base.pitch_max, true},
+                                   {"hover_pitch_limit", &base.hover_pitch_limit, true},
+                                   {"time_limit", &base.time_limit_s, false}, {"tolerance", &base.tolerance, false},
+                                   {"target_tolerance", &base.target_tolerance, false}})
+    if (g.contains(k)) *field = degrees ? model::deg_to_rad(number(g[k], key + "." + k)) : number(g[k], key + "." + k);
+  if (g.contains("hard_terminal")) {
+    if (!g["hard_terminal"].is_boolean()) fail(key + ".hard_terminal", "must be true or false");
+    base.hard_terminal = g["hard_terminal"].get<bool>();
+  }
+  const std::vector<double> finals = g.contains("final_airspeed") ? numbers(g["final_airspeed"], key + ".final_airspeed")
+                                                                  : std::vector<double>{base.final_airspeed};
+  const std::vector<double> climbs =
+      g.contains("climb_speed") ? numbers(g["climb_speed"], key + ".climb_speed") : std::vector<double>{base.climb_speed};
+  const std::vector<double> gains = g.contains("altitude_gain") ? numbers(g["altitude_gain"], key + ".altitude_gain")
+                                                                : std::vector<double>{base.altitude_gain};
+  const bool has_initial = g.contains("initial");
+  const std::vector<model::State<double>> given = has_initial ? initial_states(g["initial"], key + ".initial")
+                                                              : std::vector<model::State<double>>{};
+  for (Objective ob : objectives) {
+    if (!has_initial && ob == Objective::kForwardFlight)
+      fail(key + ".initial", "missing: forward_flight starts from a level-flight state the spec must give");
+    std::vector<model::State<double>> starts = given;
+    if (!has_initial) starts = {is_backward(ob) ? model::State<double>{0, -15, 0, 0, 0, model::deg_to_rad(-85)}
+                                                : model::State<double>{}};
+    for (model::ActuatorMode mode : modes)
+      for (const auto& x0 : starts)
+        for (double vf : finals)
+          for (double wf : climbs)
+            for (double dh : gains) {
+              TransitionCaseSpec c;
+              c.options = base;
+              c.options.objective = ob;
+              c.options.actuator = mode;
+              c.options.initial = x0;
+              c.options.final_airspeed = vf;
+              c.options.climb_speed = wf;
+              c.options.altitude_gain = dh;
+              if (g.contains("weights")) c.options.weights = weights(g["weights"], key + ".weights", ob);
+              if (const std::string e = c.options.validate(); !e.empty()) fail(key, e);
+              c.target_value = target_value(c.options);
+              out.push_back(c);
+            }
+  }
+}
+
+}  // namespace
+
+std::vector<TransitionCaseSpec> parse_transitions(const Json& j) {
+  const Json list = j.is_array() ? j : Json::array({j});
+  if (list.empty()) fail("transitions", "empty list: give at least one group");
+  std::vector<TransitionCaseSpec> out;
+  for (std::size_t i = 0; i < list.size(); ++i)
+    parse_group(list[i], "transitions[" + std::to_string(i) + "]", out);
+  return out;
+}
+
+}  // namespace tailsweep::jobs::internal
