@@ -54,12 +54,43 @@ void terminal_constraints(unsigned m, double* result, unsigned n, const double* 
   if (grad) std::copy(e.terminal_jac.begin(), e.terminal_jac.begin() + static_cast<std::size_t>(m) * n, grad);
 }
 
+/// The barrier term mu phi(g) for each path constraint g <= 0: -log(-g),
+/// continued by its second-order Taylor expansion for g > -delta.
+struct Barrier {
+  double value = 0;
+  std::vector<double> gradient;
+};
+
+Barrier barrier(const Evaluation& e, double mu, unsigned n, bool with_gradient) {
+  constexpr double kDelta = 1e-4;  // rad^2
+  Barrier b;
+  if (with_gradient) b.gradient.assign(n, 0.0);
+  for (std::size_t i = 0; i < e.constraints.size(); ++i) {
+    const double g = e.constraints[i];
+    double phi, dphi;
+    if (g < -kDelta) {
+      phi = -std::log(-g);
+      dphi = -1.0 / g;
+    } else {
+      const double d = g + kDelta;
+      phi = -std::log(kDelta) + d / kDelta + d * d / (2 * kDelta * kDelta);
+      dphi = 1.0 / kDelta + d / (kDelta * kDelta);
+    }
+    b.value += mu * phi;
+    if (with_gradient)
+      for (unsigned k = 0; k < n; ++k) b.gradient[k] += mu * dphi * e.constraint_jac[i * n + k];
+  }
+  return b;
+}
+
 double objective(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
   const Evaluation& e = c->at(x, grad != nullptr);
+  const TransitionOptions& o = c->problem->options;
+  const Barrier b = o.barrier ? barrier(e, o.barrier_weight, n, grad != nullptr) : Barrier{};
   if (grad)
-    for (unsigned i = 0; i < n; ++i) grad[i] = c->scale * e.cost_grad[i];
-  return c->scale * e.cost;
+    for (unsigned i = 0; i < n; ++i) grad[i] = c->scale * (e.cost_grad[i] + (o.barrier ? b.gradient[i] : 0.0));
+  return c->scale * (e.cost + b.value);
 }
 
 void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
@@ -124,7 +155,8 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     opt.set_lower_bounds(p.lower_bounds());
     opt.set_upper_bounds(p.upper_bounds());
     opt.set_min_objective(objective, &ctx);
-    opt.add_inequality_mconstraint(constraints, &ctx, std::vector<double>(p.constraint_count(), 1e-9));
+    if (!o.barrier)
+      opt.add_inequality_mconstraint(constraints, &ctx, std::vector<double>(p.constraint_count(), 1e-9));
     if (o.hard_terminal)
       opt.add_equality_mconstraint(terminal_constraints, &ctx, std::vector<double>(p.terminal_index.size(), 1e-8));
     opt.set_ftol_rel(o.tolerance);

@@ -132,6 +132,7 @@ std::string TransitionOptions::validate() const {
   else if (max_iterations < 1) e << "transition.max_iterations = " << max_iterations << ": must be >= 1";
   else if (!(time_limit_s > 0)) e << "transition.time_limit = " << time_limit_s << ": must be > 0 s";
   else if (!(tolerance > 0)) e << "transition.tolerance = " << tolerance << ": must be > 0";
+  else if (!(barrier_weight > 0)) e << "transition.barrier_weight = " << barrier_weight << ": must be > 0";
   else if (weights) {
     const ObjectiveWeights& w = *weights;
     for (double x : w.terminal)

@@ -16,7 +16,7 @@ using engine::Objective;
 const std::vector<std::string> kGroupKeys{
     "objective", "actuator", "initial", "final_airspeed", "climb_speed", "altitude_gain", "intervals",
     "substeps", "weights", "pitch_min", "pitch_max", "hover_pitch_limit", "max_iterations", "time_limit",
-    "tolerance", "target_tolerance", "hard_terminal"};
+    "tolerance", "target_tolerance", "hard_terminal", "barrier", "barrier_weight"};
 
 /// A value or a non-empty list of values, as a list.
 std::vector<Json> as_list(const Json& j, const std::string& key) {
@@ -121,12 +121,14 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
   for (auto [k, field, degrees] : {std::tuple{"pitch_min", &base.pitch_min, true}, {"pitch_max", &base.pitch_max, true},
                                    {"hover_pitch_limit", &base.hover_pitch_limit, true},
                                    {"time_limit", &base.time_limit_s, false}, {"tolerance", &base.tolerance, false},
-                                   {"target_tolerance", &base.target_tolerance, false}})
+                                   {"target_tolerance", &base.target_tolerance, false},
+                                   {"barrier_weight", &base.barrier_weight, false}})
     if (g.contains(k)) *field = degrees ? model::deg_to_rad(number(g[k], key + "." + k)) : number(g[k], key + "." + k);
-  if (g.contains("hard_terminal")) {
-    if (!g["hard_terminal"].is_boolean()) fail(key + ".hard_terminal", "must be true or false");
-    base.hard_terminal = g["hard_terminal"].get<bool>();
-  }
+  for (auto [k, field] : {std::pair{"hard_terminal", &base.hard_terminal}, {"barrier", &base.barrier}})
+    if (g.contains(k)) {
+      if (!g[k].is_boolean()) fail(key + "." + k, "must be true or false");
+      *field = g[k].get<bool>();
+    }
   const std::vector<double> finals = g.contains("final_airspeed") ? numbers(g["final_airspeed"], key + ".final_airspeed")
                                                                   : std::vector<double>{base.final_airspeed};
   const std::vector<double> climbs =

@@ -165,6 +165,31 @@ TEST(Transition, AltitudePenaltyReducesTheAltitudeChange) {
   EXPECT_GE(j2.final_time, j1.final_time - 1e-3);  // the penalty costs time, it saves none
 }
 
+TEST(Transition, ForwardFlightAcceleratesBetweenLevelFlightTrims) {
+  const model::Vehicle v;
+  TransitionOptions o = options(Objective::kForwardJ1);
+  o.initial = transition_setup(v, o).target;  // level flight at 12 m/s
+  o.objective = Objective::kForwardFlight;
+  o.final_airspeed = 20;
+  const TransitionResult r = solve_transition(v, o);
+  ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
+  EXPECT_NEAR(r.trajectory.airspeed.back(), 20.0, o.target_tolerance);
+  EXPECT_NEAR(r.trajectory.airspeed.front(), 12.0, 1e-9);
+  // Faster level flight needs less incidence: the pitch falls towards -90 deg.
+  EXPECT_LT(r.trajectory.state.back()[model::kTheta], r.trajectory.state.front()[model::kTheta]);
+}
+
+TEST(Transition, TheLogBarrierKeepsTheHoverClimbInsideItsPitchBound) {
+  const model::Vehicle v;
+  TransitionOptions o = options(Objective::kHoverClimb);
+  o.climb_speed = -8;
+  o.barrier = true;
+  const TransitionResult r = solve_transition(v, o);
+  ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
+  EXPECT_TRUE(r.feasible);
+  EXPECT_NEAR(r.final_time, 2.07, 0.05);
+}
+
 TEST(Transition, ATimeLimitStopsTheJobWithAStatus) {
   const model::Vehicle v;
   TransitionOptions o = options(Objective::kForwardJ1);

@@ -68,6 +68,26 @@ TEST(Runner, OneAndTwoThreadsWriteIdenticalDatasets) {
   EXPECT_FALSE(fs::exists(one.string() + ".part"));
 }
 
+TEST(Runner, TransitionJobsGiveIdenticalDatasetsOnAnyThreadCount) {
+  const Spec s = parse_spec(Json::parse(R"({"axes": {"m": [0.8, 0.9]}, "transitions": [
+      {"objective": ["forward_J1", "hover_climb"], "actuator": ["lag", "delay"], "intervals": 6}]})"));
+  const fs::path one = temp_file("tr_one.h5"), two = temp_file("tr_two.h5");
+  const RunSummary a = run(s, one, 1);
+  const RunSummary b = run(s, two, 2);
+  EXPECT_EQ(a.case_counts, b.case_counts);
+  EXPECT_EQ(a.jobs, 8u);
+  for (const char* name : {"/transitions/t_final", "/transitions/status", "/transitions/design",
+                           "/transitions/iterations", "/transitions/final_error", "/trajectories/row_size",
+                           "/trajectories/u", "/trajectories/theta", "/trajectories/thrust"}) {
+    SCOPED_TRACE(name);
+    const auto x = read(one, name);
+    EXPECT_FALSE(x.empty());
+    EXPECT_TRUE(bitwise_equal(x, read(two, name)));
+  }
+  // Cases are design-major: the second design's cases follow the first's.
+  EXPECT_EQ(read(one, "/transitions/design"), (std::vector<double>{0, 0, 0, 0, 1, 1, 1, 1}));
+}
+
 TEST(Runner, FileIsCompleteWithProvenance) {
   const fs::path out = temp_file("prov.h5");
   run(small_spec(), out, 2);

@@ -79,6 +79,11 @@ struct TransitionOptions {
   double min_final_time = 0.2;       ///< s
   double max_final_time = 20.0;      ///< s
   int max_iterations = 1500;         ///< optimiser iterations (NLopt evaluations)
+  /// Pitch path bounds as SLSQP inequality constraints, or (the paper's
+  /// way) as a log barrier mu sum -log(-g) in the cost, extended
+  /// quadratically near the bound so that every iterate can be evaluated.
+  bool barrier = false;
+  double barrier_weight = 1e-3;      ///< mu, same units as the cost
   bool hard_terminal = false;        ///< also impose the weighted final-state components
                                      ///< as equality constraints (exact end state)
   double time_limit_s = 30.0;        ///< wall-time limit of the job, s
