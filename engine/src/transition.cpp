@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -129,6 +130,19 @@ void summarise(const Problem& p, const std::vector<double>& x, TransitionResult&
   r.objective_value = e.cost;
 }
 
+/// Commands of `c` resampled onto n equal intervals (by interval midpoint).
+Commands resample(const Commands& c, int n) {
+  Commands out;
+  out.final_time = c.final_time;
+  const int nc = static_cast<int>(c.elevon.size());
+  for (int k = 0; k < n; ++k) {
+    const int j = std::min(nc - 1, static_cast<int>((k + 0.5) * nc / n));
+    out.elevon.push_back(c.elevon[j]);
+    out.thrust.push_back(c.thrust[j]);
+  }
+  return out;
+}
+
 }  // namespace
 
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
@@ -140,9 +154,26 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     r.message = e;
     return r;
   }
+  // Coarse first solve: the same step size on fewer intervals.
+  std::optional<Commands> coarse_guess;
+  int coarse_iterations = 0, coarse_evaluations = 0;
+  const bool backward = o.objective == Objective::kBackwardJ1 || o.objective == Objective::kBackwardJ2 ||
+                        o.objective == Objective::kBackwardJ3;
+  const int coarse = o.coarse_intervals.value_or(backward ? 0 : 5);
+  if (!warm_start && coarse > 0 && coarse < o.intervals) {
+    TransitionOptions oc = o;
+    oc.intervals = coarse;
+    oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
+    oc.coarse_intervals = 0;
+    oc.time_limit_s = 0.5 * o.time_limit_s;
+    const TransitionResult c = solve_transition(v, oc);
+    coarse_iterations = c.iterations;
+    coarse_evaluations = c.evaluations;
+    if (c.status != TransitionStatus::kError) coarse_guess = resample(c.commands, o.intervals);
+  }
   try {
     const Problem p(v, o);
-    const Commands& guess = warm_start ? *warm_start : p.setup.guess;
+    const Commands& guess = warm_start ? *warm_start : (coarse_guess ? *coarse_guess : p.setup.guess);
     if (static_cast<int>(guess.elevon.size()) != o.intervals || static_cast<int>(guess.thrust.size()) != o.intervals)
       throw std::invalid_argument("warm start has " + std::to_string(guess.elevon.size()) + " intervals, the job " +
                                   std::to_string(o.intervals));
@@ -177,8 +208,8 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
       stop_message = what == "nlopt failure" ? "SLSQP found no descent step" : what;
     }
     summarise(p, x, r);
-    r.iterations = ctx.gradient_evaluations;
-    r.evaluations = ctx.evaluations;
+    r.iterations = coarse_iterations + ctx.gradient_evaluations;
+    r.evaluations = coarse_evaluations + ctx.evaluations;
     const bool reached = r.final_error <= o.target_tolerance;
     const bool optimiser_ok = nr == nlopt::SUCCESS || nr == nlopt::FTOL_REACHED || nr == nlopt::XTOL_REACHED ||
                               nr == nlopt::STOPVAL_REACHED || nr == nlopt::ROUNDOFF_LIMITED;

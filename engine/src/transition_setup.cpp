@@ -117,6 +117,8 @@ std::string TransitionOptions::validate() const {
   for (double x : initial)
     if (!finite(x)) return "transition.initial: every component must be finite";
   if (intervals < 1) e << "transition.intervals = " << intervals << ": must be >= 1";
+  else if (coarse_intervals && *coarse_intervals < 0)
+    e << "transition.coarse_intervals = " << *coarse_intervals << ": must be >= 0";
   else if (substeps < 1) e << "transition.substeps = " << substeps << ": must be >= 1";
   else if (!(pitch_min < pitch_max)) e << "transition.pitch bounds: min must be below max";
   else if (initial[model::kTheta] < pitch_min || initial[model::kTheta] > pitch_max)

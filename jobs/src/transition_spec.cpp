@@ -15,6 +15,7 @@ using engine::Objective;
 
 const std::vector<std::string> kGroupKeys{
     "objective", "actuator", "initial", "final_airspeed", "climb_speed", "altitude_gain", "intervals",
+    "coarse_intervals",
     "substeps", "weights", "pitch_min", "pitch_max", "hover_pitch_limit", "max_iterations", "time_limit",
     "tolerance", "target_tolerance", "hard_terminal", "barrier", "barrier_weight"};
 
@@ -116,6 +117,11 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
     field = static_cast<int>(x);
   };
   integer_option("intervals", base.intervals, 1);
+  if (g.contains("coarse_intervals")) {
+    int c = 0;
+    integer_option("coarse_intervals", c, 0);
+    base.coarse_intervals = c;
+  }
   integer_option("substeps", base.substeps, 1);
   integer_option("max_iterations", base.max_iterations, 1);
   for (auto [k, field, degrees] : {std::tuple{"pitch_min", &base.pitch_min, true}, {"pitch_max", &base.pitch_max, true},

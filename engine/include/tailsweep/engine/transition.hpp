@@ -68,6 +68,12 @@ struct TransitionOptions {
   model::ActuatorMode actuator = model::ActuatorMode::kLag;
   model::State<double> initial{};    ///< X(0); x, z usually 0
   int intervals = 20;                ///< n, piecewise-constant command intervals
+  /// Without a warm start, first solve with this many intervals (same step
+  /// size) and start the n-interval problem from that answer; 0: off; none:
+  /// the objective's default (5 for forward, flight and hover objectives,
+  /// where it is faster and finds better minima; off for backward ones,
+  /// where it finds worse ones).
+  std::optional<int> coarse_intervals;
   int substeps = 5;                  ///< N_t RK4 steps per interval
   double final_airspeed = 12.0;      ///< forward J1/J2, forward flight target, m/s
   double climb_speed = -8.0;         ///< hover climb target w_f (< 0 climbs), m/s
@@ -143,7 +149,8 @@ struct TransitionSetup {
 TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOptions& o);
 
 /// Solves one transition. `warm_start` (same interval count) replaces the
-/// default guess. Never throws for an expected failure: the status says.
+/// default guess and the coarse first solve. Never throws for an expected
+/// failure: the status says.
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o,
                                   const Commands* warm_start = nullptr);
 
