@@ -120,6 +120,7 @@ void summarise(const Problem& p, const std::vector<double>& x, TransitionResult&
     r.alpha_in_max = std::max(r.alpha_in_max, std::abs(t.alpha_in[i]));
     r.alpha_out_max = std::max(r.alpha_out_max, std::abs(t.alpha_out[i]));
     r.q_max = std::max(r.q_max, std::abs(t.state[i][model::kQ]));
+    r.tail_first = r.tail_first || t.state[i][model::kW] > 0;
   }
   Evaluation e;
   internal::evaluate(p, x, false, e);

@@ -375,6 +375,11 @@ constexpr CaseVariable<std::uint8_t> kCaseFeasible{
 constexpr std::array<std::uint8_t, 2> kFeasibleFlagValues{0, 1};
 constexpr std::string_view kFeasibleFlagMeanings = "infeasible feasible";
 
+constexpr CaseVariable<std::uint8_t> kCaseTailFirst{
+    "tail_first", {"1", "some sample has axial inflow u_a < 0, where momentum theory does not hold (1)"},
+    std::nullopt, [](const TransitionCase& c) -> std::uint8_t { return c.result.tail_first ? 1 : 0; }};
+constexpr std::string_view kTailFirstFlagMeanings = "no_tail_first_flow tail_first_flow";
+
 constexpr CaseVariable<std::int8_t> kCaseStatus{
     "status", {"1", "outcome of the transition optimisation"}, 0,
     [](const TransitionCase& c) { return static_cast<std::int8_t>(c.result.status); }};
@@ -885,6 +890,8 @@ void SweepWriter::Impl::write_transitions(const std::vector<std::int32_t>& messa
   for (const auto& variable : kCaseSummary) write_case_variable(group, c, variable, cases_);
   Handle feasible = write_case_variable(group, c, kCaseFeasible, cases_);
   set_flags<std::uint8_t>(feasible.id(), kFeasibleFlagValues, kFeasibleFlagMeanings);
+  Handle tail_first = write_case_variable(group, c, kCaseTailFirst, cases_);
+  set_flags<std::uint8_t>(tail_first.id(), kFeasibleFlagValues, kTailFirstFlagMeanings);
   Handle status = write_case_variable(group, c, kCaseStatus, cases_);
   set_flags<std::int8_t>(status.id(), flag_values<std::int8_t>(kTransitionStatuses),
                          transition_status_meanings());

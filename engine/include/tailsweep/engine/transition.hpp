@@ -131,6 +131,8 @@ struct TransitionResult {
   double alpha_in_max = 0, alpha_out_max = 0;  ///< max |alpha|, rad
   double q_max = 0;                    ///< max |q|, rad/s
   bool feasible = false;               ///< every bound and path constraint held
+  bool tail_first = false;             ///< some sample has u_a = -w < 0 (vortex ring:
+                                       ///< momentum theory, eq. 2.2, does not hold there)
   double objective_value = 0;
   int iterations = 0;                  ///< optimiser iterations (gradient evaluations)
   int evaluations = 0;                 ///< simulations
