@@ -368,6 +368,10 @@ void write_chunk(hid_t dataset, std::span<const hsize_t> offset, std::span<const
                offset.data(), bytes.size(), bytes.data());
 }
 
+void extend_dataset(hid_t dataset, std::span<const hsize_t> dims) {
+  call_checked("H5Dset_extent " + object_name(dataset), H5Dset_extent, dataset, dims.data());
+}
+
 Handle write_string_dataset(hid_t location, const std::string& name, std::string_view text) {
   Handle type = vlen_string_type();
   Handle dataset = create_dataset(location, name, type.id(), {}, nullptr);
@@ -376,6 +380,19 @@ Handle write_string_dataset(hid_t location, const std::string& name, std::string
   const Handle dxpl = write_transfer_plist();
   call_checked("H5Dwrite " + name, H5Dwrite, dataset.id(), type.id(), H5S_ALL, H5S_ALL, dxpl.id(),
                &pointer);
+  return dataset;
+}
+
+Handle write_string_array(hid_t location, const std::string& name, std::span<const std::string> texts) {
+  Handle type = vlen_string_type();
+  const hsize_t size = texts.size();
+  Handle dataset = create_dataset(location, name, type.id(), {&size, 1}, nullptr);
+  if (texts.empty()) return dataset;
+  std::vector<const char*> pointers;
+  for (const std::string& text : texts) pointers.push_back(text.c_str());
+  const Handle dxpl = write_transfer_plist();
+  call_checked("H5Dwrite " + name, H5Dwrite, dataset.id(), type.id(), H5S_ALL, H5S_ALL, dxpl.id(),
+               pointers.data());
   return dataset;
 }
 

@@ -8,7 +8,8 @@ tailsweep_test(outputs/transition_file_test.cpp LIBS tailsweep::outputs)
 # A small synthetic sweep file, read back by the Python reader test and drawn
 # by the plot scripts (all must also work on files from a real run).
 add_executable(write_synthetic_file write_synthetic_file.cpp)
-target_link_libraries(write_synthetic_file PRIVATE tailsweep::outputs tailsweep_settings)
+# GTest for test_support.hpp (TempFile); the program has its own main().
+target_link_libraries(write_synthetic_file PRIVATE tailsweep::outputs tailsweep_settings GTest::gtest)
 set(_synthetic_file ${CMAKE_CURRENT_BINARY_DIR}/synthetic.h5)
 add_test(NAME outputs.write_synthetic_file COMMAND write_synthetic_file ${_synthetic_file})
 set_tests_properties(outputs.write_synthetic_file PROPERTIES FIXTURES_SETUP outputs_synthetic_file)

@@ -8,29 +8,18 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <limits>
 #include <numeric>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "test_support.hpp"
+
 namespace tailsweep::outputs {
 namespace {
 
-/// A file path in the test temporary directory, removed at scope exit.
-class TempFile {
- public:
-  TempFile()
-      : path_(std::filesystem::path(testing::TempDir()) /
-              (std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) +
-               ".h5")) {}
-  ~TempFile() { std::filesystem::remove(path_); }
-  std::string path() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using test::TempFile;
 
 /// Open HDF5 objects of every file (0 when nothing leaked).
 ssize_t open_object_count() { return H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL); }

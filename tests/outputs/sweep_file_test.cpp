@@ -10,14 +10,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <map>
-#include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "tailsweep/outputs/h5.hpp"
+#include "test_support.hpp"
 
 namespace tailsweep::outputs {
 namespace {
@@ -26,20 +25,8 @@ using engine::Envelope;
 using engine::TrimPoint;
 using engine::TrimStatus;
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-class TempFile {
- public:
-  TempFile()
-      : path_(std::filesystem::path(testing::TempDir()) /
-              (std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) +
-               ".h5")) {}
-  ~TempFile() { std::filesystem::remove(path_); }
-  std::string path() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using test::kDegPerRad;
+using test::TempFile;
 
 DesignTable two_designs() {
   DesignTable designs;
@@ -73,22 +60,7 @@ std::vector<TrimPoint> synthetic_column(std::size_t d, std::size_t a, std::size_
   return column;
 }
 
-RunInfo run_info() {
-  RunInfo info;
-  info.title = "test sweep";
-  info.source = "tailsweep 0.1.0 (test)";
-  info.spec_json = R"({"grid": "small"})";
-  info.vehicle_json = R"({"m": 0.87})";
-  info.build = "g++ -O2";
-  info.host = "testhost";
-  info.started = "2024-01-01T00:00:00Z";
-  info.finished = "2024-01-01T00:01:00Z";
-  info.seed = 42;
-  info.threads = 2;
-  info.wall_s = 60.0;
-  info.job_counts = {{"trimmed", 10}, {"no_trim", 3}};
-  return info;
-}
+RunInfo run_info() { return test::test_run_info("test sweep"); }
 
 /// Names of the links of `group` in creation order.
 std::vector<std::string> links_in_creation_order(hid_t group) {

@@ -9,9 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <memory>
-#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -20,6 +18,7 @@
 
 #include "tailsweep/outputs/h5.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
+#include "test_support.hpp"
 
 namespace tailsweep::outputs {
 namespace {
@@ -28,20 +27,8 @@ using engine::Objective;
 using engine::TransitionStatus;
 using model::ActuatorMode;
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-class TempFile {
- public:
-  TempFile()
-      : path_(std::filesystem::path(testing::TempDir()) /
-              (std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) +
-               ".h5")) {}
-  ~TempFile() { std::filesystem::remove(path_); }
-  std::string path() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using test::kDegPerRad;
+using test::TempFile;
 
 DesignTable two_designs() {
   DesignTable designs;
@@ -55,11 +42,7 @@ DesignTable two_designs() {
 StaticAxes small_axes() { return {{-90.0, 0.0}, {0.0, 10.0}}; }
 
 RunInfo run_info(bool complete = true) {
-  RunInfo info;
-  info.title = "transition test";
-  info.source = "tailsweep 0.1.0 (test)";
-  info.started = "2024-01-01T00:00:00Z";
-  info.finished = "2024-01-01T00:01:00Z";
+  RunInfo info = test::test_run_info("transition test");
   info.complete = complete;
   return info;
 }

@@ -17,6 +17,7 @@
 
 #include "tailsweep/model/units.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -269,18 +270,11 @@ int main(int argc, char** argv) {
     });
     for (std::thread& worker : workers) worker.join();
 
-    outputs::RunInfo info;
-    info.title = "synthetic static envelope (tests/outputs/write_synthetic_file.cpp)";
+    outputs::RunInfo info = outputs::test::test_run_info(
+        "synthetic static envelope (tests/outputs/write_synthetic_file.cpp)");
     info.source = "tailsweep write_synthetic_file";
     info.spec_json = R"({"static": {"pitch_deg": [-100, 10, 5], "airspeed_mps": [0, 26, 7]}})";
     info.vehicle_json = R"({"m": 0.87, "T_cap": 6.25})";
-    info.build = "test build";
-    info.host = "localhost";
-    info.started = "2024-01-01T00:00:00Z";
-    info.finished = "2024-01-01T00:00:01Z";
-    info.seed = 1;
-    info.threads = 2;
-    info.wall_s = 1.0;
     info.job_counts = {{"ok", 13}};  // 14 columns, one left unrun
     writer.finish(info);
   } catch (const std::exception& e) {

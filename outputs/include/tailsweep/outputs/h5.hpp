@@ -155,6 +155,10 @@ void write_hyperslab(hid_t dataset, std::span<const hsize_t> start, std::span<co
                             values.size());
 }
 
+/// Sets the extent of the chunked `dataset` to `dims` (one per axis, within
+/// its maximum extent), growing or shrinking it (H5Dset_extent).
+void extend_dataset(hid_t dataset, std::span<const hsize_t> dims);
+
 /// Stores one chunk, already encoded by all of the dataset's filters, at
 /// chunk `offset` (element coordinates of its first element), bypassing the
 /// filter pipeline (H5Dwrite_chunk).
@@ -171,6 +175,10 @@ Handle write_scalar_dataset(hid_t location, const std::string& name, T value) {
 /// Creates the scalar variable-length UTF-8 string dataset `name` holding
 /// `text` (netCDF-4 NC_STRING; no size limit, unlike attributes).
 Handle write_string_dataset(hid_t location, const std::string& name, std::string_view text);
+
+/// Creates the 1-D variable-length UTF-8 string dataset `name` (netCDF-4
+/// NC_STRING) holding `texts`, one element each; returns it (for attributes).
+Handle write_string_array(hid_t location, const std::string& name, std::span<const std::string> texts);
 
 // ---------------------------------------------------------------- attributes
 

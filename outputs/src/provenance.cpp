@@ -1,0 +1,71 @@
+// /provenance and the root attributes (provenance.hpp).
+#include "provenance.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "variables.hpp"
+
+namespace tailsweep::outputs::internal {
+namespace {
+
+constexpr std::string_view kFormatVersion = "1.0";
+
+/// Creates the scalar variable `name` with its units and long name.
+template <Numeric T>
+void write_scalar_variable(hid_t group, const std::string& name, T value, const Metadata& metadata) {
+  Handle variable = write_scalar_dataset<T>(group, name, value);
+  set_attribute(variable.id(), "units", metadata.units);
+  set_attribute(variable.id(), "long_name", metadata.long_name);
+}
+
+/// Creates the scalar string variable `name` (text has no units).
+void write_text_variable(hid_t group, const std::string& name, std::string_view text,
+                         std::string_view long_name) {
+  Handle variable = write_string_dataset(group, name, text);
+  set_attribute(variable.id(), "long_name", long_name);
+}
+
+}  // namespace
+
+void validate_run_info(const RunInfo& info) {
+  for (const auto& [status, count] : info.job_counts) {
+    if (!is_valid_name(status)) {
+      throw std::invalid_argument("RunInfo.job_counts: status \"" + status +
+                                  "\" must be non-empty and without '/'");
+    }
+  }
+}
+
+void write_provenance(hid_t group, const RunInfo& info) {
+  write_text_variable(group, "spec_json", info.spec_json, "sweep specification as run (JSON)");
+  write_text_variable(group, "vehicle_json", info.vehicle_json,
+                      "base vehicle, keys of docs/model.md section 7 (JSON)");
+  write_text_variable(group, "build", info.build, "compiler and flags of the build");
+  write_text_variable(group, "host", info.host, "host that ran the sweep");
+  // Counts and times are scalar variables rather than attributes, so that
+  // xarray shows them with their units next to the texts.
+  write_scalar_variable<std::int32_t>(group, "threads", info.threads, {"1", "worker threads"});
+  write_scalar_variable<std::int32_t>(group, "ranks", info.ranks, {"1", "MPI ranks"});
+  write_text_variable(group, "started", info.started, "start of the run, ISO 8601 UTC");
+  write_text_variable(group, "finished", info.finished, "end of the run, ISO 8601 UTC");
+  write_scalar_variable<double>(group, "wall_s", info.wall_s, {"s", "wall-clock time of the run"});
+  for (const auto& [status, count] : info.job_counts) {
+    const std::string long_name = "number of jobs that ended with status " + status;
+    write_scalar_variable<std::int64_t>(group, "jobs_" + status, count, {"1", long_name});
+  }
+}
+
+void write_root_attributes(hid_t file, const RunInfo& info) {
+  set_attribute(file, "Conventions", "CF-1.8");
+  set_attribute(file, "title", info.title);
+  set_attribute(file, "source", info.source);
+  set_attribute(file, "format_version", kFormatVersion);
+  set_attribute(file, "created", info.started);
+  set_attribute<std::uint64_t>(file, "seed", info.seed);
+  set_attribute(file, "run_status", info.complete ? "complete" : "partial");
+}
+
+}  // namespace tailsweep::outputs::internal

@@ -1,0 +1,174 @@
+// The /trajectories group (trajectories.hpp): the [obs] variable table,
+// trajectory encoding and the in-order, chunk-wise appending.
+#include "trajectories.hpp"
+
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "tailsweep/model/units.hpp"
+#include "variables.hpp"
+
+namespace tailsweep::outputs::internal {
+namespace {
+
+/// Trajectories are appended to /trajectories in whole chunks of this many
+/// samples (64 KiB of doubles); the remainder of the last one at finish().
+constexpr hsize_t kObsChunk = 8192;
+
+/// One sample of a trajectory: element `index` of each of its arrays.
+struct Sample {
+  const engine::Trajectory& trajectory;
+  std::size_t index;
+  const model::State<double>& state() const { return trajectory.state[index]; }
+};
+
+/// The [obs] variables of /trajectories; angles converted from rad to degree.
+constexpr std::array<Variable<double, Sample>, 16> kTrajectoryVariables{{
+    {"time", {"s", "time since the start of the transition"}, kNaN,
+     [](const Sample& s) { return s.trajectory.time[s.index]; }},
+    {"u", {"m s-1", "body-axis velocity u"}, kNaN, [](const Sample& s) { return s.state()[model::kU]; }},
+    {"w", {"m s-1", "body-axis velocity w"}, kNaN, [](const Sample& s) { return s.state()[model::kW]; }},
+    {"q", {"degree s-1", "pitch rate q"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.state()[model::kQ]); }},
+    {"x", {"m", "inertial position x (horizontal)"}, kNaN,
+     [](const Sample& s) { return s.state()[model::kX]; }},
+    {"z", {"m", "inertial position z (down)"}, kNaN,
+     [](const Sample& s) { return s.state()[model::kZ]; }},
+    {"h", {"m", "altitude h = -z"}, kNaN, [](const Sample& s) { return -s.state()[model::kZ]; }},
+    {"theta", {"degree", "pitch angle theta (0: hover, -90 degree: level flight)"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.state()[model::kTheta]); }},
+    {"V", {"m s-1", "airspeed V"}, kNaN, [](const Sample& s) { return s.trajectory.airspeed[s.index]; }},
+    {"alpha_in", {"degree", "angle of attack in the propeller slipstream"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.trajectory.alpha_in[s.index]); }},
+    {"alpha_out", {"degree", "free-stream angle of attack"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.trajectory.alpha_out[s.index]); }},
+    {"thrust_cmd", {"N", "commanded total thrust"}, kNaN,
+     [](const Sample& s) { return s.trajectory.thrust_cmd[s.index]; }},
+    {"thrust", {"N", "realised (acting) total thrust"}, kNaN,
+     [](const Sample& s) { return s.trajectory.thrust[s.index]; }},
+    {"thrust_limit", {"N", "largest thrust available at the sample"}, kNaN,
+     [](const Sample& s) { return s.trajectory.thrust_limit[s.index]; }},
+    {"elevon_cmd", {"degree", "commanded elevon deflection"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.trajectory.elevon_cmd[s.index]); }},
+    {"elevon", {"degree", "realised elevon deflection"}, kNaN,
+     [](const Sample& s) { return model::rad_to_deg(s.trajectory.elevon[s.index]); }},
+}};
+
+static_assert(kTrajectoryColumns == kTrajectoryVariables.size());
+
+/// Grows the 1-D dataset `dataset` of extent `size` by `values`.
+template <Numeric T>
+void append(hid_t dataset, hsize_t size, std::span<const T> values) {
+  const hsize_t grown = size + values.size();
+  extend_dataset(dataset, {&grown, 1});
+  const hsize_t extent = values.size();
+  write_hyperslab<T>(dataset, {&size, 1}, {&extent, 1}, values);
+}
+
+}  // namespace
+
+std::size_t sample_count(const engine::Trajectory& t, std::size_t case_index) {
+  const std::size_t n = t.time.size();
+  for (std::size_t size : {t.state.size(), t.thrust_cmd.size(), t.elevon_cmd.size(), t.thrust.size(),
+                           t.elevon.size(), t.thrust_limit.size(), t.alpha_in.size(),
+                           t.alpha_out.size(), t.airspeed.size()}) {
+    if (size != n) {
+      throw std::invalid_argument("submit_transition(case " + std::to_string(case_index) +
+                                  "): the trajectory's arrays must all have time.size() = " +
+                                  std::to_string(n) + " elements, one has " + std::to_string(size));
+    }
+  }
+  if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    throw std::invalid_argument("submit_transition(case " + std::to_string(case_index) +
+                                "): more than 2^31-1 samples");
+  }
+  return n;
+}
+
+EncodedTrajectory encode_trajectory(std::size_t case_index, const engine::Trajectory& t) {
+  EncodedTrajectory encoded{case_index, {}};
+  for (std::size_t k = 0; k < kTrajectoryVariables.size(); ++k) {
+    std::vector<double>& column = encoded.columns[k];
+    column.resize(t.time.size());
+    for (std::size_t i = 0; i < column.size(); ++i) column[i] = kTrajectoryVariables[k].value({t, i});
+  }
+  return encoded;
+}
+
+TrajectoriesGroup::TrajectoriesGroup(hid_t file, std::size_t n_cases) {
+  group_ = create_group(file, "trajectories");
+  const hid_t group = group_.id();
+  set_attribute(group, "featureType", "trajectory");
+  case_ = create_coordinate<std::int32_t>(group, "case", indices(n_cases),
+                                          {"1", "transition case index"});
+  DatasetOptions appended;  // extent 0, unlimited, grown a whole chunk at a time
+  appended.chunk_dims = {kObsChunk};
+  obs_ = create_coordinate<std::int64_t>(group, "obs", {},
+                                         {"1", "index of a trajectory sample"}, appended);
+  // CF contiguous ragged array: the samples of case k are the row_size[k]
+  // after those of cases 0..k-1.
+  row_size_ = create_variable<std::int32_t>(group, "row_size", {case_.id()},
+                                            {"1", "number of trajectory samples of the case"},
+                                            std::nullopt);
+  set_attribute(row_size_.id(), "sample_dimension", "obs");
+  row_start_ = create_variable<std::int64_t>(
+      group, "row_start", {case_.id()},
+      {"1", "index of the first sample of the case, the sum of the earlier row_size"},
+      std::nullopt);
+  for (std::size_t k = 0; k < kTrajectoryVariables.size(); ++k) {
+    const auto& variable = kTrajectoryVariables[k];
+    variables_[k] = create_variable<double>(group, variable.name, {obs_.id()}, variable.metadata,
+                                            variable.fill, appended);
+  }
+}
+
+void TrajectoriesGroup::receive(EncodedTrajectory trajectory) {
+  if (trajectory.case_index != next_case_) {
+    waiting_.emplace(trajectory.case_index, std::move(trajectory));
+    return;
+  }
+  stage(trajectory);
+  for (auto next = waiting_.begin(); next != waiting_.end() && next->first == next_case_;
+       next = waiting_.erase(next)) {
+    stage(next->second);
+  }
+  append_staged(false);
+}
+
+void TrajectoriesGroup::stage(EncodedTrajectory& trajectory) {
+  for (std::size_t k = 0; k < staged_.size(); ++k) {
+    staged_[k].insert(staged_[k].end(), trajectory.columns[k].begin(), trajectory.columns[k].end());
+  }
+  next_case_ = trajectory.case_index + 1;
+}
+
+void TrajectoriesGroup::append_staged(bool all) {
+  const hsize_t staged = staged_[0].size();
+  const hsize_t count = all ? staged : staged / kObsChunk * kObsChunk;
+  if (count == 0) return;
+  std::vector<std::int64_t> obs(count);
+  std::iota(obs.begin(), obs.end(), static_cast<std::int64_t>(obs_written_));
+  append<std::int64_t>(obs_.id(), obs_written_, obs);
+  for (std::size_t k = 0; k < staged_.size(); ++k) {
+    std::vector<double>& column = staged_[k];
+    append<double>(variables_[k].id(), obs_written_, std::span(column).first(count));
+    column.erase(column.begin(), column.begin() + static_cast<std::ptrdiff_t>(count));
+  }
+  obs_written_ += count;
+}
+
+void TrajectoriesGroup::finish(std::span<const std::int32_t> row_sizes) {
+  // The cases that never arrived have no samples: the waiting ones follow.
+  for (auto& [index, trajectory] : waiting_) stage(trajectory);
+  waiting_.clear();
+  append_staged(true);
+  std::vector<std::int64_t> row_start(row_sizes.size());
+  std::exclusive_scan(row_sizes.begin(), row_sizes.end(), row_start.begin(), std::int64_t{0});
+  write_dataset<std::int32_t>(row_size_.id(), row_sizes);
+  write_dataset<std::int64_t>(row_start_.id(), row_start);
+}
+
+}  // namespace tailsweep::outputs::internal
