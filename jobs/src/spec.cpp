@@ -119,16 +119,39 @@ void parse_trim(const Json& j, engine::TrimOptions& t) {
 
 std::size_t Spec::design_count() const {
   std::size_t n = 1;
-  for (const auto& a : design_axes) n *= a.values.size();
+  switch (combine) {
+    case Combine::kProduct:
+      for (const auto& a : design_axes) n *= a.values.size();
+      break;
+    case Combine::kZip:
+      if (!design_axes.empty()) n = design_axes.front().values.size();
+      break;
+    case Combine::kOneAtATime:  // the base vehicle, then every value alone
+      for (const auto& a : design_axes) n += a.values.size();
+      break;
+  }
   return n;
 }
 
 std::size_t Spec::point_count() const { return design_count() * pitch_rad.size() * airspeed_mps.size(); }
 
 double Spec::design_value(std::size_t k, std::size_t d) const {
+  const ParameterAxis& axis = design_axes[k];
+  switch (combine) {
+    case Combine::kZip:
+      return axis.values[d];
+    case Combine::kOneAtATime: {
+      std::size_t first = 1;  // design 0 is the base vehicle
+      for (std::size_t i = 0; i < k; ++i) first += design_axes[i].values.size();
+      if (d >= first && d < first + axis.values.size()) return axis.values[d - first];
+      return model::get_file_value(base_vehicle, *axis.parameter);
+    }
+    case Combine::kProduct:
+      break;
+  }
   std::size_t stride = 1;
   for (std::size_t i = k + 1; i < design_axes.size(); ++i) stride *= design_axes[i].values.size();
-  return design_axes[k].values[(d / stride) % design_axes[k].values.size()];
+  return axis.values[(d / stride) % axis.values.size()];
 }
 
 model::Vehicle Spec::design_vehicle(std::size_t d) const {
@@ -140,7 +163,7 @@ model::Vehicle Spec::design_vehicle(std::size_t d) const {
 
 Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (!j.is_object()) fail("(top level)", "a spec must be a JSON object");
-  check_keys(j, "", {"title", "seed", "vehicle", "axes", "trim", "transitions"});
+  check_keys(j, "", {"title", "seed", "vehicle", "axes", "combine", "trim", "transitions"});
   Spec s;
   s.source = j;
   if (j.contains("title")) {
@@ -184,6 +207,20 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
     for (double x : a.values) model::set_file_value(probe, *a.parameter, x, "spec: axes");
     s.design_axes.push_back(std::move(a));
   }
+  if (j.contains("combine")) {
+    const Json& c = j["combine"];
+    if (c == "product") s.combine = Combine::kProduct;
+    else if (c == "zip") s.combine = Combine::kZip;
+    else if (c == "one_at_a_time") s.combine = Combine::kOneAtATime;
+    else fail("combine", c.dump() + ": accepted: \"product\", \"zip\", \"one_at_a_time\"");
+  }
+  if (s.combine == Combine::kZip)
+    for (const ParameterAxis& a : s.design_axes)
+      if (a.values.size() != s.design_axes.front().values.size())
+        fail("axes." + std::string(a.parameter->key),
+             std::to_string(a.values.size()) + " values, but zipped axes need equal lengths (axes." +
+                 std::string(s.design_axes.front().parameter->key) + " has " +
+                 std::to_string(s.design_axes.front().values.size()) + ")");
   const double points = static_cast<double>(s.design_count()) * static_cast<double>(s.pitch_rad.size()) *
                         static_cast<double>(s.airspeed_mps.size());
   if (!o.allow_large && points > static_cast<double>(o.max_points)) {

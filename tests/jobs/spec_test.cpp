@@ -51,6 +51,40 @@ TEST(Spec, DesignAxesFormAProductWithTheFirstAxisSlowest) {
   EXPECT_DOUBLE_EQ(s.design_vehicle(5).Cmq, -6);
 }
 
+TEST(Spec, OneAtATimeVariesEachParameterAloneAroundTheBaseVehicle) {
+  Json j = minimal();
+  j["combine"] = "one_at_a_time";
+  j["axes"]["m"] = {0.65, 1.09};
+  j["axes"]["Cmq"] = {-10, -6};
+  const Spec s = parse_spec(j);
+  ASSERT_EQ(s.design_count(), 5u);
+  const model::Vehicle base;
+  EXPECT_DOUBLE_EQ(s.design_vehicle(0).m, base.m);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(0).Cmq, base.Cmq);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(2).m, 1.09);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(2).Cmq, base.Cmq);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(3).m, base.m);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(3).Cmq, -10);
+  EXPECT_DOUBLE_EQ(s.design_value(0, 4), base.m);  // the file's design table shows the baseline
+}
+
+TEST(Spec, ZippedAxesVaryTogetherAndMustMatchInLength) {
+  Json j = minimal();
+  j["combine"] = "zip";
+  j["axes"]["m"] = {0.8, 0.9, 1.0};
+  j["axes"]["T_cap"] = {5.0, 5.5, 6.0};
+  const Spec s = parse_spec(j);
+  ASSERT_EQ(s.design_count(), 3u);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(1).m, 0.9);
+  EXPECT_DOUBLE_EQ(s.design_vehicle(1).T_cap, 5.5);
+  j["axes"]["T_cap"] = {5.0, 5.5};
+  EXPECT_NE(rejection(j).find("spec: axes.T_cap: 2 values, but zipped axes need equal lengths (axes.m has 3)"),
+            std::string::npos)
+      << rejection(j);
+  j["combine"] = "random";
+  EXPECT_NE(rejection(j).find("spec: combine: \"random\": accepted"), std::string::npos);
+}
+
 TEST(Spec, VehicleFileResolvesBesideTheSpecAndTakesOverrides) {
   const auto dir = std::filesystem::temp_directory_path() / "tailsweep_spec_test";
   std::filesystem::create_directories(dir);

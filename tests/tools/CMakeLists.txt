@@ -40,3 +40,15 @@ set_tests_properties(tools.python_reads_engine_file tools.plot_envelope_draws_en
                      PROPERTIES FIXTURES_REQUIRED tools_small_file)
 set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPERTIES
                      PASS_REGULAR_EXPRESSION "classified differently: 0 ")
+
+# The conceptual study end to end: one-at-a-time designs, transitions, figure.
+set(_concept ${CMAKE_CURRENT_BINARY_DIR}/concept.h5)
+add_test(NAME tools.conceptual_study_runs
+         COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/conceptual-study.json -o ${_concept} --overwrite -q)
+set_tests_properties(tools.conceptual_study_runs PROPERTIES FIXTURES_SETUP tools_concept_file
+                     PASS_REGULAR_EXPRESSION "13 jobs in .* s; transitions: converged 13")
+add_test(NAME tools.plot_conceptual_draws_the_study
+         COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_conceptual.py ${_concept}
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/concept.png)
+set_tests_properties(tools.plot_conceptual_draws_the_study PROPERTIES FIXTURES_REQUIRED tools_concept_file
+                     PASS_REGULAR_EXPRESSION "baseline .* converged")

@@ -29,6 +29,13 @@ struct TransitionCaseSpec {
   double target_value = 0;
 };
 
+/// How the design axes combine into designs.
+enum class Combine {
+  kProduct,     ///< every combination, first axis slowest
+  kZip,         ///< axes of equal length vary together
+  kOneAtATime,  ///< design 0 the base vehicle, then each value of each axis alone
+};
+
 /// A checked sweep spec.
 struct Spec {
   std::string title;
@@ -36,7 +43,8 @@ struct Spec {
   model::Vehicle base_vehicle;          ///< file + inline overrides
   std::vector<double> airspeed_mps;     ///< static grid, strictly increasing (empty: none)
   std::vector<double> pitch_rad;        ///< static grid, strictly increasing (empty: none)
-  std::vector<ParameterAxis> design_axes;  ///< product of all, first axis slowest
+  std::vector<ParameterAxis> design_axes;
+  Combine combine = Combine::kProduct;
   engine::TrimOptions trim;
   std::vector<TransitionCaseSpec> transitions;  ///< cases run for every design
   nlohmann::ordered_json source;        ///< the spec as written (provenance)
@@ -47,7 +55,7 @@ struct Spec {
   /// Transition cases of the whole sweep: designs x transitions; case
   /// design * transitions.size() + k is case k of that design.
   std::size_t transition_count() const { return design_count() * transitions.size(); }
-  /// Vehicle of design `d` (0-based, product order, first axis slowest).
+  /// Vehicle of design `d` (0-based, in the order of `combine`).
   model::Vehicle design_vehicle(std::size_t d) const;
   /// Value (file units) of design axis `k` at design `d`.
   double design_value(std::size_t k, std::size_t d) const;
