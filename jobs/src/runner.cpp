@@ -11,12 +11,15 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "build_info.hpp"
+#include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/jobs/progress.hpp"
@@ -95,6 +98,8 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   std::vector<std::vector<std::uint8_t>> trimmed(n_design, std::vector<std::uint8_t>(n_pitch * n_air, 0));
   std::vector<std::array<std::int64_t, 5>> counts(n_static, std::array<std::int64_t, 5>{});
   std::vector<engine::TransitionStatus> case_status(n_cases, engine::TransitionStatus::kNotRun);
+  // Each case's (airspeed, pitch) path, for the static-versus-dynamic comparison.
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> paths(n_static ? n_cases : 0);
 
   std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
   std::optional<Progress> progress;
@@ -117,6 +122,10 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
       out.result.message = e.what();
     }
     case_status[c] = out.result.status;
+    if (!paths.empty()) {
+      paths[c].first = out.result.trajectory.airspeed;
+      for (const auto& s : out.result.trajectory.state) paths[c].second.push_back(s[model::kTheta]);
+    }
     writer.submit_transition(c, out);
     if (progress) progress->add(1);
   };
@@ -154,6 +163,12 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
 
   for (std::size_t d = 0; d < n_design && n_static; ++d)
     writer.submit_envelope(d, engine::extract_envelope(trimmed[d], axes.pitch_deg, spec.airspeed_mps));
+  for (std::size_t c = 0; c < paths.size(); ++c) {
+    if (paths[c].first.empty()) continue;  // the case failed before it had a trajectory
+    const std::size_t d = c / spec.transitions.size();
+    writer.submit_comparison(c, engine::compare_with_envelope(paths[c].first, paths[c].second, trimmed[d],
+                                                              spec.pitch_rad, spec.airspeed_mps));
+  }
 
   RunSummary summary;
   summary.jobs = n_jobs;

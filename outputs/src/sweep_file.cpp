@@ -11,6 +11,7 @@
 
 #include <tbb/concurrent_queue.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <exception>
@@ -24,6 +25,7 @@
 #include <variant>
 #include <vector>
 
+#include "comparison_group.hpp"
 #include "designs.hpp"
 #include "provenance.hpp"
 #include "static_group.hpp"
@@ -75,9 +77,10 @@ struct SweepWriter::Impl {
 
   tbb::concurrent_bounded_queue<std::optional<std::variant<EncodedBlock, EncodedTrajectory>>>
       queue_;  // nullopt: stop
-  std::mutex mutex_;  // guards error_, envelopes_, cases_, row_sizes_
+  std::mutex mutex_;  // guards error_, envelopes_, cases_, comparisons_, row_sizes_
   std::exception_ptr error_;
   std::vector<std::optional<engine::Envelope>> envelopes_;
+  std::vector<std::optional<engine::Comparison>> comparisons_;  // rows of /comparison
   std::vector<std::optional<TransitionCase>> cases_;  // rows of /transitions, trajectories cleared
   std::vector<std::int32_t> row_sizes_;               // samples of each case's trajectory
   std::atomic<bool> accepting_{true};  // until finish() or the destructor begins
@@ -101,6 +104,7 @@ SweepWriter::Impl::Impl(const std::string& path, const DesignTable& designs,
   queue_.set_capacity(static_cast<std::ptrdiff_t>(queue_capacity));
   envelopes_.resize(n_designs_);
   cases_.resize(n_cases_);
+  comparisons_.resize(n_cases_);
   row_sizes_.assign(n_cases_, 0);
 
   file_ = create_file(path);
@@ -151,6 +155,8 @@ void SweepWriter::Impl::write_transition_groups() {
   if (!trajectories_) return;  // no transition cases, or closed already
   trajectories_->finish(row_sizes_);
   internal::write_transition_rows(file_.id(), transitions_.id(), cases_);
+  if (std::any_of(comparisons_.begin(), comparisons_.end(), [](const auto& c) { return c.has_value(); }))
+    internal::write_comparison(file_.id(), comparisons_);
 }
 
 void SweepWriter::Impl::check_accepting(const char* caller) {
@@ -265,6 +271,16 @@ void SweepWriter::submit_transition(std::size_t case_index, const TransitionCase
     impl_->row_sizes_[case_index] = static_cast<std::int32_t>(samples);
   }
   impl_->queue_.push(std::move(encoded));
+}
+
+void SweepWriter::submit_comparison(std::size_t case_index, const engine::Comparison& c) {
+  if (case_index >= impl_->n_cases_) {
+    throw std::invalid_argument("submit_comparison(case " + std::to_string(case_index) + "): the file has " +
+                                std::to_string(impl_->n_cases_) + " cases");
+  }
+  impl_->check_accepting("submit_comparison");
+  const std::lock_guard lock(impl_->mutex_);
+  impl_->comparisons_[case_index] = c;
 }
 
 void SweepWriter::finish(const RunInfo& info) {

@@ -117,21 +117,6 @@ constexpr std::array<CaseVariable<double>, 2> kCaseCost{{
      [](const TransitionCase& c) { return c.result.objective_value; }},
 }};
 
-/// Creates the [case] variable of `variable` over the coordinate `cases` and
-/// writes it: the value of each recorded row, the fill value (or 0) where a
-/// case was never submitted.
-template <class T>
-Handle write_case_variable(hid_t group, hid_t cases, const CaseVariable<T>& variable,
-                           const std::vector<std::optional<TransitionCase>>& rows) {
-  std::vector<T> values(rows.size());
-  std::ranges::transform(rows, values.begin(), [&](const std::optional<TransitionCase>& row) {
-    return row ? variable.value(*row) : variable.fill.value_or(T{});
-  });
-  Handle dataset = create_variable<T>(group, variable.name, {cases}, variable.metadata, variable.fill);
-  write_dataset<T>(dataset.id(), values);
-  return dataset;
-}
-
 /// Creates /messages under `file` from the distinct non-empty messages, in
 /// order of first appearance by case index; returns each case's message_id
 /// (-1: none).
@@ -166,19 +151,19 @@ void write_transition_rows(hid_t file, hid_t group,
   Handle cases = create_coordinate<std::int32_t>(group, "case", indices(n_cases),
                                                  {"1", "transition case index"});
   const hid_t c = cases.id();
-  write_case_variable(group, c, kCaseDesign, rows);
-  Handle objective = write_case_variable(group, c, kCaseObjective, rows);
+  write_row_variable(group, c, kCaseDesign, rows);
+  Handle objective = write_row_variable(group, c, kCaseObjective, rows);
   set_flags<std::int8_t>(objective.id(), flag_values<std::int8_t>(engine::kObjectiveNames.size()),
                          joined(engine::kObjectiveNames));
-  Handle actuator = write_case_variable(group, c, kCaseActuator, rows);
+  Handle actuator = write_row_variable(group, c, kCaseActuator, rows);
   set_flags<std::int8_t>(actuator.id(), flag_values<std::int8_t>(kActuatorModes), actuator_meanings());
-  for (const auto& variable : kCaseInitial) write_case_variable(group, c, variable, rows);
-  for (const auto& variable : kCaseSummary) write_case_variable(group, c, variable, rows);
-  Handle feasible = write_case_variable(group, c, kCaseFeasible, rows);
+  for (const auto& variable : kCaseInitial) write_row_variable(group, c, variable, rows);
+  for (const auto& variable : kCaseSummary) write_row_variable(group, c, variable, rows);
+  Handle feasible = write_row_variable(group, c, kCaseFeasible, rows);
   set_flags<std::uint8_t>(feasible.id(), kFeasibleFlagValues, kFeasibleFlagMeanings);
-  Handle tail_first = write_case_variable(group, c, kCaseTailFirst, rows);
+  Handle tail_first = write_row_variable(group, c, kCaseTailFirst, rows);
   set_flags<std::uint8_t>(tail_first.id(), kFeasibleFlagValues, kTailFirstFlagMeanings);
-  Handle status = write_case_variable(group, c, kCaseStatus, rows);
+  Handle status = write_row_variable(group, c, kCaseStatus, rows);
   set_flags<std::int8_t>(status.id(), flag_values<std::int8_t>(kTransitionStatuses),
                          transition_status_meanings());
   // -1 (no message) is written for every case without one; no _FillValue.
@@ -186,8 +171,8 @@ void write_transition_rows(hid_t file, hid_t group,
       group, "message_id", {c}, {"1", "index of the case's message in /messages/text, -1: none"},
       std::nullopt);
   write_dataset<std::int32_t>(message_id.id(), message_ids);
-  for (const auto& variable : kCaseCounts) write_case_variable(group, c, variable, rows);
-  for (const auto& variable : kCaseCost) write_case_variable(group, c, variable, rows);
+  for (const auto& variable : kCaseCounts) write_row_variable(group, c, variable, rows);
+  for (const auto& variable : kCaseCost) write_row_variable(group, c, variable, rows);
 
   // Piecewise-constant commands [case, interval], NaN beyond a case's intervals.
   std::size_t n_intervals = 0;

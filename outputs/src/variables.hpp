@@ -109,4 +109,18 @@ void set_flags(hid_t variable, std::span<const T> values, std::string_view meani
   set_attribute(variable, "flag_meanings", meanings);
 }
 
+/// Creates the variable of `variable` over the 1-D coordinate `scale` and
+/// writes it: the value of each recorded row, the fill value (or 0) where a
+/// row was never submitted.
+template <class T, class Row>
+Handle write_row_variable(hid_t group, hid_t scale, const Variable<T, Row>& variable,
+                          const std::vector<std::optional<Row>>& rows) {
+  std::vector<T> values(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    values[i] = rows[i] ? variable.value(*rows[i]) : variable.fill.value_or(T{});
+  Handle dataset = create_variable<T>(group, variable.name, {scale}, variable.metadata, variable.fill);
+  write_dataset<T>(dataset.id(), values);
+  return dataset;
+}
+
 }  // namespace tailsweep::outputs::internal

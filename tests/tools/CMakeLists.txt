@@ -52,3 +52,19 @@ add_test(NAME tools.plot_conceptual_draws_the_study
                  -o ${CMAKE_CURRENT_BINARY_DIR}/concept.png)
 set_tests_properties(tools.plot_conceptual_draws_the_study PROPERTIES FIXTURES_REQUIRED tools_concept_file
                      PASS_REGULAR_EXPRESSION "baseline .* converged")
+
+# Static versus dynamic end to end: envelope, 54 transitions, /comparison, figure.
+set(_svd ${CMAKE_CURRENT_BINARY_DIR}/static-vs-dynamic.h5)
+add_test(NAME tools.static_vs_dynamic_runs
+         COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/static-vs-dynamic.json -o ${_svd} --overwrite -q)
+set_tests_properties(tools.static_vs_dynamic_runs PROPERTIES FIXTURES_SETUP tools_svd_file
+                     PASS_REGULAR_EXPRESSION "354 jobs in .* s; trims: .*; transitions: converged")
+add_test(NAME tools.plot_comparison_draws_the_overlay
+         COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_comparison.py ${_svd}
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/static-vs-dynamic.png)
+add_test(NAME tools.python_reads_comparison_file
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py ${_svd})
+set_tests_properties(tools.plot_comparison_draws_the_overlay tools.python_reads_comparison_file
+                     PROPERTIES FIXTURES_REQUIRED tools_svd_file)
+set_tests_properties(tools.plot_comparison_draws_the_overlay PROPERTIES
+                     PASS_REGULAR_EXPRESSION "forward_J1 +cases +9 +outside fraction")

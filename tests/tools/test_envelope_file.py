@@ -44,9 +44,9 @@ STATIC_COORDINATES = {"design": "1", "pitch": "degree", "airspeed": "m s-1", "bo
 STATUS_MEANINGS = ["not_run", "trimmed", "no_trim", "undecided", "error"]
 ORDER_FLAGS = h5py.h5p.CRT_ORDER_TRACKED | h5py.h5p.CRT_ORDER_INDEXED
 GROUPS = ("/", "provenance", "designs", "static")
-# Groups of the transition work, in layout order: present only in sweeps with
-# transition cases (/comparison is not written yet).
-TRANSITION_GROUPS = ("transitions", "trajectories", "comparison", "messages")
+# Groups of the transition work, in creation order: present only in sweeps
+# with transition cases (/comparison only where they have a static grid too).
+TRANSITION_GROUPS = ("transitions", "trajectories", "messages", "comparison")
 TRANSITION_VARIABLES = {
     "design": "1", "objective": "1", "actuator_mode": "1", "u0": "m s-1", "w0": "m s-1",
     "q0": "degree s-1", "x0": "m", "z0": "m", "theta0": "degree", "target": "1", "t_final": "s",
@@ -210,6 +210,24 @@ class Hdf5Layout(unittest.TestCase):
             with self.subTest(name=name):
                 self.assertEqual(provenance[name].shape, ())
                 self.assertIsNotNone(h5py.check_string_dtype(provenance[name].dtype))
+
+
+class ComparisonGroup(unittest.TestCase):
+    """/comparison: static versus dynamic, one row per transition case."""
+
+    def setUp(self):
+        with h5py.File(PATH, "r") as f:
+            if "comparison" not in f:
+                self.skipTest("the file has no static-versus-dynamic comparison")
+
+    def test_comparison_rows_match_the_cases_with_units(self):
+        with open_group("comparison") as cmp, open_group("transitions") as t:
+            self.assertEqual(cmp.dims["case"], t.dims["case"])
+            units = {"start_inside": "1", "end_inside": "1", "outside_fraction": "1", "max_excursion": "degree"}
+            for name, unit in units.items():
+                self.assertEqual(cmp[name].attrs["units"], unit)
+            frac = cmp.outside_fraction.values
+            self.assertTrue(np.all((frac >= 0) & (frac <= 1)))
 
 
 class TransitionGroups(unittest.TestCase):

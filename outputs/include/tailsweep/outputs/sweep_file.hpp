@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
@@ -111,6 +112,12 @@ class SweepWriter {
   /// whose arrays differ in length; outputs::Error for an earlier failure of
   /// the writer thread.
   void submit_transition(std::size_t case_index, const TransitionCase& c);
+
+  /// Thread-safe. Records how case `case_index` runs relative to its
+  /// design's static envelope; written to /comparison at finish() (the group
+  /// exists when any case has one). Throws std::invalid_argument for a bad
+  /// index.
+  void submit_comparison(std::size_t case_index, const engine::Comparison& c);
 
   /// Drains the queue, writes envelopes, transition cases, provenance and
   /// root attributes, closes the file. Rethrows the first error of the writer thread.
