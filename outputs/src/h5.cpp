@@ -285,6 +285,18 @@ Handle create_group(hid_t location, const std::string& name) {
                      gcpl.id(), H5P_DEFAULT);
 }
 
+std::vector<std::string> link_names(hid_t group) {
+  std::vector<std::string> names;
+  const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  hsize_t index = 0;
+  call_checked("H5Literate", H5Literate, group, H5_INDEX_CRT_ORDER, H5_ITER_INC, &index,
+               static_cast<H5L_iterate_t>(collect), &names);
+  return names;
+}
+
 Handle open_group(hid_t location, const std::string& name) {
   return make_handle("H5Gopen2 " + name, H5Gopen2, location, name.c_str(), H5P_DEFAULT);
 }

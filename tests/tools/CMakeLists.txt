@@ -68,3 +68,10 @@ set_tests_properties(tools.plot_comparison_draws_the_overlay tools.python_reads_
                      PROPERTIES FIXTURES_REQUIRED tools_svd_file)
 set_tests_properties(tools.plot_comparison_draws_the_overlay PROPERTIES
                      PASS_REGULAR_EXPRESSION "forward_J1 +cases +9 +outside fraction")
+
+add_test(NAME tools.info_summarises_a_file COMMAND tailsweep info ${_out})
+set_tests_properties(tools.info_summarises_a_file PROPERTIES FIXTURES_REQUIRED tools_small_file
+                     PASS_REGULAR_EXPRESSION "small.h5: complete.*static: 2 design\\(s\\) x 23 pitch x 27 airspeed; .*trimmed")
+add_test(NAME tools.info_explains_a_file_that_is_not_hdf5 COMMAND tailsweep info ${_data}/bad-spec.json)
+set_tests_properties(tools.info_explains_a_file_that_is_not_hdf5 PROPERTIES
+                     PASS_REGULAR_EXPRESSION "tailsweep: error: H5Fopen .* Not an HDF5 file")

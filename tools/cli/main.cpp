@@ -1,6 +1,7 @@
 // The `tailsweep` command line: argument parsing and wiring only.
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "tailsweep/jobs/runner.hpp"
 #include "tailsweep/jobs/spec.hpp"
 #include "tailsweep/model/vehicle.hpp"
+#include "tailsweep/outputs/file_info.hpp"
 
 namespace {
 
@@ -21,6 +23,31 @@ jobs::Spec read_spec(const std::string& file, bool allow_large) {
   o.allow_large = allow_large;
   if (file.empty()) return jobs::parse_spec(nlohmann::ordered_json::parse(cli::kDefaultSpec), o);
   return jobs::load_spec(file, o);
+}
+
+void print_counts(const std::map<std::string, std::int64_t>& counts) {
+  for (const auto& [status, n] : counts) std::cout << " " << status << " " << n;
+  std::cout << "\n";
+}
+
+void print_info(const std::string& path, const outputs::FileInfo& f) {
+  std::cout << path << ": " << (f.complete() ? "complete" : "INCOMPLETE (run_status " + f.attributes.at("run_status") + ")")
+            << "\n";
+  for (const char* key : {"title", "source", "created", "format_version"})
+    std::cout << "  " << key << ": " << f.attributes.at(key) << "\n";
+  std::cout << "  groups:";
+  for (const auto& g : f.groups) std::cout << " /" << g;
+  std::cout << "\n";
+  if (f.pitches) {
+    std::cout << "  static: " << f.designs << " design(s) x " << f.pitches << " pitch x " << f.airspeeds
+              << " airspeed;";
+    print_counts(f.trim_counts);
+  }
+  if (f.cases) {
+    std::cout << "  transitions: " << f.cases << " case(s), " << f.samples << " trajectory samples;";
+    print_counts(f.case_counts);
+  }
+  for (const auto& [key, value] : f.provenance) std::cout << "  provenance " << key << ": " << value << "\n";
 }
 
 std::string default_output(const std::string& spec_file) {
@@ -50,6 +77,10 @@ int main(int argc, char** argv) {
   CLI::App* validate = app.add_subcommand("validate", "check a spec and print its job count");
   validate->add_option("SPEC", spec_file, "sweep spec (JSON)")->required()->check(CLI::ExistingFile);
   validate->add_flag("--allow-large", allow_large, "allow grids of more than 10^8 points");
+
+  std::string info_file;
+  CLI::App* info = app.add_subcommand("info", "summarise what a sweep file holds and whether it is complete");
+  info->add_option("FILE", info_file, "sweep file (HDF5)")->required()->check(CLI::ExistingFile);
 
   std::string vehicle_file;
   bool defaults = false;
@@ -82,6 +113,8 @@ int main(int argc, char** argv) {
                 << " pitch x " << spec.airspeed_mps.size() << " airspeed = " << spec.point_count()
                 << " trim points in " << jobs::static_job_count(spec) << " static jobs; "
                 << spec.transition_count() << " transition job(s)\n";
+    } else if (*info) {
+      print_info(info_file, outputs::read_file_info(info_file));
     } else if (*vehicle) {
       if (!defaults && vehicle_file.empty()) {
         std::cerr << "tailsweep vehicle: give --defaults or --check FILE\n";

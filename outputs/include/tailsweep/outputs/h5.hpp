@@ -91,6 +91,9 @@ Handle create_group(hid_t location, const std::string& name);
 /// Opens the existing group `name` (a path relative to `location`).
 Handle open_group(hid_t location, const std::string& name);
 
+/// Names of the links directly under `group`, in creation order.
+std::vector<std::string> link_names(hid_t group);
+
 // ---------------------------------------------------------------- datasets
 
 /// Storage of a new dataset. Every dataset of rank >= 1 is chunked with

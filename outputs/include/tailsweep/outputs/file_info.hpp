@@ -1,0 +1,28 @@
+// What a sweep file holds, read back for `tailsweep info`: root attributes,
+// groups, grid sizes, job counts by status and provenance.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tailsweep::outputs {
+
+struct FileInfo {
+  std::map<std::string, std::string> attributes;        ///< root attributes (title, source, run_status, ...)
+  std::vector<std::string> groups;                      ///< in creation order
+  std::size_t designs = 0, pitches = 0, airspeeds = 0;  ///< static grid (0 without one)
+  std::size_t cases = 0, samples = 0;                   ///< transition cases, trajectory samples
+  std::map<std::string, std::int64_t> trim_counts;      ///< static points by status
+  std::map<std::string, std::int64_t> case_counts;      ///< transition cases by status
+  std::map<std::string, std::string> provenance;        ///< scalar provenance entries, as text
+  bool complete() const;                                ///< run_status == "complete"
+};
+
+/// Reads the summary of a sweep file. Throws outputs::Error if it is not an
+/// HDF5 file (for example a file left by a killed writer) or lacks the
+/// root attributes of this layout, std::runtime_error naming what is missing.
+FileInfo read_file_info(const std::string& path);
+
+}  // namespace tailsweep::outputs

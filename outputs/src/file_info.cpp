@@ -1,0 +1,79 @@
+// Reading a sweep file's summary.
+#include "tailsweep/outputs/file_info.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "tailsweep/outputs/h5.hpp"
+
+namespace tailsweep::outputs {
+namespace {
+
+/// Counts of each flag meaning in the int8 `status` variable of `group`.
+std::map<std::string, std::int64_t> status_counts(hid_t group) {
+  const Handle status = open_dataset(group, "status");
+  const std::vector<int> values = read_dataset<int>(status.id());
+  const std::vector<int> flags = read_attribute<int>(status.id(), "flag_values");
+  std::istringstream meanings(read_string_attribute(status.id(), "flag_meanings"));
+  std::map<std::string, std::int64_t> counts;
+  for (int flag : flags) {
+    std::string name;
+    meanings >> name;
+    const auto n = std::count(values.begin(), values.end(), flag);
+    if (n > 0) counts[name] = n;
+  }
+  return counts;
+}
+
+std::size_t extent(hid_t group, const char* name) { return dataset_dims(open_dataset(group, name).id()).at(0); }
+
+}  // namespace
+
+bool FileInfo::complete() const {
+  const auto it = attributes.find("run_status");
+  return it != attributes.end() && it->second == "complete";
+}
+
+FileInfo read_file_info(const std::string& path) {
+  const Handle file = open_file(path);
+  FileInfo info;
+  for (const char* key : {"title", "source", "format_version", "created", "run_status"}) {
+    if (!has_attribute(file.id(), key))
+      throw std::runtime_error("'" + path + "' lacks the root attribute '" + key + "': not a tailsweep file");
+    info.attributes[key] = read_string_attribute(file.id(), key);
+  }
+  info.groups = link_names(file.id());
+  const auto has = [&](const char* g) { return std::find(info.groups.begin(), info.groups.end(), g) != info.groups.end(); };
+  if (has("static")) {
+    const Handle g = open_group(file.id(), "static");
+    info.designs = extent(g.id(), "design");
+    info.pitches = extent(g.id(), "pitch");
+    info.airspeeds = extent(g.id(), "airspeed");
+    info.trim_counts = status_counts(g.id());
+  }
+  if (has("transitions")) {
+    const Handle g = open_group(file.id(), "transitions");
+    info.cases = extent(g.id(), "case");
+    info.case_counts = status_counts(g.id());
+  }
+  if (has("trajectories")) info.samples = extent(open_group(file.id(), "trajectories").id(), "obs");
+  if (has("provenance")) {
+    const Handle g = open_group(file.id(), "provenance");
+    for (const std::string& name : link_names(g.id())) {
+      if (name == "spec_json" || name == "vehicle_json") continue;
+      const Handle d = open_dataset(g.id(), name);
+      const Handle type = make_handle("H5Dget_type", H5Dget_type, d.id());
+      if (H5Tget_class(type.id()) == H5T_STRING) {
+        info.provenance[name] = read_string_dataset(d.id());
+      } else {
+        std::ostringstream text;
+        text << read_dataset<double>(d.id()).at(0);
+        info.provenance[name] = text.str();
+      }
+    }
+  }
+  return info;
+}
+
+}  // namespace tailsweep::outputs
