@@ -85,7 +85,7 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   const std::size_t n_pitch = spec.pitch_rad.size();
   const std::size_t n_static = static_job_count(spec);
   const std::size_t n_cases = spec.transition_count();
-  const std::size_t n_jobs = n_cases + n_static;  // transitions first: the long jobs start early
+  const std::size_t n_jobs = n_cases + n_static;  // job j < n_cases: transition j; else a static column
 
   outputs::StaticAxes axes;
   axes.airspeed_mps = spec.airspeed_mps;
@@ -149,21 +149,25 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
 
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
+  std::atomic<std::size_t> done{0};
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_jobs, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t job = r.begin(); job != r.end(); ++job) {
+        if (options.stop && options.stop->load()) return;
         if (job < n_cases)
           run_transition(job);
         else
           run_column(job - n_cases);
+        done.fetch_add(1, std::memory_order_relaxed);
       }
     }, tbb::simple_partitioner());
   });
+  const bool complete = done.load() == n_jobs;
   progress.reset();
 
-  for (std::size_t d = 0; d < n_design && n_static; ++d)
+  for (std::size_t d = 0; d < n_design && n_static && complete; ++d)
     writer.submit_envelope(d, engine::extract_envelope(trimmed[d], axes.pitch_deg, spec.airspeed_mps));
-  for (std::size_t c = 0; c < paths.size(); ++c) {
+  for (std::size_t c = 0; c < paths.size() && complete; ++c) {
     if (paths[c].first.empty()) continue;  // the case failed before it had a trajectory
     const std::size_t d = c / spec.transitions.size();
     writer.submit_comparison(c, engine::compare_with_envelope(paths[c].first, paths[c].second, trimmed[d],
@@ -172,6 +176,8 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
 
   RunSummary summary;
   summary.jobs = n_jobs;
+  summary.jobs_done = done.load();
+  summary.complete = complete;
   std::array<std::int64_t, 5> total{};
   for (const auto& c : counts)
     for (int i = 0; i < 5; ++i) total[i] += c[i];
@@ -194,9 +200,10 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   info.wall_s = summary.wall_s;
   info.job_counts = summary.point_counts;
   for (const auto& [status, n] : summary.case_counts) info.job_counts["transition_" + status] = n;
-  info.complete = true;
+  info.complete = complete;
   writer.finish(info);
-  fs::rename(part, out_path);
+  summary.path = complete ? out_path : part;
+  if (complete) fs::rename(part, out_path);
   return summary;
 }
 

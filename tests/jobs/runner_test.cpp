@@ -113,6 +113,22 @@ TEST(Runner, AFailingDesignDoesNotStopTheSweep) {
   for (std::size_t i = per_design; i < status.size(); ++i) EXPECT_NE(status[i], 1.0);
 }
 
+TEST(Runner, AStopRequestSavesAPartialFileMarkedAsSuch) {
+  const fs::path out = temp_file("stopped.h5");
+  fs::remove(out.string() + ".part");
+  const std::atomic<bool> stop{true};
+  RunOptions o;
+  o.progress = false;
+  o.stop = &stop;
+  const RunSummary r = run_sweep(small_spec(), out.string(), o);
+  EXPECT_FALSE(r.complete);
+  EXPECT_LT(r.jobs_done, r.jobs);
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(out.string() + ".part"));
+  const outputs::Handle f = outputs::open_file(out.string() + ".part");
+  EXPECT_EQ(outputs::read_string_attribute(f.id(), "run_status"), "partial");
+}
+
 TEST(Runner, RefusesToOverwriteWithoutPermission) {
   const fs::path out = temp_file("exists.h5");
   run(small_spec(R"({})"), out, 1);

@@ -1,4 +1,6 @@
 // The `tailsweep` command line: argument parsing and wiring only.
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -16,6 +18,10 @@
 namespace {
 
 using namespace tailsweep;
+
+/// Set by SIGINT/SIGTERM: the run stops taking jobs and saves what finished.
+std::atomic<bool> g_stop{false};
+extern "C" void request_stop(int) { g_stop.store(true); }
 
 /// The spec file, or the embedded paper-envelope spec when none is given.
 jobs::Spec read_spec(const std::string& file, bool allow_large) {
@@ -99,8 +105,16 @@ int main(int argc, char** argv) {
       o.threads = threads;
       o.overwrite = overwrite;
       o.progress = !quiet;
+      o.stop = &g_stop;
+      std::signal(SIGINT, request_stop);
+      std::signal(SIGTERM, request_stop);
       const std::string out = out_file.empty() ? default_output(spec_file) : out_file;
       const jobs::RunSummary s = jobs::run_sweep(spec, out, o);
+      if (!s.complete) {
+        std::cerr << "tailsweep: interrupted after " << s.jobs_done << " of " << s.jobs
+                  << " jobs; the finished ones are in " << s.path << " (marked partial)\n";
+        return 130;
+      }
       std::cerr << "wrote " << out << ": " << s.jobs << " jobs in " << s.wall_s << " s";
       if (!s.point_counts.empty()) std::cerr << "; trims:";
       for (const auto& [status, n] : s.point_counts) std::cerr << " " << status << " " << n;

@@ -4,6 +4,7 @@
 // extracted per design, provenance recorded.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <ostream>
@@ -18,12 +19,18 @@ struct RunOptions {
   bool overwrite = false;      ///< replace an existing output file
   bool progress = true;        ///< progress line on `progress_stream`
   std::ostream* progress_stream = nullptr;  ///< nullptr: std::cerr
+  /// When set (e.g. from a SIGINT handler), no further job starts; the jobs
+  /// in flight finish and the file is closed as a partial run.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunSummary {
   std::map<std::string, std::int64_t> point_counts;  ///< trim points by status name
   std::map<std::string, std::int64_t> case_counts;   ///< transition cases by status name
   std::size_t jobs = 0;
+  std::size_t jobs_done = 0;     ///< < jobs when stopped early
+  bool complete = true;          ///< false: stopped early, the file is OUT.part, marked partial
+  std::string path;              ///< the file written
   double wall_s = 0;
 };
 
@@ -31,9 +38,9 @@ struct RunSummary {
 std::size_t static_job_count(const Spec& spec);
 
 /// Runs the spec and writes `out_path` (first as `out_path`.part, renamed
-/// when complete). Throws std::invalid_argument if the output exists and
-/// overwrite is off; a failing job never stops the sweep (its points get
-/// status `error`).
+/// when complete; a stopped run stays `.part`, marked partial). Throws
+/// std::invalid_argument if the output exists and overwrite is off; a
+/// failing job never stops the sweep (its points get status `error`).
 RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options = {});
 
 }  // namespace tailsweep::jobs
