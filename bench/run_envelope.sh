@@ -9,7 +9,7 @@ spec="${1:-$root/examples/paper-envelope.json}"
 runs="${2:-5}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-points=$("$bin" validate "$spec" | sed -n 's/.* = \([0-9]*\) trim points.*/\1/p')
+points=$("$bin" validate "$spec" | sed -n 's/.*static jobs: [0-9]* (\([0-9]*\) trim points.*/\1/p')
 for threads in 1 2; do
   best=""
   rss=0

@@ -44,6 +44,8 @@ std::string Progress::line() const {
                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
                 unit_.c_str(), pct, rate, unit_.c_str(), human_duration(t).c_str());
   std::string s = buf;
+  if (const std::uint64_t failed = failed_.load(std::memory_order_relaxed); failed > 0)
+    s += ", " + std::to_string(failed) + " failed";
   if (done < total_ && rate > 0) s += ", ETA " + human_duration(static_cast<double>(total_ - done) / rate);
   return s;
 }

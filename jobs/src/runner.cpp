@@ -67,6 +67,20 @@ std::vector<engine::TrimPoint> failed_column(std::size_t n) {
 
 }  // namespace
 
+std::uint64_t estimated_output_bytes(const Spec& spec) {
+  // Per trim point: 6 doubles, status, trimmed, iterations. Per trajectory
+  // sample: 16 doubles; per case row about 40 numbers plus 2 x n commands.
+  constexpr std::uint64_t kPerPoint = 6 * 8 + 1 + 1 + 4, kPerSample = 16 * 8, kPerCase = 40 * 8;
+  std::uint64_t bytes = static_cast<std::uint64_t>(spec.point_count()) * kPerPoint;
+  for (const TransitionCaseSpec& c : spec.transitions) {
+    const auto& o = c.options;
+    const std::uint64_t steps = static_cast<std::uint64_t>(o.intervals) *
+                                (o.substeps + (o.actuator == model::ActuatorMode::kDelay ? 1 : 0));
+    bytes += spec.design_count() * ((steps + 1) * kPerSample + kPerCase + 2 * 8 * o.intervals);
+  }
+  return bytes;
+}
+
 std::size_t static_job_count(const Spec& spec) {
   return spec.has_static() ? spec.design_count() * spec.airspeed_mps.size() : 0;
 }
@@ -127,7 +141,10 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
       for (const auto& s : out.result.trajectory.state) paths[c].second.push_back(s[model::kTheta]);
     }
     writer.submit_transition(c, out);
-    if (progress) progress->add(1);
+    if (progress) {
+      progress->add(1);
+      if (out.result.status != engine::TransitionStatus::kConverged) progress->add_failed(1);
+    }
   };
   const auto run_column = [&](std::size_t job) {
     const std::size_t d = job / n_air;
@@ -144,7 +161,11 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
       ++counts[job][static_cast<int>(column[p].status)];
     }
     writer.submit_static_column(d, a, std::move(column));
-    if (progress) progress->add(n_cases ? 1 : n_pitch);
+    if (progress) {
+      progress->add(n_cases ? 1 : n_pitch);
+      if (const std::int64_t errors = counts[job][static_cast<int>(engine::TrimStatus::kError)]; errors > 0)
+        progress->add_failed(static_cast<std::uint64_t>(errors));
+    }
   };
 
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();

@@ -14,7 +14,7 @@ set_tests_properties(tools.run_refuses_to_overwrite PROPERTIES FIXTURES_REQUIRED
 
 add_test(NAME tools.validate_counts_jobs COMMAND tailsweep validate ${_data}/small-envelope.json)
 set_tests_properties(tools.validate_counts_jobs PROPERTIES
-                     PASS_REGULAR_EXPRESSION "2 design\\(s\\) x 23 pitch x 27 airspeed = 1242 trim points in 54 static jobs; 0 transition job\\(s\\)")
+                     PASS_REGULAR_EXPRESSION "static jobs: 54 \\(1242 trim points: 2 design\\(s\\) x 23 pitch x 27 airspeed\\)\n  transition jobs: 0")
 
 add_test(NAME tools.validate_rejects_a_bad_spec COMMAND tailsweep validate ${_data}/bad-spec.json)
 set_tests_properties(tools.validate_rejects_a_bad_spec PROPERTIES

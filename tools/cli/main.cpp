@@ -123,10 +123,14 @@ int main(int argc, char** argv) {
       std::cerr << "\n";
     } else if (*validate) {
       const jobs::Spec spec = read_spec(spec_file, allow_large);
-      std::cout << spec_file << ": valid; " << spec.design_count() << " design(s) x " << spec.pitch_rad.size()
-                << " pitch x " << spec.airspeed_mps.size() << " airspeed = " << spec.point_count()
-                << " trim points in " << jobs::static_job_count(spec) << " static jobs; "
-                << spec.transition_count() << " transition job(s)\n";
+      std::cout << spec_file << ": valid\n"
+                << "  designs: " << spec.design_count() << "\n"
+                << "  static jobs: " << jobs::static_job_count(spec) << " (" << spec.point_count() << " trim points: "
+                << spec.design_count() << " design(s) x " << spec.pitch_rad.size() << " pitch x "
+                << spec.airspeed_mps.size() << " airspeed)\n"
+                << "  transition jobs: " << spec.transition_count() << " (" << spec.transitions.size()
+                << " per design)\n"
+                << "  output: about " << jobs::estimated_output_bytes(spec) / 1e6 << " MB uncompressed\n";
     } else if (*info) {
       print_info(info_file, outputs::read_file_info(info_file));
     } else if (*vehicle) {

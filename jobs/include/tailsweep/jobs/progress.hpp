@@ -24,6 +24,8 @@ class Progress {
 
   /// Thread-safe, lock-free.
   void add(std::uint64_t n) { done_.fetch_add(n, std::memory_order_relaxed); }
+  /// Counts failed units (shown as "N failed"); thread-safe, lock-free.
+  void add_failed(std::uint64_t n) { failed_.fetch_add(n, std::memory_order_relaxed); }
 
   /// The line as printed now (for tests).
   std::string line() const;
@@ -37,6 +39,7 @@ class Progress {
   std::chrono::milliseconds period_;
   std::chrono::steady_clock::time_point start_;
   std::atomic<std::uint64_t> done_{0};
+  std::atomic<std::uint64_t> failed_{0};
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;

@@ -34,6 +34,10 @@ struct RunSummary {
   double wall_s = 0;
 };
 
+/// Uncompressed size of the datasets a run of `spec` writes, bytes (the
+/// file is smaller: chunks are deflated).
+std::uint64_t estimated_output_bytes(const Spec& spec);
+
 /// Number of static jobs of a spec (designs x airspeeds; 0 without a grid).
 std::size_t static_job_count(const Spec& spec);
 
