@@ -22,6 +22,7 @@
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
+#include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/progress.hpp"
 #include "tailsweep/model/units.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
@@ -85,14 +86,25 @@ std::size_t static_job_count(const Spec& spec) {
   return spec.has_static() ? spec.design_count() * spec.airspeed_mps.size() : 0;
 }
 
-RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options) {
+namespace {
+
+/// The spec with its vehicle resolved to every parameter, so that a resume
+/// needs no vehicle file.
+std::string resolved_spec(const Spec& spec) {
+  nlohmann::ordered_json j = spec.source;
+  j["vehicle"] = model::vehicle_to_json(spec.base_vehicle);
+  return j.dump();
+}
+
+/// Runs every job of `spec` not in `preloaded` (which a resume reloaded from
+/// the journal), journals each finished one, writes the file.
+RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptions& options,
+                   JournalContents preloaded, Journal& journal) {
   namespace fs = std::filesystem;
-  if (fs::exists(out_path) && !options.overwrite)
-    throw std::invalid_argument("output '" + out_path + "' exists; pass --overwrite to replace it");
   const auto t0 = std::chrono::steady_clock::now();
   const std::string started = iso_utc_now();
   const std::string part = out_path + ".part";
-  if (fs::path(out_path).has_parent_path()) fs::create_directories(fs::path(out_path).parent_path());
+  std::size_t summary_reloaded = 0;
 
   const std::size_t n_design = spec.design_count();
   const std::size_t n_air = spec.airspeed_mps.size();
@@ -124,6 +136,36 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
                      std::chrono::milliseconds(tty ? 200 : 5000));
   }
 
+  // Bookkeeping of a finished job (computed now or reloaded): counts, the
+  // envelope flags, the comparison path, the writer, the journal, progress.
+  const auto record_transition = [&](std::size_t c, const outputs::TransitionCase& out, bool fresh) {
+    case_status[c] = out.result.status;
+    if (!paths.empty()) {
+      paths[c].first = out.result.trajectory.airspeed;
+      for (const auto& s : out.result.trajectory.state) paths[c].second.push_back(s[model::kTheta]);
+    }
+    if (fresh) journal.append_transition(c, out);
+    writer.submit_transition(c, out);
+    if (progress) {
+      progress->add(1);
+      if (out.result.status != engine::TransitionStatus::kConverged) progress->add_failed(1);
+    }
+  };
+  const auto record_column = [&](std::size_t job, std::vector<engine::TrimPoint> column, bool fresh) {
+    const std::size_t d = job / n_air;
+    const std::size_t a = job % n_air;
+    for (std::size_t p = 0; p < n_pitch; ++p) {
+      trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
+      ++counts[job][static_cast<int>(column[p].status)];
+    }
+    if (fresh) journal.append_column(n_cases + job, column);
+    writer.submit_static_column(d, a, std::move(column));
+    if (progress) {
+      progress->add(n_cases ? 1 : n_pitch);
+      if (const std::int64_t errors = counts[job][static_cast<int>(engine::TrimStatus::kError)]; errors > 0)
+        progress->add_failed(static_cast<std::uint64_t>(errors));
+    }
+  };
   const auto run_transition = [&](std::size_t c) {
     const std::size_t per_design = spec.transitions.size();
     const std::size_t d = c / per_design;
@@ -135,16 +177,7 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
       out.result.status = engine::TransitionStatus::kError;
       out.result.message = e.what();
     }
-    case_status[c] = out.result.status;
-    if (!paths.empty()) {
-      paths[c].first = out.result.trajectory.airspeed;
-      for (const auto& s : out.result.trajectory.state) paths[c].second.push_back(s[model::kTheta]);
-    }
-    writer.submit_transition(c, out);
-    if (progress) {
-      progress->add(1);
-      if (out.result.status != engine::TransitionStatus::kConverged) progress->add_failed(1);
-    }
+    record_transition(c, out, true);
   };
   const auto run_column = [&](std::size_t job) {
     const std::size_t d = job / n_air;
@@ -156,25 +189,33 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
     } catch (const std::exception&) {
       column = failed_column(n_pitch);
     }
-    for (std::size_t p = 0; p < n_pitch; ++p) {
-      trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
-      ++counts[job][static_cast<int>(column[p].status)];
-    }
-    writer.submit_static_column(d, a, std::move(column));
-    if (progress) {
-      progress->add(n_cases ? 1 : n_pitch);
-      if (const std::int64_t errors = counts[job][static_cast<int>(engine::TrimStatus::kError)]; errors > 0)
-        progress->add_failed(static_cast<std::uint64_t>(errors));
-    }
+    record_column(job, std::move(column), true);
   };
+
+  // Jobs a resume reloaded: recorded first, skipped below.
+  std::vector<char> finished(n_jobs, 0);
+  std::atomic<std::size_t> done{0};
+  for (auto& [job, c] : preloaded.transitions)
+    if (job < n_cases && !finished[job]) {
+      record_transition(job, c, false);
+      finished[job] = 1;
+      ++done;
+    }
+  for (auto& [job, column] : preloaded.columns)
+    if (job >= n_cases && job < n_jobs && column.size() == n_pitch && !finished[job]) {
+      record_column(job - n_cases, std::move(column), false);
+      finished[job] = 1;
+      ++done;
+    }
+  summary_reloaded = done.load();
 
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
-  std::atomic<std::size_t> done{0};
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_jobs, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t job = r.begin(); job != r.end(); ++job) {
         if (options.stop && options.stop->load()) return;
+        if (finished[job]) continue;
         if (job < n_cases)
           run_transition(job);
         else
@@ -185,6 +226,7 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   });
   const bool complete = done.load() == n_jobs;
   progress.reset();
+  journal.sync();
 
   for (std::size_t d = 0; d < n_design && n_static && complete; ++d)
     writer.submit_envelope(d, engine::extract_envelope(trimmed[d], axes.pitch_deg, spec.airspeed_mps));
@@ -198,6 +240,7 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   RunSummary summary;
   summary.jobs = n_jobs;
   summary.jobs_done = done.load();
+  summary.jobs_reloaded = summary_reloaded;
   summary.complete = complete;
   std::array<std::int64_t, 5> total{};
   for (const auto& c : counts)
@@ -226,6 +269,43 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   summary.path = complete ? out_path : part;
   if (complete) fs::rename(part, out_path);
   return summary;
+}
+
+}  // namespace
+
+std::string journal_path(const std::string& out_path) { return out_path + ".journal"; }
+
+RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options) {
+  if (std::filesystem::exists(out_path) && !options.overwrite)
+    throw std::invalid_argument("output '" + out_path + "' exists; pass --overwrite to replace it");
+  if (std::filesystem::path(out_path).has_parent_path())
+    std::filesystem::create_directories(std::filesystem::path(out_path).parent_path());
+  RunSummary s;
+  {
+    Journal journal(journal_path(out_path), spec.source.dump(), resolved_spec(spec));
+    s = execute(spec, out_path, options, {}, journal);
+  }
+  if (s.complete) std::filesystem::remove(journal_path(out_path));
+  return s;
+}
+
+RunSummary resume_sweep(const std::string& out_path, const RunOptions& options) {
+  const std::string jpath = journal_path(out_path);
+  if (!std::filesystem::exists(jpath)) {
+    if (std::filesystem::exists(out_path))
+      throw std::invalid_argument("'" + out_path + "' has no journal: it finished (tailsweep info shows it); nothing to resume");
+    throw std::invalid_argument("no run to resume at '" + out_path + "': neither it nor '" + jpath + "' exists");
+  }
+  JournalContents contents = Journal::read(jpath);
+  Spec spec = parse_spec(nlohmann::ordered_json::parse(contents.spec_resolved), SpecOptions{.allow_large = true});
+  spec.source = nlohmann::ordered_json::parse(contents.spec_source);
+  RunSummary s;
+  {
+    Journal journal(jpath);  // appends after the last intact record
+    s = execute(spec, out_path, options, std::move(contents), journal);
+  }
+  if (s.complete) std::filesystem::remove(jpath);
+  return s;
 }
 
 }  // namespace tailsweep::jobs

@@ -75,3 +75,12 @@ set_tests_properties(tools.info_summarises_a_file PROPERTIES FIXTURES_REQUIRED t
 add_test(NAME tools.info_explains_a_file_that_is_not_hdf5 COMMAND tailsweep info ${_data}/bad-spec.json)
 set_tests_properties(tools.info_explains_a_file_that_is_not_hdf5 PROPERTIES
                      PASS_REGULAR_EXPRESSION "tailsweep: error: H5Fopen .* Not an HDF5 file")
+
+# Crash safety: kill -9 at random moments, resume, identical datasets.
+add_test(NAME tools.kill_9_then_resume_gives_identical_datasets
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
+                 ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/kill-resume)
+set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIES TIMEOUT 300)
+add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
+set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
+                     PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")

@@ -80,6 +80,12 @@ int main(int argc, char** argv) {
   run->add_flag("--allow-large", allow_large, "allow grids of more than 10^8 points");
   run->add_flag("-q,--quiet", quiet, "no progress line");
 
+  std::string resume_file;
+  CLI::App* resume = app.add_subcommand("resume", "finish an interrupted or killed run from its journal");
+  resume->add_option("OUT", resume_file, "the output file of the run (OUT.h5)")->required();
+  resume->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  resume->add_flag("-q,--quiet", quiet, "no progress line");
+
   CLI::App* validate = app.add_subcommand("validate", "check a spec and print its job count");
   validate->add_option("SPEC", spec_file, "sweep spec (JSON)")->required()->check(CLI::ExistingFile);
   validate->add_flag("--allow-large", allow_large, "allow grids of more than 10^8 points");
@@ -99,8 +105,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (*run) {
-      const jobs::Spec spec = read_spec(spec_file, allow_large);
+    if (*run || *resume) {
       jobs::RunOptions o;
       o.threads = threads;
       o.overwrite = overwrite;
@@ -108,14 +113,24 @@ int main(int argc, char** argv) {
       o.stop = &g_stop;
       std::signal(SIGINT, request_stop);
       std::signal(SIGTERM, request_stop);
-      const std::string out = out_file.empty() ? default_output(spec_file) : out_file;
-      const jobs::RunSummary s = jobs::run_sweep(spec, out, o);
+      std::string out = resume_file;
+      jobs::RunSummary s;
+      if (*run) {
+        const jobs::Spec spec = read_spec(spec_file, allow_large);
+        out = out_file.empty() ? default_output(spec_file) : out_file;
+        s = jobs::run_sweep(spec, out, o);
+      } else {
+        s = jobs::resume_sweep(out, o);
+      }
       if (!s.complete) {
         std::cerr << "tailsweep: interrupted after " << s.jobs_done << " of " << s.jobs
-                  << " jobs; the finished ones are in " << s.path << " (marked partial)\n";
+                  << " jobs; the finished ones are kept (" << s.path << ", marked partial, and its journal); "
+                  << "continue with: tailsweep resume " << out << "\n";
         return 130;
       }
-      std::cerr << "wrote " << out << ": " << s.jobs << " jobs in " << s.wall_s << " s";
+      std::cerr << "wrote " << out << ": " << s.jobs << " jobs";
+      if (s.jobs_reloaded) std::cerr << " (" << s.jobs_reloaded << " reloaded from the journal)";
+      std::cerr << " in " << s.wall_s << " s";
       if (!s.point_counts.empty()) std::cerr << "; trims:";
       for (const auto& [status, n] : s.point_counts) std::cerr << " " << status << " " << n;
       if (!s.case_counts.empty()) std::cerr << "; transitions:";

@@ -29,6 +29,7 @@ struct RunSummary {
   std::map<std::string, std::int64_t> case_counts;   ///< transition cases by status name
   std::size_t jobs = 0;
   std::size_t jobs_done = 0;     ///< < jobs when stopped early
+  std::size_t jobs_reloaded = 0; ///< finished jobs a resume took from the journal
   bool complete = true;          ///< false: stopped early, the file is OUT.part, marked partial
   std::string path;              ///< the file written
   double wall_s = 0;
@@ -42,9 +43,20 @@ std::uint64_t estimated_output_bytes(const Spec& spec);
 std::size_t static_job_count(const Spec& spec);
 
 /// Runs the spec and writes `out_path` (first as `out_path`.part, renamed
-/// when complete; a stopped run stays `.part`, marked partial). Throws
+/// when complete; a stopped run stays `.part`, marked partial). Every
+/// finished job is journalled in `out_path`.journal (removed when the run
+/// completes), so that a killed run can be resumed. Throws
 /// std::invalid_argument if the output exists and overwrite is off; a
 /// failing job never stops the sweep (its points get status `error`).
 RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options = {});
+
+/// Finishes an interrupted or killed run of `out_path` from its journal: the
+/// spec stored there, the jobs finished there reloaded (a torn last record
+/// dropped), the rest run, the file rebuilt. Throws std::invalid_argument if
+/// there is nothing to resume, std::runtime_error for a corrupt journal.
+RunSummary resume_sweep(const std::string& out_path, const RunOptions& options = {});
+
+/// The journal of a run writing `out_path`.
+std::string journal_path(const std::string& out_path);
 
 }  // namespace tailsweep::jobs
