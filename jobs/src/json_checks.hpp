@@ -26,3 +26,13 @@ double number(const Json& j, const std::string& key);
 long long integer(const Json& j, const std::string& key);
 
 }  // namespace tailsweep::jobs::internal
+
+#include "tailsweep/jobs/spec.hpp"
+
+namespace tailsweep::jobs::internal {
+
+/// `sampling`: {"method": "latin_hypercube", "samples": N, "ranges": {SYMBOL:
+/// [lo, hi]}}: one axis per parameter, N values each, to be zipped.
+std::vector<ParameterAxis> latin_hypercube(const Json& j, std::uint64_t seed, const model::Vehicle& base);
+
+}  // namespace tailsweep::jobs::internal

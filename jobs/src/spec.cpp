@@ -163,7 +163,7 @@ model::Vehicle Spec::design_vehicle(std::size_t d) const {
 
 Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (!j.is_object()) fail("(top level)", "a spec must be a JSON object");
-  check_keys(j, "", {"title", "seed", "vehicle", "axes", "combine", "trim", "transitions"});
+  check_keys(j, "", {"title", "seed", "vehicle", "axes", "combine", "sampling", "trim", "transitions"});
   Spec s;
   s.source = j;
   if (j.contains("title")) {
@@ -213,6 +213,12 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
     else if (c == "zip") s.combine = Combine::kZip;
     else if (c == "one_at_a_time") s.combine = Combine::kOneAtATime;
     else fail("combine", c.dump() + ": accepted: \"product\", \"zip\", \"one_at_a_time\"");
+  }
+  if (j.contains("sampling")) {
+    if (!s.design_axes.empty() || j.contains("combine"))
+      fail("sampling", "random designs replace the design axes: give either sampling or parameter axes/combine");
+    s.design_axes = internal::latin_hypercube(j["sampling"], s.seed, s.base_vehicle);
+    s.combine = Combine::kZip;
   }
   if (s.combine == Combine::kZip)
     for (const ParameterAxis& a : s.design_axes)

@@ -85,6 +85,33 @@ TEST(Spec, ZippedAxesVaryTogetherAndMustMatchInLength) {
   EXPECT_NE(rejection(j).find("spec: combine: \"random\": accepted"), std::string::npos);
 }
 
+TEST(Spec, LatinHypercubePutsOneDesignInEveryStratumOfEveryRange) {
+  Json j = minimal();
+  j["sampling"] = Json::parse(R"({"method": "latin_hypercube", "samples": 10, "ranges": {"m": [0.7, 1.0], "CDa": [0.1, 0.2]}})");
+  const Spec s = parse_spec(j);
+  ASSERT_EQ(s.design_count(), 10u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double lo = k == 0 ? 0.7 : 0.1, hi = k == 0 ? 1.0 : 0.2;
+    std::vector<int> hits(10, 0);
+    for (std::size_t d = 0; d < 10; ++d) {
+      const double x = s.design_value(k, d);
+      ASSERT_GE(x, lo);
+      ASSERT_LT(x, hi);
+      ++hits[static_cast<int>((x - lo) / (hi - lo) * 10)];
+    }
+    EXPECT_EQ(hits, std::vector<int>(10, 1));
+  }
+  EXPECT_DOUBLE_EQ(parse_spec(j).design_value(0, 3), s.design_value(0, 3));  // reproducible from the seed
+  j["seed"] = 2;
+  EXPECT_NE(parse_spec(j).design_value(0, 3), s.design_value(0, 3));
+  j["sampling"]["ranges"]["m"] = {0.0, 1.0};
+  EXPECT_NE(rejection(j).find("spec: sampling.ranges.m = 0: mass must be in (0, inf) kg"), std::string::npos)
+      << rejection(j);
+  j["sampling"]["method"] = "sobol";
+  EXPECT_NE(rejection(j).find("spec: sampling.method: \"sobol\": accepted: \"latin_hypercube\""), std::string::npos)
+      << rejection(j);
+}
+
 TEST(Spec, VehicleFileResolvesBesideTheSpecAndTakesOverrides) {
   const auto dir = std::filesystem::temp_directory_path() / "tailsweep_spec_test";
   std::filesystem::create_directories(dir);
