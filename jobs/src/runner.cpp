@@ -14,9 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include "build_info.hpp"
 #include "tailsweep/engine/comparison.hpp"
@@ -211,18 +210,25 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
 
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
+  // Self-scheduling in job order: every worker task takes the next job, so
+  // the long transition jobs (first in the order) start first and the short
+  // static columns fill in behind them (longest-first balancing).
+  std::atomic<std::size_t> next{0};
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_jobs, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t job = r.begin(); job != r.end(); ++job) {
-        if (options.stop && options.stop->load()) return;
-        if (finished[job]) continue;
-        if (job < n_cases)
-          run_transition(job);
-        else
-          run_column(job - n_cases);
-        done.fetch_add(1, std::memory_order_relaxed);
-      }
-    }, tbb::simple_partitioner());
+    tbb::task_group workers;
+    for (int t = 0; t < threads; ++t)
+      workers.run([&] {
+        for (std::size_t job = next++; job < n_jobs; job = next++) {
+          if (options.stop && options.stop->load()) return;
+          if (finished[job]) continue;
+          if (job < n_cases)
+            run_transition(job);
+          else
+            run_column(job - n_cases);
+          done.fetch_add(1, std::memory_order_relaxed);
+        }
+      });
+    workers.wait();
   });
   const bool complete = done.load() == n_jobs;
   progress.reset();
