@@ -47,6 +47,7 @@ std::string Progress::line() const {
   if (const std::uint64_t failed = failed_.load(std::memory_order_relaxed); failed > 0)
     s += ", " + std::to_string(failed) + " failed";
   if (done < total_ && rate > 0) s += ", ETA " + human_duration(static_cast<double>(total_ - done) / rate);
+  if (detail_) s += " [" + detail_() + "]";
   return s;
 }
 

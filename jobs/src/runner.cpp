@@ -137,7 +137,14 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
 
   // Bookkeeping of a finished job (computed now or reloaded): counts, the
   // envelope flags, the comparison path, the writer, the journal, progress.
+  std::atomic<std::size_t> cases_done{0}, columns_done{0};
+  if (progress && n_cases && n_static)
+    progress->set_detail([&] {
+      return "transitions " + std::to_string(cases_done.load()) + "/" + std::to_string(n_cases) + ", static " +
+             std::to_string(columns_done.load()) + "/" + std::to_string(n_static);
+    });
   const auto record_transition = [&](std::size_t c, const outputs::TransitionCase& out, bool fresh) {
+    ++cases_done;
     case_status[c] = out.result.status;
     if (!paths.empty()) {
       paths[c].first = out.result.trajectory.airspeed;
@@ -151,6 +158,7 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     }
   };
   const auto record_column = [&](std::size_t job, std::vector<engine::TrimPoint> column, bool fresh) {
+    ++columns_done;
     const std::size_t d = job / n_air;
     const std::size_t a = job % n_air;
     for (std::size_t p = 0; p < n_pitch; ++p) {

@@ -2,6 +2,7 @@
 // cases, each case's options validated before any work.
 #include "transition_spec.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,7 +16,7 @@ using engine::Objective;
 
 const std::vector<std::string> kGroupKeys{
     "objective", "actuator", "initial", "final_airspeed", "climb_speed", "altitude_gain", "intervals",
-    "coarse_intervals",
+    "coarse_intervals", "u0", "w0", "q0", "x0", "z0", "theta0",
     "substeps", "weights", "pitch_min", "pitch_max", "hover_pitch_limit", "max_iterations", "time_limit",
     "tolerance", "target_tolerance", "hard_terminal", "barrier", "barrier_weight"};
 
@@ -73,6 +74,27 @@ engine::ObjectiveWeights weights(const Json& j, const std::string& key, Objectiv
                              {"effort", &w.effort}})
     if (j.contains(name)) *field = number(j[name], key + "." + name);
   return w;
+}
+
+/// Axes over single initial-state components ("u0": [...], "theta0": ...,
+/// file units: m/s, deg/s, m, deg) replace that component of every start,
+/// multiplying the starts out.
+std::vector<model::State<double>> with_component_axes(const Json& g, const std::string& key,
+                                                      std::vector<model::State<double>> starts) {
+  constexpr std::array<const char*, 6> kNames{"u0", "w0", "q0", "x0", "z0", "theta0"};
+  for (int c = 0; c < 6; ++c) {
+    if (!g.contains(kNames[c])) continue;
+    const bool angle = c == model::kQ || c == model::kTheta;
+    std::vector<model::State<double>> out;
+    for (const auto& s : starts)
+      for (double x : numbers(g[kNames[c]], key + "." + kNames[c])) {
+        model::State<double> t = s;
+        t[c] = angle ? model::deg_to_rad(x) : x;
+        out.push_back(t);
+      }
+    starts = std::move(out);
+  }
+  return starts;
 }
 
 bool is_backward(Objective o) {
@@ -150,6 +172,7 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
     std::vector<model::State<double>> starts = given;
     if (!has_initial) starts = {is_backward(ob) ? model::State<double>{0, -15, 0, 0, 0, model::deg_to_rad(-85)}
                                                 : model::State<double>{}};
+    starts = with_component_axes(g, key, starts);
     for (model::ActuatorMode mode : modes)
       for (const auto& x0 : starts)
         for (double vf : finals)

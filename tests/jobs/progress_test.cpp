@@ -12,10 +12,12 @@ TEST(Progress, PrintsDoneTotalRateAndEtaAndAFinalLine) {
   std::ostringstream out;
   {
     Progress p(out, "points", 1000, false, std::chrono::milliseconds(20));
+    p.set_detail([] { return std::string("static 1/2"); });
     p.add(250);
     p.add_failed(3);
     const std::string line = p.line();
     EXPECT_NE(line.find("3 failed"), std::string::npos) << line;
+    EXPECT_NE(line.find("[static 1/2]"), std::string::npos) << line;
     EXPECT_NE(line.find("250/1000 points (25.0%)"), std::string::npos) << line;
     EXPECT_NE(line.find("points/s"), std::string::npos);
     EXPECT_NE(line.find("ETA"), std::string::npos);

@@ -183,6 +183,16 @@ TEST(Spec, TransitionGroupsMultiplyOutIntoCases) {
   EXPECT_EQ(s.transition_count(), 8u);
 }
 
+TEST(Spec, InitialStateComponentAxesMultiplyTheStarts) {
+  const Spec s = parse_spec(Json::parse(R"({"transitions": [
+      {"objective": "backward_J1", "u0": [-5, 0, 5], "w0": [-20, -15, -10]}]})"));
+  ASSERT_EQ(s.transitions.size(), 9u);
+  EXPECT_DOUBLE_EQ(s.transitions[0].options.initial[model::kU], -5);
+  EXPECT_DOUBLE_EQ(s.transitions[0].options.initial[model::kW], -20);
+  EXPECT_DOUBLE_EQ(s.transitions[5].options.initial[model::kW], -10);
+  EXPECT_DOUBLE_EQ(s.transitions[8].options.initial[model::kTheta], model::deg_to_rad(-85));  // the default start's
+}
+
 TEST(Spec, RejectsBadTransitionInputNamingTheKey) {
   struct Case {
     std::string group;

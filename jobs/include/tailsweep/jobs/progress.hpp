@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <ostream>
 #include <string>
@@ -27,6 +28,10 @@ class Progress {
   /// Counts failed units (shown as "N failed"); thread-safe, lock-free.
   void add_failed(std::uint64_t n) { failed_.fetch_add(n, std::memory_order_relaxed); }
 
+  /// Extra text appended to every line (e.g. counts per job kind); called
+  /// from the progress thread, so it must be thread-safe. Set before work.
+  void set_detail(std::function<std::string()> detail) { detail_ = std::move(detail); }
+
   /// The line as printed now (for tests).
   std::string line() const;
 
@@ -40,6 +45,7 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
   std::atomic<std::uint64_t> done_{0};
   std::atomic<std::uint64_t> failed_{0};
+  std::function<std::string()> detail_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
