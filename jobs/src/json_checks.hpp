@@ -31,8 +31,9 @@ long long integer(const Json& j, const std::string& key);
 
 namespace tailsweep::jobs::internal {
 
-/// `sampling`: {"method": "latin_hypercube", "samples": N, "ranges": {SYMBOL:
-/// [lo, hi]}}: one axis per parameter, N values each, to be zipped.
-std::vector<ParameterAxis> latin_hypercube(const Json& j, std::uint64_t seed, const model::Vehicle& base);
+/// `sampling`: {"method": "latin_hypercube" | "sobol", "samples": N,
+/// "ranges": {SYMBOL: [lo, hi]}}: one axis per parameter, N values each, to
+/// be zipped.
+std::vector<ParameterAxis> random_designs(const Json& j, std::uint64_t seed, const model::Vehicle& base);
 
 }  // namespace tailsweep::jobs::internal

@@ -217,7 +217,7 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (j.contains("sampling")) {
     if (!s.design_axes.empty() || j.contains("combine"))
       fail("sampling", "random designs replace the design axes: give either sampling or parameter axes/combine");
-    s.design_axes = internal::latin_hypercube(j["sampling"], s.seed, s.base_vehicle);
+    s.design_axes = internal::random_designs(j["sampling"], s.seed, s.base_vehicle);
     s.combine = Combine::kZip;
   }
   if (s.combine == Combine::kZip)

@@ -107,9 +107,35 @@ TEST(Spec, LatinHypercubePutsOneDesignInEveryStratumOfEveryRange) {
   j["sampling"]["ranges"]["m"] = {0.0, 1.0};
   EXPECT_NE(rejection(j).find("spec: sampling.ranges.m = 0: mass must be in (0, inf) kg"), std::string::npos)
       << rejection(j);
-  j["sampling"]["method"] = "sobol";
-  EXPECT_NE(rejection(j).find("spec: sampling.method: \"sobol\": accepted: \"latin_hypercube\""), std::string::npos)
+  j["sampling"]["method"] = "halton";
+  EXPECT_NE(rejection(j).find("spec: sampling.method: \"halton\": accepted: \"latin_hypercube\", \"sobol\""),
+            std::string::npos)
       << rejection(j);
+}
+
+TEST(Spec, ScrambledSobolDesignsFormADigitalNet) {
+  Json j = minimal();
+  j["sampling"] = Json::parse(R"({"method": "sobol", "samples": 16,
+      "ranges": {"m": [0, 1], "CDa": [0, 1], "CLa": [1, 2], "Cmq": [-2, -1], "D": [1, 2]}})");
+  j["sampling"]["ranges"]["m"] = {0.5, 1.5};
+  const Spec s = parse_spec(j);
+  ASSERT_EQ(s.design_count(), 16u);
+  const double lo[5] = {0.5, 0, 1, -2, 1};
+  const auto u = [&](std::size_t k, std::size_t d) { return s.design_value(k, d) - lo[k]; };  // in [0, 1)
+  // Every dimension puts one point in each sixteenth ...
+  for (std::size_t k = 0; k < 5; ++k) {
+    std::vector<int> hits(16, 0);
+    for (std::size_t d = 0; d < 16; ++d) ++hits[static_cast<int>(u(k, d) * 16)];
+    EXPECT_EQ(hits, std::vector<int>(16, 1)) << "dimension " << k;
+  }
+  // ... and the first two every elementary box of area 1/16 (a (0, 4, 2)-net).
+  for (int bx = 0; bx <= 4; ++bx) {
+    const int nx = 1 << bx, ny = 16 / nx;
+    std::vector<int> hits(16, 0);
+    for (std::size_t d = 0; d < 16; ++d)
+      ++hits[static_cast<int>(u(0, d) * nx) * ny + static_cast<int>(u(1, d) * ny)];
+    EXPECT_EQ(hits, std::vector<int>(16, 1)) << nx << " x " << ny << " boxes";
+  }
 }
 
 TEST(Spec, VehicleFileResolvesBesideTheSpecAndTakesOverrides) {
