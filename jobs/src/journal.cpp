@@ -176,7 +176,9 @@ std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& 
         out.spec_resolved = record.get_string();
         header = true;
       } else if (kind == kColumn) {
-        out.columns[job] = record.get_vector<engine::TrimPoint>();
+        JournalColumn& c = out.columns[job];
+        c.points = record.get_vector<engine::TrimPoint>();
+        c.message = record.get_string();
       } else if (kind == kTransition) {
         out.transitions[job] = decode_transition(record);
       } else {
@@ -238,9 +240,10 @@ void Journal::append(std::uint8_t kind, std::uint64_t job, const std::string& pa
   write_all(fd_, r.data.data(), r.data.size());  // one write: the record is whole or torn at the end
 }
 
-void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column) {
+void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column, const std::string& message) {
   Bytes b;
   b.put_vector(std::vector<engine::TrimPoint>(column.begin(), column.end()));
+  b.put_string(message);
   append(kColumn, job, b.data);
 }
 

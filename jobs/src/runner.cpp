@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -157,7 +158,9 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
       if (out.result.status != engine::TransitionStatus::kConverged) progress->add_failed(1);
     }
   };
-  const auto record_column = [&](std::size_t job, std::vector<engine::TrimPoint> column, bool fresh) {
+  std::vector<std::string> column_messages(n_static);  // why a static job failed, by job
+  const auto record_column = [&](std::size_t job, std::vector<engine::TrimPoint> column, std::string message,
+                                 bool fresh) {
     ++columns_done;
     const std::size_t d = job / n_air;
     const std::size_t a = job % n_air;
@@ -165,7 +168,8 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
       trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
       ++counts[job][static_cast<int>(column[p].status)];
     }
-    if (fresh) journal.append_column(n_cases + job, column);
+    if (fresh) journal.append_column(n_cases + job, column, message);
+    column_messages[job] = std::move(message);
     writer.submit_static_column(d, a, std::move(column));
     if (progress) {
       progress->add(n_cases ? 1 : n_pitch);
@@ -190,13 +194,19 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     const std::size_t d = job / n_air;
     const std::size_t a = job % n_air;
     std::vector<engine::TrimPoint> column;
+    std::string message;
+    const std::string where = "design " + std::to_string(d) + ", airspeed " + std::to_string(spec.airspeed_mps[a]) + " m/s: ";
     try {
       column = engine::trim_airspeed_column(vehicles[d], spec.airspeed_mps[a], spec.pitch_rad, spec.trim,
                                             static_cast<std::uint64_t>(job) * n_pitch);
-    } catch (const std::exception&) {
+      const auto errors = std::count_if(column.begin(), column.end(),
+                                        [](const engine::TrimPoint& p) { return p.status == engine::TrimStatus::kError; });
+      if (errors > 0) message = where + std::to_string(errors) + " point(s) with a non-finite residual";
+    } catch (const std::exception& e) {
       column = failed_column(n_pitch);
+      message = where + e.what();
     }
-    record_column(job, std::move(column), true);
+    record_column(job, std::move(column), std::move(message), true);
   };
 
   // Jobs a resume reloaded: recorded first, skipped below.
@@ -209,8 +219,8 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
       ++done;
     }
   for (auto& [job, column] : preloaded.columns)
-    if (job >= n_cases && job < n_jobs && column.size() == n_pitch && !finished[job]) {
-      record_column(job - n_cases, std::move(column), false);
+    if (job >= n_cases && job < n_jobs && column.points.size() == n_pitch && !finished[job]) {
+      record_column(job - n_cases, std::move(column.points), std::move(column.message), false);
       finished[job] = 1;
       ++done;
     }
@@ -279,6 +289,8 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   info.job_counts = summary.point_counts;
   for (const auto& [status, n] : summary.case_counts) info.job_counts["transition_" + status] = n;
   info.complete = complete;
+  for (std::string& m : column_messages)
+    if (!m.empty()) info.failures.push_back(std::move(m));
   writer.finish(info);
   summary.path = complete ? out_path : part;
   if (complete) fs::rename(part, out_path);

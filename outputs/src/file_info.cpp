@@ -61,8 +61,13 @@ FileInfo read_file_info(const std::string& path) {
   if (has("provenance")) {
     const Handle g = open_group(file.id(), "provenance");
     for (const std::string& name : link_names(g.id())) {
-      if (name == "spec_json" || name == "vehicle_json") continue;
+      if (name == "spec_json" || name == "vehicle_json" || name == "failure") continue;
       const Handle d = open_dataset(g.id(), name);
+      if (name == "failure_message") {  // one text per failed static job
+        info.provenance["failed static jobs"] = std::to_string(dataset_dims(d.id()).at(0)) + " (first: " +
+                                                read_string_dataset(d.id()) + ")";
+        continue;
+      }
       const Handle type = make_handle("H5Dget_type", H5Dget_type, d.id());
       if (H5Tget_class(type.id()) == H5T_STRING) {
         info.provenance[name] = read_string_dataset(d.id());

@@ -56,6 +56,13 @@ void write_provenance(hid_t group, const RunInfo& info) {
     const std::string long_name = "number of jobs that ended with status " + status;
     write_scalar_variable<std::int64_t>(group, "jobs_" + status, count, {"1", long_name});
   }
+  if (!info.failures.empty()) {
+    Handle failure = create_coordinate<std::int32_t>(group, "failure", indices(info.failures.size()),
+                                                     {"1", "failed static job, in job order"});
+    Handle text = write_string_array(group, "failure_message", info.failures);
+    set_attribute(text.id(), "long_name", "why a static job failed (design, airspeed: cause)");
+    attach_dimension_scale(text.id(), failure.id(), 0);
+  }
 }
 
 void write_root_attributes(hid_t file, const RunInfo& info) {

@@ -46,13 +46,14 @@ TEST(Journal, RecordsRoundTrip) {
   const fs::path p = journal_file();
   {
     Journal j(p.string(), "{\"a\": 1}", "{\"a\": 1, \"vehicle\": {}}");
-    j.append_column(7, column(5.5));
+    j.append_column(7, column(5.5), "why");
     j.append_transition(2, transition());
   }
   const JournalContents c = Journal::read(p.string());
   EXPECT_EQ(c.spec_source, "{\"a\": 1}");
   ASSERT_EQ(c.columns.count(7), 1u);
-  EXPECT_DOUBLE_EQ(c.columns.at(7)[2].thrust, 5.5);
+  EXPECT_DOUBLE_EQ(c.columns.at(7).points[2].thrust, 5.5);
+  EXPECT_EQ(c.columns.at(7).message, "why");
   ASSERT_EQ(c.transitions.count(2), 1u);
   const auto& t = c.transitions.at(2);
   EXPECT_EQ(t.result.message, "a message");
@@ -65,8 +66,8 @@ TEST(Journal, ATornLastRecordIsDroppedAndAppendingContinuesAfterTheIntactOnes) {
   const fs::path p = journal_file();
   {
     Journal j(p.string(), "{}", "{}");
-    j.append_column(0, column(1));
-    j.append_column(1, column(2));
+    j.append_column(0, column(1), "");
+    j.append_column(1, column(2), "");
   }
   fs::resize_file(p, fs::file_size(p) - 5);  // a kill -9 in the middle of the last write
   JournalContents c = Journal::read(p.string());
@@ -74,11 +75,11 @@ TEST(Journal, ATornLastRecordIsDroppedAndAppendingContinuesAfterTheIntactOnes) {
   EXPECT_GT(c.discarded_bytes, 0u);
   {
     Journal j(p.string());  // cuts the tail, appends after record 0
-    j.append_column(1, column(3));
+    j.append_column(1, column(3), "");
   }
   c = Journal::read(p.string());
   ASSERT_EQ(c.columns.size(), 2u);
-  EXPECT_DOUBLE_EQ(c.columns.at(1)[0].thrust, 3.0);
+  EXPECT_DOUBLE_EQ(c.columns.at(1).points[0].thrust, 3.0);
   EXPECT_EQ(c.discarded_bytes, 0u);
 }
 
@@ -86,7 +87,7 @@ TEST(Journal, ACorruptRecordEndsTheIntactPart) {
   const fs::path p = journal_file();
   {
     Journal j(p.string(), "{}", "{}");
-    j.append_column(0, column(1));
+    j.append_column(0, column(1), "");
   }
   const auto size = fs::file_size(p);
   {

@@ -111,6 +111,10 @@ TEST(Runner, AFailingDesignDoesNotStopTheSweep) {
   const auto status = read(out, "/static/status");
   const std::size_t per_design = status.size() / 2;
   for (std::size_t i = per_design; i < status.size(); ++i) EXPECT_NE(status[i], 1.0);
+  // Each failed job left its reason in the provenance.
+  const outputs::Handle f = outputs::open_file(out.string());
+  const outputs::Handle messages = outputs::open_dataset(f.id(), "/provenance/failure_message");
+  EXPECT_GT(outputs::dataset_dims(messages.id()).at(0), 0u);
 }
 
 TEST(Runner, AStopRequestSavesAPartialFileMarkedAsSuch) {

@@ -17,11 +17,17 @@
 
 namespace tailsweep::jobs {
 
+/// A finished static job: its column and, if it failed, why.
+struct JournalColumn {
+  std::vector<engine::TrimPoint> points;
+  std::string message;
+};
+
 /// What a journal holds.
 struct JournalContents {
   std::string spec_source;    ///< the spec as written (JSON)
   std::string spec_resolved;  ///< the spec with the vehicle resolved to its parameters (JSON)
-  std::map<std::uint64_t, std::vector<engine::TrimPoint>> columns;     ///< by job index
+  std::map<std::uint64_t, JournalColumn> columns;                      ///< by job index
   std::map<std::uint64_t, outputs::TransitionCase> transitions;        ///< by job index
   std::uint64_t discarded_bytes = 0;  ///< a torn or corrupt tail, dropped
 };
@@ -38,7 +44,7 @@ class Journal {
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
 
-  void append_column(std::uint64_t job, std::span<const engine::TrimPoint> column);
+  void append_column(std::uint64_t job, std::span<const engine::TrimPoint> column, const std::string& message);
   void append_transition(std::uint64_t job, const outputs::TransitionCase& c);
   /// Flushes to stable storage (fdatasync).
   void sync();

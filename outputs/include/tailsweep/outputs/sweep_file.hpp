@@ -74,6 +74,7 @@ struct RunInfo {
   double wall_s = 0;
   std::map<std::string, std::int64_t> job_counts;  ///< by status name
   bool complete = true;       ///< root :run_status "complete" | "partial"
+  std::vector<std::string> failures;  ///< why static jobs failed, in job order (/provenance/failure_message)
 };
 
 /// Writes one sweep file. Not copyable; the destructor of an unfinished
