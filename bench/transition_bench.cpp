@@ -13,7 +13,7 @@ using namespace tailsweep;
 void BM_Simulation(benchmark::State& state) {
   const model::Vehicle v;
   engine::TransitionOptions o;
-  const engine::internal::Problem p(v, o);
+  const engine::internal::Problem p(v, o, engine::transition_setup(v, o));
   const std::vector<double> x = p.pack(p.setup.guess);
   engine::internal::Evaluation e;
   const bool gradients = state.range(0) != 0;

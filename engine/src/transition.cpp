@@ -144,37 +144,14 @@ Commands resample(const Commands& c, int n) {
   return out;
 }
 
-}  // namespace
-
-TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
-  const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+/// One SLSQP solve of the discretised problem from `guess`; `elapsed`
+/// counts the job's time so far (for the wall-time limit).
+template <class Elapsed>
+TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
+                          const Commands& guess, const Elapsed& elapsed) {
   TransitionResult r;
-  if (const std::string e = o.validate(); !e.empty()) {
-    r.status = TransitionStatus::kError;
-    r.message = e;
-    return r;
-  }
-  // Coarse first solve: the same step size on fewer intervals.
-  std::optional<Commands> coarse_guess;
-  int coarse_iterations = 0, coarse_evaluations = 0;
-  const bool backward = o.objective == Objective::kBackwardJ1 || o.objective == Objective::kBackwardJ2 ||
-                        o.objective == Objective::kBackwardJ3;
-  const int coarse = o.coarse_intervals.value_or(backward ? 0 : 5);
-  if (!warm_start && coarse > 0 && coarse < o.intervals) {
-    TransitionOptions oc = o;
-    oc.intervals = coarse;
-    oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
-    oc.coarse_intervals = 0;
-    oc.time_limit_s = 0.5 * o.time_limit_s;
-    const TransitionResult c = solve_transition(v, oc);
-    coarse_iterations = c.iterations;
-    coarse_evaluations = c.evaluations;
-    if (c.status != TransitionStatus::kError) coarse_guess = resample(c.commands, o.intervals);
-  }
   try {
-    const Problem p(v, o);
-    const Commands& guess = warm_start ? *warm_start : (coarse_guess ? *coarse_guess : p.setup.guess);
+    const Problem p(v, o, setup);
     if (static_cast<int>(guess.elevon.size()) != o.intervals || static_cast<int>(guess.thrust.size()) != o.intervals)
       throw std::invalid_argument("warm start has " + std::to_string(guess.elevon.size()) + " intervals, the job " +
                                   std::to_string(o.intervals));
@@ -209,8 +186,8 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
       stop_message = what == "nlopt failure" ? "SLSQP found no descent step" : what;
     }
     summarise(p, x, r);
-    r.iterations = coarse_iterations + ctx.gradient_evaluations;
-    r.evaluations = coarse_evaluations + ctx.evaluations;
+    r.iterations = ctx.gradient_evaluations;
+    r.evaluations = ctx.evaluations;
     const bool reached = r.final_error <= o.target_tolerance;
     const bool optimiser_ok = nr == nlopt::SUCCESS || nr == nlopt::FTOL_REACHED || nr == nlopt::XTOL_REACHED ||
                               nr == nlopt::STOPVAL_REACHED || nr == nlopt::ROUNDOFF_LIMITED;
@@ -238,6 +215,48 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     r.status = TransitionStatus::kError;
     r.message = e.what();
   }
+  return r;
+}
+
+}  // namespace
+
+TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  TransitionResult r;
+  if (const std::string e = o.validate(); !e.empty()) {
+    r.status = TransitionStatus::kError;
+    r.message = e;
+    return r;
+  }
+  TransitionSetup setup;
+  try {
+    setup = transition_setup(v, o);  // target and start trims, once for both solves
+  } catch (const std::exception& e) {
+    r.status = TransitionStatus::kError;
+    r.message = e.what();
+    r.wall_s = elapsed();
+    return r;
+  }
+  // Coarse first solve: the same step size on fewer intervals.
+  std::optional<Commands> coarse_guess;
+  int coarse_iterations = 0, coarse_evaluations = 0;
+  const bool backward = o.objective == Objective::kBackwardJ1 || o.objective == Objective::kBackwardJ2 ||
+                        o.objective == Objective::kBackwardJ3;
+  const int coarse = o.coarse_intervals.value_or(backward ? 0 : 5);
+  if (!warm_start && coarse > 0 && coarse < o.intervals) {
+    TransitionOptions oc = o;
+    oc.intervals = coarse;
+    oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
+    oc.time_limit_s = 0.5 * o.time_limit_s;
+    const TransitionResult c = optimise(v, oc, setup, resample(setup.guess, coarse), elapsed);
+    coarse_iterations = c.iterations;
+    coarse_evaluations = c.evaluations;
+    if (c.status != TransitionStatus::kError) coarse_guess = resample(c.commands, o.intervals);
+  }
+  r = optimise(v, o, setup, warm_start ? *warm_start : (coarse_guess ? *coarse_guess : setup.guess), elapsed);
+  r.iterations += coarse_iterations;
+  r.evaluations += coarse_evaluations;
   r.wall_s = elapsed();
   return r;
 }

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -284,9 +285,8 @@ class Simulator {
 
 }  // namespace
 
-Problem::Problem(const model::Vehicle& v, const TransitionOptions& o)
-    : vehicle(&v), options(o), weights(o.weights.value_or(default_weights(o.objective))),
-      setup(transition_setup(v, o)) {
+Problem::Problem(const model::Vehicle& v, const TransitionOptions& o, TransitionSetup s)
+    : vehicle(&v), options(o), weights(o.weights.value_or(default_weights(o.objective))), setup(std::move(s)) {
   layout.n = o.intervals;
   layout.substeps = o.substeps;
   const bool delay = o.actuator == model::ActuatorMode::kDelay;

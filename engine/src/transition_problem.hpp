@@ -31,7 +31,8 @@ struct Problem {
   Layout layout;
   double pitch_lo = 0, pitch_hi = 0;  ///< path bounds on theta actually applied, rad
 
-  Problem(const model::Vehicle& v, const TransitionOptions& o);
+  /// `setup` from transition_setup(v, o) (trims: computed once per job).
+  Problem(const model::Vehicle& v, const TransitionOptions& o, TransitionSetup setup);
   /// Pitch path bound after every sub-step: (theta - mid)^2 - half^2 <= 0.
   int constraint_count() const { return layout.steps; }
   /// State components with a terminal weight (the target's components).

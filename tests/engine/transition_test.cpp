@@ -39,7 +39,7 @@ TEST(Transition, GradientsMatchCentralDifferencesAtRandomPoints) {
     SCOPED_TRACE(std::string(model::to_string(mode)));
     TransitionOptions o = options(Objective::kForwardJ2, mode);
     o.intervals = 8;
-    const internal::Problem p(v, o);
+    const internal::Problem p(v, o, transition_setup(v, o));
     for (int trial = 0; trial < 3; ++trial) {
       std::vector<double> x(p.layout.size());
       for (int k = 0; k < p.layout.n; ++k) {
