@@ -42,7 +42,8 @@ set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPER
                      PASS_REGULAR_EXPRESSION "classified differently: 0 ")
 
 # The conceptual study end to end: one-at-a-time designs, transitions, figure.
-set(_concept ${CMAKE_CURRENT_BINARY_DIR}/concept.h5)
+set(_examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
+set(_concept ${_examples}/conceptual-study.h5)
 add_test(NAME tools.conceptual_study_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/conceptual-study.json -o ${_concept} --overwrite -q)
 set_tests_properties(tools.conceptual_study_runs PROPERTIES FIXTURES_SETUP tools_concept_file
@@ -54,7 +55,7 @@ set_tests_properties(tools.plot_conceptual_draws_the_study PROPERTIES FIXTURES_R
                      PASS_REGULAR_EXPRESSION "baseline .* converged")
 
 # Static versus dynamic end to end: envelope, 54 transitions, /comparison, figure.
-set(_svd ${CMAKE_CURRENT_BINARY_DIR}/static-vs-dynamic.h5)
+set(_svd ${_examples}/static-vs-dynamic.h5)
 add_test(NAME tools.static_vs_dynamic_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/static-vs-dynamic.json -o ${_svd} --overwrite -q)
 set_tests_properties(tools.static_vs_dynamic_runs PROPERTIES FIXTURES_SETUP tools_svd_file
@@ -84,3 +85,21 @@ set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIE
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")
+
+# No result changes: every example's datasets against the digests written by
+# `example_digests.py write` (README, "Tests"). The conceptual study and
+# static-versus-dynamic files come from the tests above.
+set(_example_fixtures tools_concept_file tools_svd_file)
+foreach(_example paper-envelope paper-forward paper-backward paper-hover)
+  add_test(NAME tools.example_${_example}_runs
+           COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/${_example}.json
+                   -o ${_examples}/${_example}.h5 --overwrite -q --threads 2)
+  set_tests_properties(tools.example_${_example}_runs PROPERTIES FIXTURES_SETUP tools_example_${_example})
+  list(APPEND _example_fixtures tools_example_${_example})
+endforeach()
+add_test(NAME tools.examples_match_their_digests
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/example_digests.py check
+                 ${_data}/example-digests.json ${_examples}/paper-envelope.h5 ${_examples}/paper-forward.h5
+                 ${_examples}/paper-backward.h5 ${_examples}/paper-hover.h5 ${_concept} ${_svd})
+set_tests_properties(tools.examples_match_their_digests PROPERTIES FIXTURES_REQUIRED "${_example_fixtures}"
+                     PASS_REGULAR_EXPRESSION "6 examples identical")
