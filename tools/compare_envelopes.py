@@ -14,6 +14,10 @@ import sys
 import numpy as np
 import xarray as xr
 
+import sweep_reader
+
+READS = {"static": ("trimmed", "pitch", "airspeed", "alpha_out", "status")}
+
 
 def boundary_mask(trimmed):
     """Points with a 4-neighbour of the other class, per design."""
@@ -31,6 +35,8 @@ def main():
     ap.add_argument("a")
     ap.add_argument("b")
     args = ap.parse_args()
+    for path in (args.a, args.b):
+        sweep_reader.require(path, READS, "compare_envelopes")
     a = xr.open_dataset(args.a, group="static", engine="h5netcdf", mask_and_scale=False)
     b = xr.open_dataset(args.b, group="static", engine="h5netcdf", mask_and_scale=False)
     if a.trimmed.shape != b.trimmed.shape or not (

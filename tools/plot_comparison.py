@@ -15,6 +15,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
+import sweep_reader  # noqa: E402
+
+READS = {"static": ("trimmed", "airspeed", "pitch", "boundary_row_size", "boundary_airspeed", "boundary_pitch"),
+         "transitions": ("objective", "design"),
+         "trajectories": ("row_size", "V", "theta"),
+         "comparison": ("outside_fraction", "max_excursion", "start_inside", "end_inside")}
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -22,6 +29,7 @@ def main():
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--design", type=int, default=0)
     args = ap.parse_args()
+    sweep_reader.require(args.file, READS, "plot_comparison")
     open_group = lambda g: xr.open_dataset(args.file, group=g, engine="h5netcdf", mask_and_scale=False)  # noqa: E731
     st, t, tr, cmp = (open_group(g) for g in ("static", "transitions", "trajectories", "comparison"))
     d = args.design

@@ -16,6 +16,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
+import sweep_reader  # noqa: E402
+
+READS = {"transitions": ("design", "t_final", "dh_final", "dh_max_loss", "status"),
+         "trajectories": ("row_size", "x", "h"),
+         "designs": ("design", "design_id")}
+
 
 def design_labels(designs):
     """'baseline' for design 0, else 'SYMBOL x0.75' (value over baseline) for the parameter that differs."""
@@ -36,6 +42,7 @@ def main():
     ap.add_argument("file")
     ap.add_argument("-o", "--output", required=True)
     args = ap.parse_args()
+    sweep_reader.require(args.file, READS, "plot_conceptual")
     t = xr.open_dataset(args.file, group="transitions", engine="h5netcdf", mask_and_scale=False)
     tr = xr.open_dataset(args.file, group="trajectories", engine="h5netcdf", mask_and_scale=False)
     designs = xr.open_dataset(args.file, group="designs", engine="h5netcdf")

@@ -19,6 +19,8 @@ import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 
+import sweep_reader  # noqa: E402
+
 # Colours of the status flags, in flag_values order.
 STATUS_COLOURS = {
     "not_run": "#ffffff",
@@ -32,6 +34,9 @@ BOUNDARY_COLOUR = "tab:orange"
 MAPPED = (("thrust", "thrust", "viridis", False),
           ("elevon", "elevon deflection", "coolwarm", True),
           ("alpha_out", "free-stream angle of attack alpha_out", "plasma", False))
+READS = {"static": ("design", "pitch", "airspeed", "status", "trimmed", "boundary_row_size", "boundary_pitch",
+                    "boundary_airspeed") + tuple(name for name, *_ in MAPPED),
+         "designs": ("design", "design_id")}
 
 
 def text(value):
@@ -41,6 +46,7 @@ def text(value):
 
 def read_design(path, design):
     """The static grid, envelope boundary and parameters of one design."""
+    sweep_reader.require(path, READS, "plot_envelope")
     with h5py.File(path, "r") as f:
         static = f["static"]
         n_designs = static["design"].shape[0]

@@ -20,8 +20,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
 
+import sweep_reader  # noqa: E402
+
 TRAJECTORY = ("time", "x", "h", "theta", "V", "alpha_in", "alpha_out", "thrust_cmd", "thrust",
               "thrust_limit", "elevon_cmd", "elevon")
+READS = {"trajectories": ("row_start", "row_size") + TRAJECTORY,
+         "transitions": ("case", "message_id", "design", "objective", "actuator_mode", "status", "t_final"),
+         "messages": ("text",)}
 COMMAND_COLOUR = "tab:blue"
 REALISED_COLOUR = "tab:orange"
 LIMIT_COLOUR = "tab:red"
@@ -45,6 +50,7 @@ def read_case(path, case):
     with h5py.File(path, "r") as f:
         if "transitions" not in f:
             sys.exit(f"plot_transition: {path} has no transition cases")
+        sweep_reader.require(path, READS, "plot_transition")
         cases = f["transitions"]
         n_cases = cases["case"].shape[0]
         if not 0 <= case < n_cases:

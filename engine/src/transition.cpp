@@ -241,9 +241,7 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
   // Coarse first solve: the same step size on fewer intervals.
   std::optional<Commands> coarse_guess;
   int coarse_iterations = 0, coarse_evaluations = 0;
-  const bool backward = o.objective == Objective::kBackwardJ1 || o.objective == Objective::kBackwardJ2 ||
-                        o.objective == Objective::kBackwardJ3;
-  const int coarse = o.coarse_intervals.value_or(backward ? 0 : 5);
+  const int coarse = o.coarse_intervals.value_or(objective_info(o.objective).coarse_intervals);
   if (!warm_start && coarse > 0 && coarse < o.intervals) {
     TransitionOptions oc = o;
     oc.intervals = coarse;

@@ -297,7 +297,7 @@ Problem::Problem(const model::Vehicle& v, const TransitionOptions& o, Transition
     if (weights.terminal[j] > 0) terminal_index.push_back(j);
   pitch_lo = o.pitch_min;
   pitch_hi = o.pitch_max;
-  if (o.objective == Objective::kHoverClimb) {
+  if (objective_info(o.objective).hold_pitch) {
     pitch_lo = std::max(pitch_lo, -o.hover_pitch_limit);
     pitch_hi = std::min(pitch_hi, o.hover_pitch_limit);
   }

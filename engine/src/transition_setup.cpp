@@ -1,5 +1,5 @@
-// Objectives: names, default weights, target states, start actuators and
-// default initial guesses.
+// Transition set-up from the objective's row (objectives.hpp): option
+// checks, target states, start actuators and default initial guesses.
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -55,62 +55,6 @@ model::State<double> trim_state(double V, const TrimPoint& p, double pitch) {
 
 }  // namespace
 
-std::string_view to_string(Objective o) { return kObjectiveNames[static_cast<std::size_t>(o)]; }
-
-std::optional<Objective> parse_objective(std::string_view name) {
-  for (std::size_t i = 0; i < kObjectiveNames.size(); ++i)
-    if (kObjectiveNames[i] == name) return static_cast<Objective>(i);
-  return std::nullopt;
-}
-
-const char* to_string(TransitionStatus s) {
-  switch (s) {
-    case TransitionStatus::kNotRun: return "not_run";
-    case TransitionStatus::kConverged: return "converged";
-    case TransitionStatus::kNotConverged: return "not_converged";
-    case TransitionStatus::kInfeasible: return "infeasible";
-    case TransitionStatus::kTimeLimit: return "time_limit";
-    case TransitionStatus::kError: return "error";
-  }
-  return "unknown";
-}
-
-ObjectiveWeights default_weights(Objective o) {
-  ObjectiveWeights w;
-  // Speeds (m/s)^-2, pitch rate (rad/s)^-2, pitch rad^-2: a 0.05 m/s or
-  // 0.3 deg miss costs about as much as 2.5 ms of flight time.
-  const std::array<double, 6> reach{100, 100, 10, 0, 0, 1000};
-  w.terminal = reach;
-  w.time = 1.0;
-  w.smoothness = 1e-3;
-  switch (o) {
-    case Objective::kForwardJ1:
-    case Objective::kForwardFlight:
-    case Objective::kHoverClimb:
-      break;
-    case Objective::kForwardJ2:
-      w.altitude = 1.0;
-      break;
-    case Objective::kForwardJ3:
-      w.terminal = {0, 0, 10, 0, 10, 1000};  // altitude and level pitch, not speed
-      break;
-    case Objective::kBackwardJ1:
-    case Objective::kBackwardJ2:
-      // Hover must be met closely even against the effort and altitude terms.
-      w.terminal = {1000, 1000, 100, 0, 0, 10000};
-      w.time = 0.1;
-      w.smoothness = 0.1;
-      w.effort = 1.0;
-      w.altitude = o == Objective::kBackwardJ2 ? 0.01 : 0.0;  // the climb is tens of metres
-      break;
-    case Objective::kBackwardJ3:
-      w.terminal = {1000, 1000, 100, 0, 0, 10000};
-      w.time = 10.0;
-      break;
-  }
-  return w;
-}
-
 std::string TransitionOptions::validate() const {
   std::ostringstream e;
   const auto finite = [](double x) { return std::isfinite(x); };
@@ -125,7 +69,7 @@ std::string TransitionOptions::validate() const {
     e << "transition.initial: theta0 = " << model::rad_to_deg(initial[model::kTheta])
       << " deg lies outside the path bounds [" << model::rad_to_deg(pitch_min) << ", "
       << model::rad_to_deg(pitch_max) << "] deg";
-  else if (objective == Objective::kHoverClimb && std::abs(initial[model::kTheta]) > hover_pitch_limit)
+  else if (objective_info(objective).hold_pitch && std::abs(initial[model::kTheta]) > hover_pitch_limit)
     e << "transition.initial: theta0 = " << model::rad_to_deg(initial[model::kTheta])
       << " deg lies outside the hover-climb bound of +-" << model::rad_to_deg(hover_pitch_limit) << " deg";
   else if (!(final_airspeed > 0)) e << "transition.final_airspeed = " << final_airspeed << ": must be > 0 m/s";
@@ -160,34 +104,18 @@ TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOption
   s.thrust0 = start.status == TrimStatus::kTrimmed ? start.thrust : v.m * model::kGravity;
   s.elevon0 = start.status == TrimStatus::kTrimmed ? start.elevon : 0.0;
 
-  switch (o.objective) {
-    case Objective::kForwardJ1:
-    case Objective::kForwardJ2:
-    case Objective::kForwardFlight: {
-      const TrimPoint level = level_flight_trim(v, o.final_airspeed);
-      s.target = trim_state(o.final_airspeed, level, level.alpha_out - 0.5 * std::numbers::pi);
-      break;
-    }
-    case Objective::kForwardJ3: {
-      const TrimPoint level = level_flight_trim(v, o.final_airspeed);
-      s.target = trim_state(o.final_airspeed, level, level.alpha_out - 0.5 * std::numbers::pi);
-      s.target[kZ] = x0[kZ] - o.altitude_gain;
-      break;
-    }
-    case Objective::kBackwardJ1:
-    case Objective::kBackwardJ2:
-    case Objective::kBackwardJ3:
-      s.target = {};
-      break;
-    case Objective::kHoverClimb:
-      s.target = {};
-      s.target[kW] = o.climb_speed;
-      break;
+  const ObjectiveInfo& info = objective_info(o.objective);
+  s.target = {};
+  if (info.final_state == FinalState::kLevelFlight || info.final_state == FinalState::kLevelFlightAtAltitude) {
+    const TrimPoint level = level_flight_trim(v, o.final_airspeed);
+    s.target = trim_state(o.final_airspeed, level, level.alpha_out - 0.5 * std::numbers::pi);
+  } else if (info.final_state == FinalState::kVerticalClimb) {
+    s.target[kW] = o.climb_speed;
   }
   s.target[model::kX] = x0[model::kX];
-  if (o.objective != Objective::kForwardJ3) s.target[kZ] = x0[kZ];
+  s.target[kZ] = info.final_state == FinalState::kLevelFlightAtAltitude ? x0[kZ] - o.altitude_gain : x0[kZ];
 
-  const double guess_time = o.objective == Objective::kHoverClimb ? 3.0 : 2.5;
+  const double guess_time = info.guess_time;
   s.guess.final_time = guess_time;
   s.guess.elevon.assign(o.intervals, 0.0);
   s.guess.thrust.assign(o.intervals, std::min(s.thrust0, 2 * std::min(v.T_cap, v.T_static)));

@@ -8,19 +8,6 @@
 
 namespace tailsweep::engine {
 
-const char* to_string(TrimStatus s) {
-  switch (s) {
-    case TrimStatus::kNotRun: return "not_run";
-    case TrimStatus::kTrimmed: return "trimmed";
-    case TrimStatus::kNoTrim: return "no_trim";
-    case TrimStatus::kUndecided: return "undecided";
-    case TrimStatus::kError: return "error";
-  }
-  return "unknown";
-}
-
-const char* to_string(TrimMethod m) { return m == TrimMethod::kPaper ? "paper" : "fast"; }
-
 std::string TrimOptions::validate() const {
   std::ostringstream e;
   if (!(trim_threshold > 0)) e << "trim.trim_threshold = " << trim_threshold << ": must be > 0";

@@ -1,16 +1,23 @@
 // Journal records: [magic u32][kind u8][job u64][length u64][payload][crc32 u32],
 // the crc over kind, job, length and payload. Reading stops at the first
 // record that is short or fails its checksum: that is where a kill -9 cut.
+// Payloads are encoded and decoded by one visitor over the fields of
+// journal_fields.hpp; the header record starts with the layout version
+// those fields give, and a journal of another layout is refused.
 #include "tailsweep/jobs/journal.hpp"
+
+#include "journal_fields.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -19,7 +26,8 @@
 namespace tailsweep::jobs {
 namespace {
 
-constexpr std::uint32_t kFileMagic = 0x314a5354;    // "TSJ1"
+constexpr std::uint32_t kFileMagic = 0x324a5354;    // "TSJ2": the header carries the layout version
+constexpr std::uint32_t kOldFileMagic = 0x314a5354; // "TSJ1": before layout versions
 constexpr std::uint32_t kRecordMagic = 0x31525354;  // "TSR1"
 enum Kind : std::uint8_t { kHeader = 0, kColumn = 1, kTransition = 2 };
 
@@ -72,6 +80,8 @@ struct Reader {
   }
 };
 
+constexpr const char* kRerun = "resume it with the build that wrote it, or rerun the spec with tailsweep run";
+
 std::uint32_t checksum(std::uint8_t kind, std::uint64_t job, std::uint64_t length, const unsigned char* payload) {
   uLong crc = crc32(0L, Z_NULL, 0);
   crc = crc32(crc, &kind, 1);
@@ -91,73 +101,83 @@ void write_all(int fd, const char* data, std::size_t n) {
   }
 }
 
-std::string encode_transition(const outputs::TransitionCase& c) {
+template <class T>
+struct IsVector : std::false_type {};
+template <class T>
+struct IsVector<std::vector<T>> : std::true_type {};
+
+/// Writes each visited field: vectors and strings length-prefixed, bools as
+/// one byte, the rest (numbers, enums, states) as their bytes.
+struct Encoder {
+  Bytes& out;
+  template <class T>
+  void operator()(const char*, const T& x) {
+    if constexpr (IsVector<T>::value) out.put_vector(x);
+    else if constexpr (std::is_same_v<T, std::string>) out.put_string(x);
+    else if constexpr (std::is_same_v<T, bool>) out.put<std::uint8_t>(x ? 1 : 0);
+    else out.put(x);
+  }
+};
+
+/// Reads what Encoder wrote; throws on a short record or an enumeration
+/// value out of range.
+struct Decoder {
+  Reader& in;
+  template <class T>
+  void operator()(const char* name, T& x) {
+    if constexpr (IsVector<T>::value) {
+      x = in.get_vector<typename T::value_type>();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      x = in.get_string();
+    } else if constexpr (std::is_same_v<T, bool>) {
+      x = in.get<std::uint8_t>() != 0;
+    } else {
+      x = in.get<T>();
+      if constexpr (NamedEnum<T>)
+        if (static_cast<std::size_t>(x) >= enum_count<T>)
+          throw std::runtime_error(std::string("journal record: ") + name + " out of range");
+    }
+  }
+};
+
+/// Describes each visited field by name and encoded size, for the layout.
+struct Describer {
+  std::string& text;
+  template <class T>
+  void operator()(const char* name, const T&) {
+    text += name;
+    if constexpr (IsVector<T>::value) text += ":v" + std::to_string(sizeof(typename T::value_type));
+    else if constexpr (std::is_same_v<T, std::string>) text += ":s";
+    else text += ":" + std::to_string(sizeof(T));
+    text += ';';
+  }
+};
+
+template <class Record>
+std::string encode(const Record& r) {
   Bytes b;
-  const engine::TransitionResult& r = c.result;
-  b.put<std::uint64_t>(c.design);
-  b.put(c.objective);
-  b.put(c.actuator);
-  b.put(c.initial);
-  b.put(c.target_value);
-  b.put(r.status);
-  b.put_string(r.message);
-  b.put(r.target);
-  for (double x : {r.final_time, r.final_error, r.dh_final, r.dh_max_loss, r.alpha_in_max, r.alpha_out_max, r.q_max,
-                   r.objective_value, r.wall_s})
-    b.put(x);
-  b.put<std::uint8_t>(r.feasible);
-  b.put<std::uint8_t>(r.tail_first);
-  b.put<std::int32_t>(r.iterations);
-  b.put<std::int32_t>(r.evaluations);
-  b.put_vector(r.commands.elevon);
-  b.put_vector(r.commands.thrust);
-  b.put(r.commands.final_time);
-  const engine::Trajectory& t = r.trajectory;
-  b.put_vector(t.time);
-  b.put_vector(t.state);
-  for (const auto* v : {&t.thrust_cmd, &t.elevon_cmd, &t.thrust, &t.elevon, &t.thrust_limit, &t.alpha_in,
-                        &t.alpha_out, &t.airspeed})
-    b.put_vector(*v);
+  internal::visit_fields(r, Encoder{b});
   return b.data;
 }
 
-outputs::TransitionCase decode_transition(Reader& in) {
-  outputs::TransitionCase c;
-  engine::TransitionResult& r = c.result;
-  c.design = in.get<std::uint64_t>();
-  c.objective = in.get<engine::Objective>();
-  c.actuator = in.get<model::ActuatorMode>();
-  c.initial = in.get<model::State<double>>();
-  c.target_value = in.get<double>();
-  r.status = in.get<engine::TransitionStatus>();
-  r.message = in.get_string();
-  r.target = in.get<model::State<double>>();
-  for (double* x : {&r.final_time, &r.final_error, &r.dh_final, &r.dh_max_loss, &r.alpha_in_max, &r.alpha_out_max,
-                    &r.q_max, &r.objective_value, &r.wall_s})
-    *x = in.get<double>();
-  r.feasible = in.get<std::uint8_t>() != 0;
-  r.tail_first = in.get<std::uint8_t>() != 0;
-  r.iterations = in.get<std::int32_t>();
-  r.evaluations = in.get<std::int32_t>();
-  r.commands.elevon = in.get_vector<double>();
-  r.commands.thrust = in.get_vector<double>();
-  r.commands.final_time = in.get<double>();
-  engine::Trajectory& t = r.trajectory;
-  t.time = in.get_vector<double>();
-  t.state = in.get_vector<model::State<double>>();
-  for (auto* v : {&t.thrust_cmd, &t.elevon_cmd, &t.thrust, &t.elevon, &t.thrust_limit, &t.alpha_in, &t.alpha_out,
-                  &t.airspeed})
-    *v = in.get_vector<double>();
-  return c;
+template <class Record>
+Record decode(Reader& in) {
+  Record r{};
+  internal::visit_fields(r, Decoder{in});
+  return r;
 }
 
 /// Parses `bytes`; returns the offset after the last valid record.
 std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& path, JournalContents& out) {
   Reader in{bytes.data(), bytes.data() + bytes.size()};
-  if (bytes.size() < 4 || in.get<std::uint32_t>() != kFileMagic)
-    throw std::runtime_error("'" + path + "' is not a tailsweep journal");
+  const std::uint32_t magic = bytes.size() < 4 ? 0 : in.get<std::uint32_t>();
+  if (magic == kOldFileMagic)
+    throw std::runtime_error("'" + path + "' was written by an older tailsweep (journal without a layout version); " +
+                             kRerun);
+  if (magic != kFileMagic) throw std::runtime_error("'" + path + "' is not a tailsweep journal");
   std::uint64_t valid = 4;
   bool header = false;
+  std::optional<std::uint32_t> foreign_layout;
   while (in.p < in.end) {
     const unsigned char* start = in.p;
     try {
@@ -172,15 +192,20 @@ std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& 
       if (in.get<std::uint32_t>() != checksum(kind, job, length, payload)) break;
       Reader record{payload, payload + length};
       if (kind == kHeader) {
+        if (const auto layout = record.get<std::uint32_t>(); layout != journal_layout_version()) {
+          foreign_layout = layout;
+          break;
+        }
         out.spec_source = record.get_string();
         out.spec_resolved = record.get_string();
         header = true;
       } else if (kind == kColumn) {
         JournalColumn& c = out.columns[job];
-        c.points = record.get_vector<engine::TrimPoint>();
+        c.points.resize(record.get<std::uint64_t>());
+        for (engine::TrimPoint& p : c.points) internal::visit_fields(p, Decoder{record});
         c.message = record.get_string();
       } else if (kind == kTransition) {
-        out.transitions[job] = decode_transition(record);
+        out.transitions[job] = decode<outputs::TransitionCase>(record);
       } else {
         break;
       }
@@ -189,6 +214,12 @@ std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& 
       in.p = start;
       break;
     }
+  }
+  if (foreign_layout) {
+    char text[96];
+    std::snprintf(text, sizeof text, "record layout %08x, and this build reads layout %08x", *foreign_layout,
+                  journal_layout_version());
+    throw std::runtime_error("'" + path + "' was written by another tailsweep build (" + text + "); " + kRerun);
   }
   if (!header) throw std::runtime_error("'" + path + "' has no intact header: the run died before it started");
   out.discarded_bytes = bytes.size() - valid;
@@ -203,12 +234,26 @@ std::vector<unsigned char> slurp(const std::string& path) {
 
 }  // namespace
 
+std::uint32_t journal_layout_version() {
+  static const std::uint32_t version = [] {
+    std::string text;
+    const engine::TrimPoint point{};
+    const outputs::TransitionCase transition{};
+    internal::visit_fields(point, Describer{text});
+    internal::visit_fields(transition, Describer{text});
+    return static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(text.data()),
+                                            static_cast<uInt>(text.size())));
+  }();
+  return version;
+}
+
 Journal::Journal(const std::string& path, const std::string& spec_source, const std::string& spec_resolved) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot create journal '" + path + "': " + std::strerror(errno));
   const std::uint32_t magic = kFileMagic;
   write_all(fd_, reinterpret_cast<const char*>(&magic), sizeof magic);
   Bytes header;
+  header.put(journal_layout_version());
   header.put_string(spec_source);
   header.put_string(spec_resolved);
   append(kHeader, 0, header.data);
@@ -242,13 +287,14 @@ void Journal::append(std::uint8_t kind, std::uint64_t job, const std::string& pa
 
 void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column, const std::string& message) {
   Bytes b;
-  b.put_vector(std::vector<engine::TrimPoint>(column.begin(), column.end()));
+  b.put<std::uint64_t>(column.size());
+  for (const engine::TrimPoint& p : column) internal::visit_fields(p, Encoder{b});
   b.put_string(message);
   append(kColumn, job, b.data);
 }
 
 void Journal::append_transition(std::uint64_t job, const outputs::TransitionCase& c) {
-  append(kTransition, job, encode_transition(c));
+  append(kTransition, job, encode(c));
 }
 
 void Journal::sync() {

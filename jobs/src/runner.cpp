@@ -25,6 +25,7 @@
 #include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/progress.hpp"
 #include "tailsweep/model/units.hpp"
+#include "tailsweep/outputs/schema.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
 
 namespace tailsweep::jobs {
@@ -69,15 +70,23 @@ std::vector<engine::TrimPoint> failed_column(std::size_t n) {
 }  // namespace
 
 std::uint64_t estimated_output_bytes(const Spec& spec) {
-  // Per trim point: 6 doubles, status, trimmed, iterations. Per trajectory
-  // sample: 16 doubles; per case row about 40 numbers plus 2 x n commands.
-  constexpr std::uint64_t kPerPoint = 6 * 8 + 1 + 1 + 4, kPerSample = 16 * 8, kPerCase = 40 * 8;
-  std::uint64_t bytes = static_cast<std::uint64_t>(spec.point_count()) * kPerPoint;
+  // Bytes per element of each dimension, from the schema the writer uses.
+  using D = std::array<std::string_view, 1>;
+  using outputs::bytes_per_element;
+  static constexpr std::array<std::string_view, 3> kGrid{"design", "pitch", "airspeed"};
+  static constexpr std::array<std::string_view, 2> kCommands{"case", "interval"};
+  const std::uint64_t per_point = bytes_per_element("static", kGrid);
+  const std::uint64_t per_sample = bytes_per_element("trajectories", D{"obs"});
+  const std::uint64_t per_case = bytes_per_element("transitions", D{"case"}) +
+                                 bytes_per_element("trajectories", D{"case"}) +
+                                 (spec.has_static() ? bytes_per_element("comparison", D{"case"}) : 0);
+  const std::uint64_t per_command = bytes_per_element("transitions", kCommands);
+  std::uint64_t bytes = static_cast<std::uint64_t>(spec.point_count()) * per_point;
   for (const TransitionCaseSpec& c : spec.transitions) {
     const auto& o = c.options;
     const std::uint64_t steps = static_cast<std::uint64_t>(o.intervals) *
                                 (o.substeps + (o.actuator == model::ActuatorMode::kDelay ? 1 : 0));
-    bytes += spec.design_count() * ((steps + 1) * kPerSample + kPerCase + 2 * 8 * o.intervals);
+    bytes += spec.design_count() * ((steps + 1) * per_sample + per_case + per_command * o.intervals);
   }
   return bytes;
 }
@@ -122,7 +131,7 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   for (std::size_t d = 0; d < n_design; ++d) vehicles[d] = spec.design_vehicle(d);
   // trimmed[d][p * n_air + a], written by the job owning (d, a) only.
   std::vector<std::vector<std::uint8_t>> trimmed(n_design, std::vector<std::uint8_t>(n_pitch * n_air, 0));
-  std::vector<std::array<std::int64_t, 5>> counts(n_static, std::array<std::int64_t, 5>{});
+  std::vector<std::array<std::int64_t, enum_count<engine::TrimStatus>>> counts(n_static, std::array<std::int64_t, enum_count<engine::TrimStatus>>{});
   std::vector<engine::TransitionStatus> case_status(n_cases, engine::TransitionStatus::kNotRun);
   // Each case's (airspeed, pitch) path, for the static-versus-dynamic comparison.
   std::vector<std::pair<std::vector<double>, std::vector<double>>> paths(n_static ? n_cases : 0);
@@ -266,12 +275,12 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   summary.jobs_done = done.load();
   summary.jobs_reloaded = summary_reloaded;
   summary.complete = complete;
-  std::array<std::int64_t, 5> total{};
+  std::array<std::int64_t, enum_count<engine::TrimStatus>> total{};
   for (const auto& c : counts)
-    for (int i = 0; i < 5; ++i) total[i] += c[i];
+    for (std::size_t i = 0; i < total.size(); ++i) total[i] += c[i];
   if (n_static)
-    for (int i = 1; i < 5; ++i) summary.point_counts[engine::to_string(static_cast<engine::TrimStatus>(i))] = total[i];
-  for (engine::TransitionStatus st : case_status) ++summary.case_counts[engine::to_string(st)];
+    for (std::size_t i = 1; i < total.size(); ++i) summary.point_counts[std::string(to_string(static_cast<engine::TrimStatus>(i)))] = total[i];
+  for (engine::TransitionStatus st : case_status) ++summary.case_counts[std::string(to_string(st))];
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   outputs::RunInfo info;

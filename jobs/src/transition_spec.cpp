@@ -97,37 +97,33 @@ std::vector<model::State<double>> with_component_axes(const Json& g, const std::
   return starts;
 }
 
-bool is_backward(Objective o) {
-  return o == Objective::kBackwardJ1 || o == Objective::kBackwardJ2 || o == Objective::kBackwardJ3;
-}
-
+/// The objective's target option in file units (m/s or m); NaN if it has none.
 double target_value(const engine::TransitionOptions& o) {
-  switch (o.objective) {
-    case Objective::kHoverClimb: return o.climb_speed;
-    case Objective::kForwardJ3: return o.altitude_gain;
-    case Objective::kBackwardJ1:
-    case Objective::kBackwardJ2:
-    case Objective::kBackwardJ3: return std::numeric_limits<double>::quiet_NaN();
-    default: return o.final_airspeed;
+  switch (engine::objective_info(o.objective).target) {
+    case engine::TargetKind::kFinalAirspeed: return o.final_airspeed;
+    case engine::TargetKind::kClimbSpeed: return o.climb_speed;
+    case engine::TargetKind::kAltitudeGain: return o.altitude_gain;
+    case engine::TargetKind::kNone: break;
   }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 void parse_group(const Json& g, const std::string& key, std::vector<TransitionCaseSpec>& out) {
   if (!g.is_object()) fail(key, "a transition group must be an object");
   check_keys(g, key, kGroupKeys);
-  if (!g.contains("objective")) fail(key + ".objective", "missing; accepted: " + names(engine::kObjectiveNames));
+  if (!g.contains("objective")) fail(key + ".objective", "missing; accepted: " + names(enum_names<Objective>()));
   std::vector<Objective> objectives;
   for (const Json& x : as_list(g["objective"], key + ".objective")) {
-    const auto o = x.is_string() ? engine::parse_objective(x.get<std::string>()) : std::nullopt;
-    if (!o) fail(key + ".objective", x.dump() + ": unknown objective; accepted: " + names(engine::kObjectiveNames));
+    const auto o = x.is_string() ? parse_enum<Objective>(x.get<std::string>()) : std::nullopt;
+    if (!o) fail(key + ".objective", x.dump() + ": unknown objective; accepted: " + names(enum_names<Objective>()));
     objectives.push_back(*o);
   }
   std::vector<model::ActuatorMode> modes{model::ActuatorMode::kLag};
   if (g.contains("actuator")) {
     modes.clear();
     for (const Json& x : as_list(g["actuator"], key + ".actuator")) {
-      const auto m = x.is_string() ? model::parse_actuator_mode(x.get<std::string>()) : std::nullopt;
-      if (!m) fail(key + ".actuator", x.dump() + ": unknown actuator mode; accepted: ideal, lag, delay");
+      const auto m = x.is_string() ? parse_enum<model::ActuatorMode>(x.get<std::string>()) : std::nullopt;
+      if (!m) fail(key + ".actuator", x.dump() + ": unknown actuator mode; accepted: " + names(enum_names<model::ActuatorMode>()));
       modes.push_back(*m);
     }
   }
@@ -167,11 +163,10 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
   const std::vector<model::State<double>> given = has_initial ? initial_states(g["initial"], key + ".initial")
                                                               : std::vector<model::State<double>>{};
   for (Objective ob : objectives) {
-    if (!has_initial && ob == Objective::kForwardFlight)
-      fail(key + ".initial", "missing: forward_flight starts from a level-flight state the spec must give");
-    std::vector<model::State<double>> starts = given;
-    if (!has_initial) starts = {is_backward(ob) ? model::State<double>{0, -15, 0, 0, 0, model::deg_to_rad(-85)}
-                                                : model::State<double>{}};
+    const engine::ObjectiveInfo& info = engine::objective_info(ob);
+    if (!has_initial && info.initial_required)
+      fail(key + ".initial", "missing: " + std::string(info.name) + " needs the initial state from the spec");
+    std::vector<model::State<double>> starts = has_initial ? given : std::vector{info.default_initial};
     starts = with_component_axes(g, key, starts);
     for (model::ActuatorMode mode : modes)
       for (const auto& x0 : starts)

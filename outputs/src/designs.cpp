@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "design_records.hpp"
 #include "variables.hpp"
 
 namespace tailsweep::outputs::internal {
@@ -49,18 +50,19 @@ void validate_designs(const DesignTable& designs) {
 }
 
 void write_designs(hid_t file, const DesignTable& designs) {
+  namespace r = design_records;
   Handle group = create_group(file, "designs");
   const std::vector<std::int32_t> ids = indices(designs.count);
-  Handle design = create_coordinate<std::int32_t>(group.id(), "design", ids, {"1", "design index"});
-  Handle design_id = create_variable<std::int32_t>(
-      group.id(), "design_id", {design.id()},
-      {"1", "design identifier: index of the design in the sweep"}, std::nullopt);
+  Handle design = create_coordinate<std::int32_t>(group.id(), r::kDesign, ids);
+  Handle design_id = create_variable<std::int32_t>(group.id(), r::kDesignId, {design.id()});
   write_dataset<std::int32_t>(design_id.id(), ids);
   for (std::size_t k = 0; k < designs.names.size(); ++k) {
     const std::string long_name = "vehicle parameter " + designs.names[k] + " (docs/model.md section 7)";
-    Handle parameter = create_variable<double>(group.id(), designs.names[k], {design.id()},
-                                               {udunits(designs.units[k]), long_name}, kNaN);
-    write_dataset<double>(parameter.id(), designs.values[k]);
+    Field<double> parameter = r::kParameter;
+    parameter.name = designs.names[k].c_str();
+    parameter.metadata = {udunits(designs.units[k]), long_name};
+    Handle variable = create_variable<double>(group.id(), parameter, {design.id()});
+    write_dataset<double>(variable.id(), designs.values[k]);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "tailsweep/outputs/h5.hpp"
+#include "tailsweep/outputs/schema.hpp"
 
 namespace tailsweep::outputs {
 namespace {
@@ -26,6 +27,9 @@ std::map<std::string, std::int64_t> status_counts(hid_t group) {
   return counts;
 }
 
+/// The name standing for the swept parameters of /designs in the schema.
+constexpr std::string_view design_parameter_name = "{parameter}";
+
 std::size_t extent(hid_t group, const char* name) { return dataset_dims(open_dataset(group, name).id()).at(0); }
 
 }  // namespace
@@ -44,20 +48,31 @@ FileInfo read_file_info(const std::string& path) {
     info.attributes[key] = read_string_attribute(file.id(), key);
   }
   info.groups = link_names(file.id());
-  const auto has = [&](const char* g) { return std::find(info.groups.begin(), info.groups.end(), g) != info.groups.end(); };
+  const auto has = [&](std::string_view g) { return std::find(info.groups.begin(), info.groups.end(), g) != info.groups.end(); };
+  // What each group of the schema holds: its dimensions' extents, the
+  // counts of its status flags, the variables of the schema it lacks.
+  std::map<std::string, std::size_t> extents;
+  for (const VariableSchema& v : schema()) {
+    if (!has(v.group)) continue;
+    const Handle g = open_group(file.id(), std::string(v.group));
+    const std::string name(v.name);
+    if (!H5Lexists(g.id(), name.c_str(), H5P_DEFAULT)) {
+      if (name != design_parameter_name) info.missing.push_back("/" + std::string(v.group) + "/" + name);
+      continue;
+    }
+    if (v.coordinate) extents[std::string(v.group) + "/" + name] = extent(g.id(), name.c_str());
+    if (name == "status" && !v.flags.empty()) {
+      (v.group == "static" ? info.trim_counts : info.case_counts) = status_counts(g.id());
+    }
+  }
+  const auto size = [&](const char* key) { return extents.count(key) ? extents[key] : 0; };
   if (has("static")) {
-    const Handle g = open_group(file.id(), "static");
-    info.designs = extent(g.id(), "design");
-    info.pitches = extent(g.id(), "pitch");
-    info.airspeeds = extent(g.id(), "airspeed");
-    info.trim_counts = status_counts(g.id());
+    info.designs = size("static/design");
+    info.pitches = size("static/pitch");
+    info.airspeeds = size("static/airspeed");
   }
-  if (has("transitions")) {
-    const Handle g = open_group(file.id(), "transitions");
-    info.cases = extent(g.id(), "case");
-    info.case_counts = status_counts(g.id());
-  }
-  if (has("trajectories")) info.samples = extent(open_group(file.id(), "trajectories").id(), "obs");
+  info.cases = size("transitions/case");
+  info.samples = size("trajectories/obs");
   if (has("provenance")) {
     const Handle g = open_group(file.id(), "provenance");
     for (const std::string& name : link_names(g.id())) {

@@ -1,17 +1,17 @@
 // /provenance and the root attributes (provenance.hpp).
 #include "provenance.hpp"
 
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "tailsweep/outputs/schema.hpp"
 #include "variables.hpp"
 
 namespace tailsweep::outputs::internal {
 namespace {
-
-constexpr std::string_view kFormatVersion = "1.0";
 
 /// Creates the scalar variable `name` with its units and long name.
 template <Numeric T>
@@ -57,11 +57,13 @@ void write_provenance(hid_t group, const RunInfo& info) {
     write_scalar_variable<std::int64_t>(group, "jobs_" + status, count, {"1", long_name});
   }
   if (!info.failures.empty()) {
-    Handle failure = create_coordinate<std::int32_t>(group, "failure", indices(info.failures.size()),
-                                                     {"1", "failed static job, in job order"});
-    Handle text = write_string_array(group, "failure_message", info.failures);
-    set_attribute(text.id(), "long_name", "why a static job failed (design, airspeed: cause)");
-    attach_dimension_scale(text.id(), failure.id(), 0);
+    static constexpr std::array<std::string_view, 1> kFailureDim{"failure"};
+    constexpr Field<std::int32_t> kFailure =
+        coordinate<std::int32_t>("failure", kFailureDim, {"1", "failed static job, in job order"});
+    constexpr Field<Text> kFailureMessage{
+        "failure_message", {"", "why a static job failed (design, airspeed: cause)"}, std::nullopt, kFailureDim};
+    Handle failure = create_coordinate<std::int32_t>(group, kFailure, indices(info.failures.size()));
+    create_text_variable(group, kFailureMessage, info.failures, failure.id());
   }
 }
 

@@ -12,13 +12,13 @@
 
 #include "chunk_codec.hpp"
 #include "tailsweep/model/units.hpp"
+#include "static_records.hpp"
 #include "variables.hpp"
 
 namespace tailsweep::outputs::internal {
 namespace {
 
 using engine::TrimPoint;
-using engine::TrimStatus;
 
 /// Deflate level of the grid chunks (the fastest; see docs/hdf5-layout.md).
 constexpr int kDeflateLevel = 1;
@@ -34,45 +34,11 @@ std::size_t block_width(std::size_t n_pitch, std::size_t n_airspeed) {
   return std::clamp<std::size_t>(std::max(for_bytes, for_doubles), 1, std::max<std::size_t>(n_airspeed, 1));
 }
 
-/// A [design, pitch, airspeed] variable: one element per trim point.
-template <class T>
-using GridVariable = Variable<T, TrimPoint>;
-
-constexpr GridVariable<std::uint8_t> kTrimmed{
-    "trimmed", {"1", "trim found (1) or not (0)"}, std::nullopt,
-    [](const TrimPoint& p) -> std::uint8_t { return p.status == TrimStatus::kTrimmed ? 1 : 0; }};
-
-constexpr GridVariable<std::int8_t> kStatus{
-    "status", {"1", "outcome of the trim"}, 0,
-    [](const TrimPoint& p) { return static_cast<std::int8_t>(p.status); }};
-
-constexpr std::array<std::int8_t, 5> kStatusFlagValues{
-    static_cast<std::int8_t>(TrimStatus::kNotRun), static_cast<std::int8_t>(TrimStatus::kTrimmed),
-    static_cast<std::int8_t>(TrimStatus::kNoTrim), static_cast<std::int8_t>(TrimStatus::kUndecided),
-    static_cast<std::int8_t>(TrimStatus::kError)};
-constexpr std::string_view kStatusFlagMeanings = "not_run trimmed no_trim undecided error";
-constexpr std::array<std::uint8_t, 2> kTrimmedFlagValues{0, 1};
-constexpr std::string_view kTrimmedFlagMeanings = "not_trimmed trimmed";
-
-/// The floating-point grid variables; angles converted from rad to degree.
-constexpr std::array<GridVariable<double>, 6> kFloatGrid{{
-    {"alpha_out", {"degree", "free-stream angle of attack"}, kNaN,
-     [](const TrimPoint& p) { return model::rad_to_deg(p.alpha_out); }},
-    {"alpha_in", {"degree", "angle of attack in the propeller slipstream"}, kNaN,
-     [](const TrimPoint& p) { return model::rad_to_deg(p.alpha_in); }},
-    {"elevon", {"degree", "elevon deflection"}, kNaN,
-     [](const TrimPoint& p) { return model::rad_to_deg(p.elevon); }},
-    {"thrust", {"N", "total thrust of both propellers"}, kNaN,
-     [](const TrimPoint& p) { return p.thrust; }},
-    {"flight_path", {"degree", "flight-path angle gamma = theta + 90 degree - alpha_out"}, kNaN,
-     [](const TrimPoint& p) { return model::rad_to_deg(p.flight_path); }},
-    {"residual", {"N2", "trim residual J = |R|^2 at the stored point"}, kNaN,
-     [](const TrimPoint& p) { return p.residual; }},
-}};
-
-constexpr GridVariable<std::int32_t> kIterations{
-    "iterations", {"1", "damped-Newton iterations, summed over all starts"}, std::nullopt,
-    [](const TrimPoint& p) { return p.iterations; }};
+using static_records::GridVariable;
+using static_records::kFloatGrid;
+using static_records::kIterations;
+using static_records::kStatus;
+using static_records::kTrimmed;
 
 static_assert(kGridVariables == 3 + kFloatGrid.size());
 
@@ -141,37 +107,26 @@ StaticGroup::StaticGroup(hid_t file, std::size_t n_designs, const StaticAxes& ax
       n_pitch_(axes.pitch_deg.size()),
       n_airspeed_(axes.airspeed_mps.size()),
       block_width_(block_width(n_pitch_, n_airspeed_)) {
+  namespace r = static_records;
   group_ = create_group(file, "static");
-  design_ = create_coordinate<std::int32_t>(group_.id(), "design", indices(n_designs_),
-                                            {"1", "design index"});
-  Handle pitch = create_coordinate<double>(
-      group_.id(), "pitch", axes.pitch_deg,
-      {"degree", "pitch angle theta (0: hover, -90 degree: level flight)"});
-  Handle airspeed = create_coordinate<double>(group_.id(), "airspeed", axes.airspeed_mps,
-                                              {"m s-1", "airspeed V"});
+  design_ = create_coordinate<std::int32_t>(group_.id(), r::kDesign, indices(n_designs_));
+  Handle pitch = create_coordinate<double>(group_.id(), r::kPitch, axes.pitch_deg);
+  Handle airspeed = create_coordinate<double>(group_.id(), r::kAirspeed, axes.airspeed_mps);
 
   DatasetOptions options;
   options.chunk_dims = {1, std::max<hsize_t>(n_pitch_, 1), block_width_};
   options.deflate_level = kDeflateLevel;
   const auto grid_variable = [&](const auto& variable) {
-    return create_variable(group_.id(), variable.name, {design_.id(), pitch.id(), airspeed.id()},
-                           variable.metadata, variable.fill, options);
+    return create_variable(group_.id(), variable, {design_.id(), pitch.id(), airspeed.id()}, options);
   };
   trimmed_ = grid_variable(kTrimmed);
-  set_flags<std::uint8_t>(trimmed_.id(), kTrimmedFlagValues, kTrimmedFlagMeanings);
   status_ = grid_variable(kStatus);
-  set_flags<std::int8_t>(status_.id(), kStatusFlagValues, kStatusFlagMeanings);
   for (std::size_t i = 0; i < kFloatGrid.size(); ++i) float_grid_[i] = grid_variable(kFloatGrid[i]);
   iterations_ = grid_variable(kIterations);
 
-  v_min_ = create_variable<double>(group_.id(), "v_min", {design_.id(), pitch.id()},
-                                   {"m s-1", "lowest trimmable airspeed of the pitch row"}, kNaN);
-  v_max_ = create_variable<double>(group_.id(), "v_max", {design_.id(), pitch.id()},
-                                   {"m s-1", "highest trimmable airspeed of the pitch row"}, kNaN);
-  // A count: 0 is a value, not missing, so no _FillValue.
-  intervals_ = create_variable<std::int32_t>(
-      group_.id(), "intervals", {design_.id(), pitch.id()},
-      {"1", "number of trimmable airspeed intervals of the pitch row"}, std::nullopt);
+  v_min_ = create_variable<double>(group_.id(), r::kVMin, {design_.id(), pitch.id()});
+  v_max_ = create_variable<double>(group_.id(), r::kVMax, {design_.id(), pitch.id()});
+  intervals_ = create_variable<std::int32_t>(group_.id(), r::kIntervals, {design_.id(), pitch.id()});
 }
 
 std::optional<EncodedBlock> StaticGroup::add_column(Column column) {
@@ -245,24 +200,13 @@ void StaticGroup::write_envelopes(
                              envelope.boundary_airspeed.end());
   }
 
-  // CF contiguous ragged array: the boundary of design d is the row_size[d]
-  // points after those of designs 0..d-1.
-  Handle rows = create_variable<std::int32_t>(group_.id(), "boundary_row_size",
-                                              {design_.id()},
-                                              {"1", "number of boundary points of the design"},
-                                              std::nullopt);
-  set_attribute(rows.id(), "sample_dimension", "boundary_point");
+  namespace r = static_records;
+  Handle rows = create_variable<std::int32_t>(group_.id(), r::kBoundaryRowSize, {design_.id()});
   write_dataset<std::int32_t>(rows.id(), row_size);
-  Handle point = create_coordinate<std::int32_t>(group_.id(), "boundary_point",
-                                                 indices(boundary_pitch.size()),
-                                                 {"1", "index of a boundary point"});
-  Handle pitch = create_variable<double>(
-      group_.id(), "boundary_pitch", {point.id()},
-      {"degree", "pitch of the envelope boundary, a closed polyline per design"}, kNaN);
+  Handle point = create_coordinate<std::int32_t>(group_.id(), r::kBoundaryPoint, indices(boundary_pitch.size()));
+  Handle pitch = create_variable<double>(group_.id(), r::kBoundaryPitch, {point.id()});
   write_dataset<double>(pitch.id(), boundary_pitch);
-  Handle airspeed = create_variable<double>(
-      group_.id(), "boundary_airspeed", {point.id()},
-      {"m s-1", "airspeed of the envelope boundary, a closed polyline per design"}, kNaN);
+  Handle airspeed = create_variable<double>(group_.id(), r::kBoundaryAirspeed, {point.id()});
   write_dataset<double>(airspeed.id(), boundary_airspeed);
 }
 

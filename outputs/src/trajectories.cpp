@@ -1,5 +1,5 @@
-// The /trajectories group (trajectories.hpp): the [obs] variable table,
-// trajectory encoding and the in-order, chunk-wise appending.
+// The /trajectories group (trajectories.hpp), written from the table of
+// trajectory_records.hpp: encoding and the in-order, chunk-wise appending.
 #include "trajectories.hpp"
 
 #include <limits>
@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "tailsweep/model/units.hpp"
+#include "trajectory_records.hpp"
 #include "variables.hpp"
 
 namespace tailsweep::outputs::internal {
@@ -18,46 +19,10 @@ namespace {
 /// samples (64 KiB of doubles); the remainder of the last one at finish().
 constexpr hsize_t kObsChunk = 8192;
 
-/// One sample of a trajectory: element `index` of each of its arrays.
-struct Sample {
-  const engine::Trajectory& trajectory;
-  std::size_t index;
-  const model::State<double>& state() const { return trajectory.state[index]; }
-};
+namespace r = trajectory_records;
+using r::kSamples;
 
-/// The [obs] variables of /trajectories; angles converted from rad to degree.
-constexpr std::array<Variable<double, Sample>, 16> kTrajectoryVariables{{
-    {"time", {"s", "time since the start of the transition"}, kNaN,
-     [](const Sample& s) { return s.trajectory.time[s.index]; }},
-    {"u", {"m s-1", "body-axis velocity u"}, kNaN, [](const Sample& s) { return s.state()[model::kU]; }},
-    {"w", {"m s-1", "body-axis velocity w"}, kNaN, [](const Sample& s) { return s.state()[model::kW]; }},
-    {"q", {"degree s-1", "pitch rate q"}, kNaN,
-     [](const Sample& s) { return model::rad_to_deg(s.state()[model::kQ]); }},
-    {"x", {"m", "inertial position x (horizontal)"}, kNaN,
-     [](const Sample& s) { return s.state()[model::kX]; }},
-    {"z", {"m", "inertial position z (down)"}, kNaN,
-     [](const Sample& s) { return s.state()[model::kZ]; }},
-    {"h", {"m", "altitude h = -z"}, kNaN, [](const Sample& s) { return -s.state()[model::kZ]; }},
-    {"theta", {"degree", "pitch angle theta (0: hover, -90 degree: level flight)"}, kNaN,
-     [](const Sample& s) { return model::rad_to_deg(s.state()[model::kTheta]); }},
-    {"V", {"m s-1", "airspeed V"}, kNaN, [](const Sample& s) { return s.trajectory.airspeed[s.index]; }},
-    {"alpha_in", {"degree", "angle of attack in the propeller slipstream"}, kNaN,
-     [](const Sample& s) { return model::rad_to_deg(s.trajectory.alpha_in[s.index]); }},
-    {"alpha_out", {"degree", "free-stream angle of attack"}, kNaN,
-     [](const Sample& s) { return model::rad_to_deg(s.trajectory.alpha_out[s.index]); }},
-    {"thrust_cmd", {"N", "commanded total thrust"}, kNaN,
-     [](const Sample& s) { return s.trajectory.thrust_cmd[s.index]; }},
-    {"thrust", {"N", "realised (acting) total thrust"}, kNaN,
-     [](const Sample& s) { return s.trajectory.thrust[s.index]; }},
-    {"thrust_limit", {"N", "largest thrust available at the sample"}, kNaN,
-     [](const Sample& s) { return s.trajectory.thrust_limit[s.index]; }},
-    {"elevon_cmd", {"degree", "commanded elevon deflection"}, kNaN,
-     [](const Sample& s) { return model::rad_to_deg(s.trajectory.elevon_cmd[s.index]); }},
-    {"elevon", {"degree", "realised elevon deflection"}, kNaN,
-     [](const Sample& s) { return model::rad_to_deg(s.trajectory.elevon[s.index]); }},
-}};
-
-static_assert(kTrajectoryColumns == kTrajectoryVariables.size());
+static_assert(kTrajectoryColumns == kSamples.size());
 
 /// Grows the 1-D dataset `dataset` of extent `size` by `values`.
 template <Numeric T>
@@ -90,10 +55,10 @@ std::size_t sample_count(const engine::Trajectory& t, std::size_t case_index) {
 
 EncodedTrajectory encode_trajectory(std::size_t case_index, const engine::Trajectory& t) {
   EncodedTrajectory encoded{case_index, {}};
-  for (std::size_t k = 0; k < kTrajectoryVariables.size(); ++k) {
+  for (std::size_t k = 0; k < kSamples.size(); ++k) {
     std::vector<double>& column = encoded.columns[k];
     column.resize(t.time.size());
-    for (std::size_t i = 0; i < column.size(); ++i) column[i] = kTrajectoryVariables[k].value({t, i});
+    for (std::size_t i = 0; i < column.size(); ++i) column[i] = kSamples[k].value({t, i});
   }
   return encoded;
 }
@@ -102,27 +67,14 @@ TrajectoriesGroup::TrajectoriesGroup(hid_t file, std::size_t n_cases) {
   group_ = create_group(file, "trajectories");
   const hid_t group = group_.id();
   set_attribute(group, "featureType", "trajectory");
-  case_ = create_coordinate<std::int32_t>(group, "case", indices(n_cases),
-                                          {"1", "transition case index"});
+  case_ = create_coordinate<std::int32_t>(group, r::kCase, indices(n_cases));
   DatasetOptions appended;  // extent 0, unlimited, grown a whole chunk at a time
   appended.chunk_dims = {kObsChunk};
-  obs_ = create_coordinate<std::int64_t>(group, "obs", {},
-                                         {"1", "index of a trajectory sample"}, appended);
-  // CF contiguous ragged array: the samples of case k are the row_size[k]
-  // after those of cases 0..k-1.
-  row_size_ = create_variable<std::int32_t>(group, "row_size", {case_.id()},
-                                            {"1", "number of trajectory samples of the case"},
-                                            std::nullopt);
-  set_attribute(row_size_.id(), "sample_dimension", "obs");
-  row_start_ = create_variable<std::int64_t>(
-      group, "row_start", {case_.id()},
-      {"1", "index of the first sample of the case, the sum of the earlier row_size"},
-      std::nullopt);
-  for (std::size_t k = 0; k < kTrajectoryVariables.size(); ++k) {
-    const auto& variable = kTrajectoryVariables[k];
-    variables_[k] = create_variable<double>(group, variable.name, {obs_.id()}, variable.metadata,
-                                            variable.fill, appended);
-  }
+  obs_ = create_coordinate<std::int64_t>(group, r::kObs, {}, appended);
+  row_size_ = create_variable<std::int32_t>(group, r::kRowSize, {case_.id()});
+  row_start_ = create_variable<std::int64_t>(group, r::kRowStart, {case_.id()});
+  for (std::size_t k = 0; k < kSamples.size(); ++k)
+    variables_[k] = create_variable<double>(group, kSamples[k], {obs_.id()}, appended);
 }
 
 void TrajectoriesGroup::receive(EncodedTrajectory trajectory) {

@@ -36,7 +36,7 @@ TEST(Transition, GradientsMatchCentralDifferencesAtRandomPoints) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> U(0, 1);
   for (model::ActuatorMode mode : {model::ActuatorMode::kIdeal, model::ActuatorMode::kLag, model::ActuatorMode::kDelay}) {
-    SCOPED_TRACE(std::string(model::to_string(mode)));
+    SCOPED_TRACE(std::string(to_string(mode)));
     TransitionOptions o = options(Objective::kForwardJ2, mode);
     o.intervals = 8;
     const internal::Problem p(v, o, transition_setup(v, o));
@@ -224,15 +224,6 @@ TEST(TransitionOptions, RejectsBadInputNamingTheOption) {
   o.weights = w;
   EXPECT_NE(o.validate().find("transition.weights.time = -1"), std::string::npos);
   EXPECT_EQ(solve_transition(model::Vehicle{}, o).status, TransitionStatus::kError);
-}
-
-TEST(Objectives, NamesRoundTrip) {
-  for (std::size_t i = 0; i < kObjectiveNames.size(); ++i) {
-    const auto o = parse_objective(kObjectiveNames[i]);
-    ASSERT_TRUE(o.has_value());
-    EXPECT_EQ(to_string(*o), kObjectiveNames[i]);
-  }
-  EXPECT_FALSE(parse_objective("forward_J4").has_value());
 }
 
 }  // namespace

@@ -1,8 +1,13 @@
 // The run journal: records round-trip, a torn or corrupt tail is dropped.
 #include "tailsweep/jobs/journal.hpp"
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+
+#include <zlib.h>
 
 #include <gtest/gtest.h>
 
@@ -96,6 +101,42 @@ TEST(Journal, ACorruptRecordEndsTheIntactPart) {
     f.put('\x5a');  // flips a payload byte: the checksum fails
   }
   EXPECT_TRUE(Journal::read(p.string()).columns.empty());
+}
+
+/// Rewrites the layout version in the header of journal `p` (the first
+/// payload field of the first record), with a valid checksum.
+void set_header_layout(const fs::path& p, std::uint32_t layout) {
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  constexpr std::size_t kKind = 8, kLength = 4 + 4 + 1 + 8, kPayload = kLength + 8;
+  std::uint64_t length = 0;
+  std::memcpy(&length, bytes.data() + kLength, sizeof length);
+  std::memcpy(bytes.data() + kPayload, &layout, sizeof layout);
+  uLong crc = crc32(0L, Z_NULL, 0);
+  crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + kKind), 1 + 8 + 8 + static_cast<uInt>(length));
+  const auto crc32_value = static_cast<std::uint32_t>(crc);
+  std::memcpy(bytes.data() + kPayload + length, &crc32_value, sizeof crc32_value);
+  std::ofstream(p, std::ios::binary) << bytes;
+}
+
+TEST(Journal, AJournalOfAnotherRecordLayoutIsRefusedWithAMessage) {
+  const fs::path p = journal_file();
+  {
+    Journal j(p.string(), "{}", "{}");
+    j.append_column(0, column(1), "");
+  }
+  ASSERT_EQ(Journal::read(p.string()).columns.size(), 1u);  // the rewrite below is what changes
+  set_header_layout(p, journal_layout_version());
+  ASSERT_EQ(Journal::read(p.string()).columns.size(), 1u);
+  set_header_layout(p, journal_layout_version() ^ 1u);
+  try {
+    Journal::read(p.string());
+    FAIL() << "a journal of another layout was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("written by another tailsweep build"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rerun the spec"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Journal{p.string()}, std::runtime_error);  // nor appended to
 }
 
 TEST(Journal, AFileThatIsNotAJournalIsRejected) {

@@ -16,7 +16,7 @@ set_tests_properties(outputs.write_synthetic_file PROPERTIES FIXTURES_SETUP outp
 if(TAILSWEEP_PYTHON)
   add_test(NAME outputs.python_reads_file
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../tools/test_envelope_file.py
-                   ${_synthetic_file})
+                   $<TARGET_FILE:tailsweep> ${_synthetic_file})
   add_test(NAME outputs.plot_envelope_draws_file
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/plot_envelope.py
                    ${_synthetic_file} -o ${CMAKE_CURRENT_BINARY_DIR}/synthetic_envelope.png)

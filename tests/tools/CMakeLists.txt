@@ -29,7 +29,7 @@ set_tests_properties(tools.vehicle_check_rejects_a_bad_file PROPERTIES
                      PASS_REGULAR_EXPRESSION "f_in = 1.4: wing fraction in the slipstream must be in \\[0, 1\\]")
 
 add_test(NAME tools.python_reads_engine_file
-         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py ${_out})
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_out})
 add_test(NAME tools.plot_envelope_draws_engine_file
          COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_envelope.py ${_out} --design 1
                  -o ${CMAKE_CURRENT_BINARY_DIR}/small-envelope.png)
@@ -64,7 +64,7 @@ add_test(NAME tools.plot_comparison_draws_the_overlay
          COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_comparison.py ${_svd}
                  -o ${CMAKE_CURRENT_BINARY_DIR}/static-vs-dynamic.png)
 add_test(NAME tools.python_reads_comparison_file
-         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py ${_svd})
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_svd})
 set_tests_properties(tools.plot_comparison_draws_the_overlay tools.python_reads_comparison_file
                      PROPERTIES FIXTURES_REQUIRED tools_svd_file)
 set_tests_properties(tools.plot_comparison_draws_the_overlay PROPERTIES
@@ -103,3 +103,18 @@ add_test(NAME tools.examples_match_their_digests
                  ${_examples}/paper-backward.h5 ${_examples}/paper-hover.h5 ${_concept} ${_svd})
 set_tests_properties(tools.examples_match_their_digests PROPERTIES FIXTURES_REQUIRED "${_example_fixtures}"
                      PASS_REGULAR_EXPRESSION "6 examples identical")
+
+# The record schema is what the docs' tables say.
+add_test(NAME tools.layout_docs_match_the_schema
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout_docs.py $<TARGET_FILE:tailsweep>
+                 ${PROJECT_SOURCE_DIR}/docs/hdf5-layout.md)
+set_tests_properties(tools.layout_docs_match_the_schema PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")
+add_test(NAME tools.schema_lists_every_group COMMAND tailsweep schema)
+set_tests_properties(tools.schema_lists_every_group PROPERTIES
+                     PASS_REGULAR_EXPRESSION "/designs\n.*/static\n.*/transitions\n.*/trajectories\n.*/messages\n.*/comparison\n")
+add_test(NAME tools.python_tools_read_schema_variables
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_reads.py $<TARGET_FILE:tailsweep>
+                 ${PROJECT_SOURCE_DIR}/tools/plot_envelope.py ${PROJECT_SOURCE_DIR}/tools/plot_transition.py
+                 ${PROJECT_SOURCE_DIR}/tools/plot_conceptual.py ${PROJECT_SOURCE_DIR}/tools/plot_comparison.py
+                 ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py)
+set_tests_properties(tools.python_tools_read_schema_variables PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")

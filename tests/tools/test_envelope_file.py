@@ -5,12 +5,16 @@ transition cases, /transitions, /trajectories, /messages) and opens without
 a custom reader in h5py, h5netcdf and xarray (and so pandas through
 to_dataframe()).
 
-    /usr/bin/python3 tests/tools/test_envelope_file.py OUT.h5 [unittest args]
+    /usr/bin/python3 tests/tools/test_envelope_file.py TAILSWEEP OUT.h5 [unittest args]
 
-Asserts on layout, not on values, so that it passes on the synthetic file of
+The variables expected, with their types, dimensions, units, long names,
+fills and flags, come from `TAILSWEEP schema --json`, the listing of the
+writer's own tables. Asserts on layout, not on values, so that it passes on the synthetic file of
 tests/outputs/write_synthetic_file.cpp and on a file from a real run alike.
 Exits nonzero on failure.
 """
+import json
+import subprocess
 import sys
 import unittest
 
@@ -20,50 +24,32 @@ import xarray as xr
 
 PATH = None  # set from argv in main
 
+SCHEMA = None  # {group: [variable]} from `tailsweep schema --json`, set in main
 GRID = ("design", "pitch", "airspeed")
-ROW = ("design", "pitch")
-STATIC_VARIABLES = {
-    # name: (dimensions, units, kind) ; kind "f" float with NaN fill
-    "trimmed": (GRID, "1", "u"),
-    "status": (GRID, "1", "i"),
-    "alpha_out": (GRID, "degree", "f"),
-    "alpha_in": (GRID, "degree", "f"),
-    "elevon": (GRID, "degree", "f"),
-    "thrust": (GRID, "N", "f"),
-    "flight_path": (GRID, "degree", "f"),
-    "residual": (GRID, "N2", "f"),
-    "iterations": (GRID, "1", "i"),
-    "v_min": (ROW, "m s-1", "f"),
-    "v_max": (ROW, "m s-1", "f"),
-    "intervals": (ROW, "1", "i"),
-    "boundary_row_size": (("design",), "1", "i"),
-    "boundary_pitch": (("boundary_point",), "degree", "f"),
-    "boundary_airspeed": (("boundary_point",), "m s-1", "f"),
-}
-STATIC_COORDINATES = {"design": "1", "pitch": "degree", "airspeed": "m s-1", "boundary_point": "1"}
-STATUS_MEANINGS = ["not_run", "trimmed", "no_trim", "undecided", "error"]
 ORDER_FLAGS = h5py.h5p.CRT_ORDER_TRACKED | h5py.h5p.CRT_ORDER_INDEXED
 GROUPS = ("/", "provenance", "designs", "static")
 # Groups of the transition work, in creation order: present only in sweeps
 # with transition cases (/comparison only where they have a static grid too).
 TRANSITION_GROUPS = ("transitions", "trajectories", "messages", "comparison")
-TRANSITION_VARIABLES = {
-    "design": "1", "objective": "1", "actuator_mode": "1", "u0": "m s-1", "w0": "m s-1",
-    "q0": "degree s-1", "x0": "m", "z0": "m", "theta0": "degree", "target": "1", "t_final": "s",
-    "final_error": "1", "dh_final": "m", "dh_max_loss": "m", "alpha_in_max": "degree",
-    "alpha_out_max": "degree", "q_max": "degree s-1", "feasible": "1", "status": "1",
-    "message_id": "1", "iterations": "1", "evaluations": "1", "wall_s": "s",
-    "objective_value": "1",
-}
-COMMAND_VARIABLES = {"elevon_cmd_k": "degree", "thrust_cmd_k": "N"}
-TRAJECTORY_VARIABLES = {
-    "time": "s", "u": "m s-1", "w": "m s-1", "q": "degree s-1", "x": "m", "z": "m", "h": "m",
-    "theta": "degree", "V": "m s-1", "alpha_in": "degree", "alpha_out": "degree",
-    "thrust_cmd": "N", "thrust": "N", "thrust_limit": "N", "elevon_cmd": "degree",
-    "elevon": "degree",
-}
-TRANSITION_STATUS_MEANINGS = ["not_run", "converged", "not_converged", "infeasible", "time_limit",
-                              "error"]
+PARAMETER = "{parameter}"  # the schema's name for the swept parameters of /designs
+DTYPES = {"uint8": "u1", "int8": "i1", "int32": "i4", "int64": "i8", "float64": "f8"}
+
+
+def load_schema(binary):
+    listing = subprocess.run([binary, "schema", "--json"], check=True, capture_output=True, text=True).stdout
+    return {group["name"]: group["variables"] for group in json.loads(listing)["groups"]}
+
+
+def schema_variables(group, dims=None, coordinate=False):
+    """{name: variable} of the schema's `group`: its data variables (or
+    coordinates), those over exactly `dims` when given."""
+    return {v["name"]: v for v in SCHEMA[group]
+            if v["coordinate"] == coordinate and v["name"] != PARAMETER
+            and (dims is None or tuple(v["dims"]) == tuple(dims))}
+
+
+def flags(group, name):
+    return next(v["flag_meanings"] for v in SCHEMA[group] if v["name"] == name)
 
 
 def text(value):
@@ -195,14 +181,54 @@ class Hdf5Layout(unittest.TestCase):
                     if chunks != shape and not one_slab:
                         self.assertGreaterEqual(chunk_bytes, 10 << 10)
 
-    def test_static_variables_have_their_dimensions_and_units(self):
-        static = self.file["static"]
-        for name, (dims, units, _) in STATIC_VARIABLES.items():
-            with self.subTest(variable=name):
-                dataset = static[name]
-                self.assertEqual(tuple(d[0].name.split("/")[-1] for d in dataset.dims), dims)
-                self.assertEqual(text(dataset.attrs["units"]), units)
-                self.assertIn("long_name", dataset.attrs)
+    def test_groups_hold_exactly_the_schema_variables_in_its_order(self):
+        for group in variable_groups(self.file):
+            with self.subTest(group=group):
+                expected = [v["name"] for v in SCHEMA[group] if v["name"] != PARAMETER]
+                names = links_in_creation_order(self.file[group])
+                if group == "designs":  # the swept parameters follow
+                    names = names[:len(expected)]
+                self.assertEqual(names, expected)
+
+    def test_variables_have_the_schema_type_dimensions_units_fill_and_flags(self):
+        for group in variable_groups(self.file):
+            for v in SCHEMA[group]:
+                names = [v["name"]]
+                if v["name"] == PARAMETER:
+                    names = links_in_creation_order(self.file[group])[len(SCHEMA[group]) - 1:]
+                for name in names:
+                    with self.subTest(variable=f"{group}/{name}"):
+                        self.check_variable(self.file[group][name], v, parameter=v["name"] == PARAMETER)
+
+    def check_variable(self, dataset, v, parameter):
+        attrs = dataset.attrs
+        if v["type"] == "text":
+            self.assertIsNotNone(h5py.check_string_dtype(dataset.dtype))
+            self.assertNotIn("units", attrs)
+        else:
+            self.assertEqual(dataset.dtype, np.dtype(DTYPES[v["type"]]))
+            if not parameter:
+                self.assertEqual(text(attrs["units"]), v["units"])
+        if not parameter:
+            self.assertEqual(text(attrs["long_name"]), v["long_name"])
+        if v["coordinate"]:
+            self.assertTrue(is_scale(dataset))
+            self.assertEqual(v["dims"], [v["name"]])
+        else:
+            self.assertEqual([d[0].name.split("/")[-1] for d in dataset.dims], v["dims"])
+        if v["fill"] is None:
+            self.assertNotIn("_FillValue", attrs)
+        elif v["fill"] == "NaN":
+            self.assertTrue(np.isnan(attrs["_FillValue"]))
+        else:
+            self.assertEqual(attrs["_FillValue"], v["fill"])
+        if v["flag_meanings"]:
+            self.assertEqual(text(attrs["flag_meanings"]).split(), v["flag_meanings"])
+            np.testing.assert_array_equal(attrs["flag_values"], np.arange(len(v["flag_meanings"])))
+        else:
+            self.assertNotIn("flag_meanings", attrs)
+        if v["sample_dimension"]:
+            self.assertEqual(text(attrs["sample_dimension"]), v["sample_dimension"])
 
     def test_large_texts_are_scalar_string_datasets(self):
         provenance = self.file["provenance"]
@@ -223,9 +249,8 @@ class ComparisonGroup(unittest.TestCase):
     def test_comparison_rows_match_the_cases_with_units(self):
         with open_group("comparison") as cmp, open_group("transitions") as t:
             self.assertEqual(cmp.dims["case"], t.dims["case"])
-            units = {"start_inside": "1", "end_inside": "1", "outside_fraction": "1", "max_excursion": "degree"}
-            for name, unit in units.items():
-                self.assertEqual(cmp[name].attrs["units"], unit)
+            for name, v in schema_variables("comparison").items():
+                self.assertEqual(cmp[name].attrs["units"], v["units"])
             frac = cmp.outside_fraction.values
             self.assertTrue(np.all((frac >= 0) & (frac <= 1)))
 
@@ -242,26 +267,28 @@ class TransitionGroups(unittest.TestCase):
             self.assertEqual(set(ds.dims), {"case", "interval"})
             np.testing.assert_array_equal(ds["case"].values, np.arange(ds.dims["case"]))
             np.testing.assert_array_equal(ds["interval"].values, np.arange(ds.dims["interval"]))
-            for name, units in {**TRANSITION_VARIABLES, **COMMAND_VARIABLES}.items():
+            per_case = schema_variables("transitions", ("case",))
+            commands = schema_variables("transitions", ("case", "interval"))
+            self.assertTrue(per_case and commands)
+            for name, v in {**per_case, **commands}.items():
                 with self.subTest(variable=name):
-                    self.assertEqual(ds[name].dims, ("case",) if name in TRANSITION_VARIABLES
-                                     else ("case", "interval"))
-                    self.assertEqual(ds[name].attrs["units"], units)
+                    self.assertEqual(ds[name].dims, tuple(v["dims"]))
+                    self.assertEqual(ds[name].attrs["units"], v["units"])
                     self.assertIn("long_name", ds[name].attrs)
             cases = ds.drop_dims("interval").to_dataframe()
             self.assertEqual(list(cases.index.names), ["case"])
             self.assertEqual(len(cases), ds.dims["case"])
-            for name in TRANSITION_VARIABLES:
+            for name in per_case:
                 self.assertIn(name, cases.columns)
-            commands = ds[list(COMMAND_VARIABLES)].to_dataframe()
+            commands = ds[list(commands)].to_dataframe()
             self.assertEqual(list(commands.index.names), ["case", "interval"])
             self.assertEqual(len(commands), ds.dims["case"] * ds.dims["interval"])
 
     def test_transition_enumerations_decode_to_their_meanings(self):
         with open_group("transitions", mask_and_scale=False) as raw:
             status = raw["status"]
-            self.assertEqual(status.attrs["flag_meanings"].split(), TRANSITION_STATUS_MEANINGS)
-            for name in ("status", "objective", "actuator_mode", "feasible"):
+            self.assertEqual(status.attrs["flag_meanings"].split(), flags("transitions", "status"))
+            for name in (n for n, v in schema_variables("transitions").items() if v["flag_meanings"]):
                 with self.subTest(variable=name):
                     values = np.asarray(raw[name].attrs["flag_values"])
                     meanings = raw[name].attrs["flag_meanings"].split()
@@ -280,10 +307,12 @@ class TransitionGroups(unittest.TestCase):
             self.assertEqual(sizes.sum(), ds.dims["obs"])
             starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
             np.testing.assert_array_equal(ds["row_start"].values, starts)
-            for name, units in TRAJECTORY_VARIABLES.items():
+            samples = schema_variables("trajectories", ("obs",))
+            self.assertIn("time", samples)
+            for name, v in samples.items():
                 with self.subTest(variable=name):
                     self.assertEqual(ds[name].dims, ("obs",))
-                    self.assertEqual(ds[name].attrs["units"], units)
+                    self.assertEqual(ds[name].attrs["units"], v["units"])
             time = ds["time"].values
             h = ds["h"].values
             z = ds["z"].values
@@ -313,27 +342,27 @@ class XarrayAccess(unittest.TestCase):
     def test_static_group_has_its_dimensions_coordinates_and_units(self):
         with open_group("static") as ds, h5py.File(PATH, "r") as f:
             self.assertEqual(set(ds.dims), set(GRID) | {"boundary_point"})
-            for name, units in STATIC_COORDINATES.items():
+            for name, v in schema_variables("static", coordinate=True).items():
                 with self.subTest(coordinate=name):
                     self.assertIn(name, ds.coords)
                     np.testing.assert_array_equal(ds[name].values, f["static"][name][()])
-                    self.assertEqual(ds[name].attrs["units"], units)
-            for name, (dims, units, _) in STATIC_VARIABLES.items():
+                    self.assertEqual(ds[name].attrs["units"], v["units"])
+            for name, v in schema_variables("static").items():
                 with self.subTest(variable=name):
-                    self.assertEqual(ds[name].dims, dims)
-                    self.assertEqual(ds[name].attrs["units"], units)
+                    self.assertEqual(ds[name].dims, tuple(v["dims"]))
+                    self.assertEqual(ds[name].attrs["units"], v["units"])
                     self.assertIn("long_name", ds[name].attrs)
             np.testing.assert_array_equal(ds["boundary_point"].values, np.arange(ds.dims["boundary_point"]))
 
     def test_float_variables_are_nan_where_no_trim_was_run(self):
         with open_group("static") as ds, open_group("static", mask_and_scale=False) as raw:
             not_run = raw["status"].values == 0
-            for name, (dims, _, kind) in STATIC_VARIABLES.items():
-                if kind != "f":
+            for name, v in schema_variables("static").items():
+                if v["type"] != "float64":
                     continue
                 with self.subTest(variable=name):
                     self.assertTrue(np.isnan(raw[name].attrs["_FillValue"]))
-                    if dims == GRID:
+                    if tuple(v["dims"]) == GRID:
                         self.assertTrue(np.all(np.isnan(ds[name].values[not_run])))
             # a pitch row without a trim has no v_min / v_max
             no_trim_row = raw["intervals"].values == 0
@@ -345,8 +374,8 @@ class XarrayAccess(unittest.TestCase):
             status = raw["status"]
             values = np.asarray(status.attrs["flag_values"])
             meanings = status.attrs["flag_meanings"].split()
-            self.assertEqual(meanings, STATUS_MEANINGS)
-            np.testing.assert_array_equal(values, np.arange(len(STATUS_MEANINGS)))
+            self.assertEqual(meanings, flags("static", "status"))
+            np.testing.assert_array_equal(values, np.arange(len(meanings)))
             self.assertTrue(np.isin(status.values, values).all())
             decoded = np.asarray(meanings)[np.searchsorted(values, status.values)]
             np.testing.assert_array_equal(decoded == "trimmed", raw["trimmed"].values == 1)
@@ -409,11 +438,12 @@ class XarrayAccess(unittest.TestCase):
 
 
 def main():
-    global PATH
-    if len(sys.argv) < 2:
-        sys.exit(f"usage: {sys.argv[0]} FILE.h5 [unittest arguments]")
-    PATH = sys.argv[1]
-    unittest.main(argv=[sys.argv[0]] + sys.argv[2:], verbosity=2)
+    global PATH, SCHEMA
+    if len(sys.argv) < 3:
+        sys.exit(f"usage: {sys.argv[0]} TAILSWEEP FILE.h5 [unittest arguments]")
+    SCHEMA = load_schema(sys.argv[1])
+    PATH = sys.argv[2]
+    unittest.main(argv=[sys.argv[0]] + sys.argv[3:], verbosity=2)
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@
 #include "tailsweep/jobs/spec.hpp"
 #include "tailsweep/model/vehicle.hpp"
 #include "tailsweep/outputs/file_info.hpp"
+#include "tailsweep/outputs/schema.hpp"
 
 namespace {
 
@@ -54,6 +55,30 @@ void print_info(const std::string& path, const outputs::FileInfo& f) {
     print_counts(f.case_counts);
   }
   for (const auto& [key, value] : f.provenance) std::cout << "  provenance " << key << ": " << value << "\n";
+  if (!f.missing.empty()) {
+    std::cout << "  not in this file (written by another version of the layout):";
+    for (const auto& name : f.missing) std::cout << " " << name;
+    std::cout << "\n";
+  }
+}
+
+/// The schema as a table: one line per variable.
+void print_schema() {
+  std::string_view group;
+  for (const outputs::VariableSchema& v : outputs::schema()) {
+    if (v.group != group) std::cout << "/" << (group = v.group) << "\n";
+    std::cout << "  " << v.name << " " << to_string(v.type) << " [";
+    for (std::size_t i = 0; i < v.dims.size(); ++i) std::cout << (i ? ", " : "") << v.dims[i];
+    std::cout << "]";
+    if (!v.units.empty()) std::cout << " " << v.units;
+    std::cout << ": " << v.long_name;
+    if (!v.flags.empty()) {
+      std::cout << " (flags";
+      for (std::string_view f : v.flags) std::cout << " " << f;
+      std::cout << ")";
+    }
+    std::cout << "\n";
+  }
 }
 
 std::string default_output(const std::string& spec_file) {
@@ -93,6 +118,10 @@ int main(int argc, char** argv) {
   std::string info_file;
   CLI::App* info = app.add_subcommand("info", "summarise what a sweep file holds and whether it is complete");
   info->add_option("FILE", info_file, "sweep file (HDF5)")->required()->check(CLI::ExistingFile);
+
+  bool json = false;
+  CLI::App* schema = app.add_subcommand("schema", "list every variable the sweep file can hold");
+  schema->add_flag("--json", json, "as JSON (groups, variables: name, type, units, dims, fill, flags)");
 
   std::string vehicle_file;
   bool defaults = false;
@@ -148,6 +177,9 @@ int main(int argc, char** argv) {
                 << "  output: about " << jobs::estimated_output_bytes(spec) / 1e6 << " MB uncompressed\n";
     } else if (*info) {
       print_info(info_file, outputs::read_file_info(info_file));
+    } else if (*schema) {
+      if (json) std::cout << outputs::schema_json() << "\n";
+      else print_schema();
     } else if (*vehicle) {
       if (!defaults && vehicle_file.empty()) {
         std::cerr << "tailsweep vehicle: give --defaults or --check FILE\n";

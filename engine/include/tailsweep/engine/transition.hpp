@@ -13,30 +13,12 @@
 #include <string_view>
 #include <vector>
 
+#include "tailsweep/engine/objectives.hpp"
 #include "tailsweep/model/actuators.hpp"
 #include "tailsweep/model/dynamics.hpp"
 #include "tailsweep/model/vehicle.hpp"
 
 namespace tailsweep::engine {
-
-/// What a transition asks (values are the HDF5 `objective` flags).
-enum class Objective : std::uint8_t {
-  kForwardJ1 = 0,     ///< hover to level-flight trim at final_airspeed, fast
-  kForwardJ2 = 1,     ///< forward J1 plus a penalty on altitude change
-  kForwardJ3 = 2,     ///< hover to a target altitude gain at level-flight pitch, fast
-  kBackwardJ1 = 3,    ///< level flight to hover, with an effort term: just finish
-  kBackwardJ2 = 4,    ///< backward J1 plus a penalty on altitude change
-  kBackwardJ3 = 5,    ///< backward J1 with a heavy time weight
-  kHoverClimb = 6,    ///< vertical climb to climb_speed with |theta| held small
-  kForwardFlight = 7, ///< level-flight acceleration to final_airspeed (paper 3.5.2)
-};
-
-inline constexpr std::array<std::string_view, 8> kObjectiveNames{
-    "forward_J1", "forward_J2", "forward_J3", "backward_J1", "backward_J2", "backward_J3",
-    "hover_climb", "forward_flight"};
-
-std::string_view to_string(Objective o);
-std::optional<Objective> parse_objective(std::string_view name);
 
 /// Outcome of one optimisation (values are the HDF5 `status` flags).
 enum class TransitionStatus : std::int8_t {
@@ -48,19 +30,15 @@ enum class TransitionStatus : std::int8_t {
   kError = 5,         ///< exception or NaN
 };
 
-const char* to_string(TransitionStatus s);
+}  // namespace tailsweep::engine
 
-/// Weights and targets of an objective; defaults come from
-/// default_weights(objective). Weights are >= 0.
-struct ObjectiveWeights {
-  std::array<double, 6> terminal{};  ///< W_1 diagonal on [u, w, q, x, z, theta], SI^-2
-  double time = 1.0;                 ///< W_t, 1/s
-  double altitude = 0.0;             ///< on the integral of (z - z_0)^2 dt, 1/(m^2 s)
-  double smoothness = 0.0;           ///< on sum of squared command steps (normalised)
-  double effort = 0.0;               ///< on sum of squared thrust commands / (m g)^2
+template <>
+struct tailsweep::EnumNames<tailsweep::engine::TransitionStatus> {
+  static constexpr std::array<std::string_view, 6> names{"not_run",    "converged", "not_converged",
+                                                         "infeasible", "time_limit", "error"};
 };
 
-ObjectiveWeights default_weights(Objective o);
+namespace tailsweep::engine {
 
 /// Options of one transition job. Angles in rad, speeds m/s, times s.
 struct TransitionOptions {
@@ -81,7 +59,7 @@ struct TransitionOptions {
   double pitch_min = -1.7453292519943295;  ///< path bound on theta, rad (-100 deg)
   double pitch_max = 0.17453292519943295;  ///< path bound on theta, rad (10 deg)
   double hover_pitch_limit = 0.17453292519943295;  ///< hover climb |theta| bound, rad
-  std::optional<ObjectiveWeights> weights;  ///< none: default_weights(objective)
+  std::optional<ObjectiveWeights> weights;  ///< none: the objective's default weights
   double min_final_time = 0.2;       ///< s
   double max_final_time = 20.0;      ///< s
   int max_iterations = 1500;         ///< optimiser iterations (NLopt evaluations)

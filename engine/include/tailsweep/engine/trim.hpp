@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tailsweep/model/enum_names.hpp"
 #include "tailsweep/model/vehicle.hpp"
 
 namespace tailsweep::engine {
@@ -22,15 +23,24 @@ enum class TrimStatus : std::int8_t {
   kError = 4,      ///< numerical failure (NaN) or exception
 };
 
-const char* to_string(TrimStatus s);
-
 /// Global search used by a trim.
 enum class TrimMethod : std::uint8_t {
   kFast = 0,   ///< per-airspeed trace of the trim curve + damped Newton (default)
   kPaper = 1,  ///< evolutionary global search (NLopt) + damped Newton, as the paper
 };
 
-const char* to_string(TrimMethod m);
+}  // namespace tailsweep::engine
+
+template <>
+struct tailsweep::EnumNames<tailsweep::engine::TrimStatus> {
+  static constexpr std::array<std::string_view, 5> names{"not_run", "trimmed", "no_trim", "undecided", "error"};
+};
+template <>
+struct tailsweep::EnumNames<tailsweep::engine::TrimMethod> {
+  static constexpr std::array<std::string_view, 2> names{"fast", "paper"};
+};
+
+namespace tailsweep::engine {
 
 /// Options of the trim engine. Angles in rad, residuals in N^2 (J).
 struct TrimOptions {

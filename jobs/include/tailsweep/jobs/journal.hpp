@@ -32,6 +32,10 @@ struct JournalContents {
   std::uint64_t discarded_bytes = 0;  ///< a torn or corrupt tail, dropped
 };
 
+/// The layout version of the journal's records, derived from the names
+/// and sizes of their fields; a journal of another layout is refused.
+std::uint32_t journal_layout_version();
+
 /// Append-only journal; thread-safe appends.
 class Journal {
  public:
@@ -49,7 +53,8 @@ class Journal {
   /// Flushes to stable storage (fdatasync).
   void sync();
 
-  /// Reads a journal. Throws std::runtime_error naming the problem.
+  /// Reads a journal. Throws std::runtime_error naming the problem (not a
+  /// journal, no intact header, written by a build of another layout).
   static JournalContents read(const std::string& path);
 
  private:

@@ -2,19 +2,26 @@
 // (docs/model.md section 4): ideal, first-order lag, pure transport delay.
 #pragma once
 
-#include <optional>
+#include <array>
 #include <string_view>
 
+#include "tailsweep/model/enum_names.hpp"
 #include "tailsweep/model/vehicle.hpp"
 
 namespace tailsweep::model {
 
+/// Values are the HDF5 `actuator_mode` flags.
 enum class ActuatorMode : int { kIdeal = 0, kLag = 1, kDelay = 2 };
 
-/// File/spec spelling of a mode: "ideal", "lag", "delay".
-std::string_view to_string(ActuatorMode mode);
-/// Parses a mode name; nullopt if unknown.
-std::optional<ActuatorMode> parse_actuator_mode(std::string_view name);
+}  // namespace tailsweep::model
+
+/// File/spec spelling of the modes.
+template <>
+struct tailsweep::EnumNames<tailsweep::model::ActuatorMode> {
+  static constexpr std::array<std::string_view, 3> names{"ideal", "lag", "delay"};
+};
+
+namespace tailsweep::model {
 
 /// Realised actuator values: total thrust (N) and elevon (rad).
 template <class S>

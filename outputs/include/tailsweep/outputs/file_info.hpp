@@ -1,5 +1,6 @@
 // What a sweep file holds, read back for `tailsweep info`: root attributes,
-// groups, grid sizes, job counts by status and provenance.
+// groups, grid sizes, job counts by status and provenance, read by the
+// record schema (schema.hpp): the variables it lists that the file lacks.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +18,7 @@ struct FileInfo {
   std::map<std::string, std::int64_t> trim_counts;      ///< static points by status
   std::map<std::string, std::int64_t> case_counts;      ///< transition cases by status
   std::map<std::string, std::string> provenance;        ///< scalar provenance entries, as text
+  std::vector<std::string> missing;                     ///< variables of this build's schema the file's groups lack
   bool complete() const;                                ///< run_status == "complete"
 };
 

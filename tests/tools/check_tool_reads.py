@@ -1,0 +1,41 @@
+#!/usr/bin/python3
+"""Checks that every variable the Python tools read (their READS, see
+tools/sweep_reader.py) is in the writer's record schema.
+
+    /usr/bin/python3 tests/tools/check_tool_reads.py TAILSWEEP tools/TOOL.py...
+"""
+import importlib.util
+import json
+import pathlib
+import subprocess
+import sys
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    listing = subprocess.run([sys.argv[1], "schema", "--json"], check=True, capture_output=True, text=True).stdout
+    schema = {g["name"]: {v["name"] for v in g["variables"]} for g in json.loads(listing)["groups"]}
+    problems, checked = [], 0
+    for path in map(pathlib.Path, sys.argv[2:]):
+        sys.path.insert(0, str(path.parent))
+        spec = importlib.util.spec_from_file_location(path.stem, path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        reads = getattr(module, "READS", None)
+        if not reads:
+            problems.append(f"{path.name}: no READS")
+            continue
+        for group, names in reads.items():
+            for name in names:
+                checked += 1
+                if name not in schema.get(group, ()):
+                    problems.append(f"{path.name}: reads /{group}/{name}, which the schema lacks")
+    for p in problems:
+        print(p)
+    print(f"{checked} variables read by {len(sys.argv) - 2} tools; {len(problems)} problem(s)")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
