@@ -8,17 +8,13 @@
 
 #include "tailsweep/model/aerodynamics.hpp"
 #include "tailsweep/model/propulsion.hpp"
+#include "tailsweep/model/splitmix.hpp"
 #include "tailsweep/model/units.hpp"
 
 namespace tailsweep::engine::internal {
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+using model::splitmix64;
 
 double unit_draw(std::uint64_t& state) {
   state = splitmix64(state);

@@ -62,4 +62,39 @@ long long integer(const Json& j, const std::string& key) {
   return j.get<long long>();
 }
 
+std::vector<double> axis_values(const Json& j, const std::string& key) {
+  std::vector<double> v;
+  if (j.is_array()) {
+    if (j.empty()) fail(key, "empty axis: give at least one value");
+    for (std::size_t i = 0; i < j.size(); ++i) v.push_back(number(j[i], key + "[" + std::to_string(i) + "]"));
+  } else if (j.is_object()) {
+    check_keys(j, key, {"start", "stop", "num", "step"});
+    if (!j.contains("start")) fail(key + ".start", "missing (an axis object needs start, stop and num or step)");
+    if (!j.contains("stop")) fail(key + ".stop", "missing (an axis object needs start, stop and num or step)");
+    const double start = number(j["start"], key + ".start");
+    const double stop = number(j["stop"], key + ".stop");
+    if (j.contains("num") == j.contains("step")) fail(key, "give exactly one of num and step");
+    if (j.contains("num")) {
+      const long long n = integer(j["num"], key + ".num");
+      if (n <= 0) fail(key + ".num", std::to_string(n) + ": must be an integer >= 1");
+      if (n > 100'000'000) fail(key + ".num", std::to_string(n) + ": must be <= 100000000");
+      if (n == 1 && start != stop) fail(key + ".num", "1 needs start == stop");
+      for (long long i = 0; i < n; ++i)
+        v.push_back(n == 1 ? start : start + (stop - start) * static_cast<double>(i) / static_cast<double>(n - 1));
+    } else {
+      const double step = number(j["step"], key + ".step");
+      if (!(step > 0)) fail(key + ".step", "must be > 0");
+      if (stop < start) fail(key + ".stop", "must be >= start with a step");
+      const double n = std::floor((stop - start) / step * (1 + 1e-12)) + 1;
+      if (n > 1e8) fail(key + ".step", "gives more than 100000000 values");
+      for (long long i = 0; i < static_cast<long long>(n); ++i) v.push_back(start + step * static_cast<double>(i));
+    }
+  } else {
+    fail(key, "must be a list of numbers or an object {start, stop, num|step}");
+  }
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (!(v[i] > v[i - 1])) fail(key, "values must be strictly increasing");
+  return v;
+}
+
 }  // namespace tailsweep::jobs::internal

@@ -25,15 +25,8 @@ double number(const Json& j, const std::string& key);
 /// An integer.
 long long integer(const Json& j, const std::string& key);
 
-}  // namespace tailsweep::jobs::internal
-
-#include "tailsweep/jobs/spec.hpp"
-
-namespace tailsweep::jobs::internal {
-
-/// `sampling`: {"method": "latin_hypercube" | "sobol", "samples": N,
-/// "ranges": {SYMBOL: [lo, hi]}}: one axis per parameter, N values each, to
-/// be zipped.
-std::vector<ParameterAxis> random_designs(const Json& j, std::uint64_t seed, const model::Vehicle& base);
+/// Axis values: a non-empty list, {start, stop, num} or {start, stop,
+/// step}; strictly increasing, at most 10^8 of them.
+std::vector<double> axis_values(const Json& j, const std::string& key);
 
 }  // namespace tailsweep::jobs::internal

@@ -1,27 +1,17 @@
-// Random designs over parameter ranges, reproducible from the spec seed: a
-// Latin hypercube, or a Sobol sequence (Joe-Kuo direction numbers) with a
-// random digital shift (XOR scrambling).
+// Random designs (designs.hpp), reproducible from the spec seed: a Latin
+// hypercube, or a Sobol sequence (Joe-Kuo direction numbers) with a random
+// digital shift (XOR scrambling).
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
 #include <numeric>
-#include <string>
 
-#include "json_checks.hpp"
-#include "tailsweep/jobs/spec.hpp"
+#include "tailsweep/jobs/designs.hpp"
+#include "tailsweep/model/splitmix.hpp"
 
-namespace tailsweep::jobs::internal {
+namespace tailsweep::jobs {
 namespace {
-
-std::uint64_t splitmix64(std::uint64_t& state) {
-  std::uint64_t x = (state += 0x9E3779B97F4A7C15ull);
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-double unit(std::uint64_t& state) { return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53; }
 
 /// Joe-Kuo primitive polynomials (degree s, coefficients a) and initial
 /// direction numbers m for dimensions 2..10 (dimension 1 is van der Corput).
@@ -33,7 +23,7 @@ constexpr std::array<Direction, 9> kJoeKuo{{
     {1, 0, {1}}, {2, 1, {1, 3}}, {3, 1, {1, 3, 1}}, {3, 2, {1, 1, 1}}, {4, 1, {1, 1, 3, 3}},
     {4, 4, {1, 3, 5, 13}}, {5, 2, {1, 1, 5, 5, 17}}, {5, 4, {1, 1, 5, 5, 5}}, {5, 7, {1, 1, 7, 11, 19}},
 }};
-constexpr std::size_t kMaxSobolDimensions = kJoeKuo.size() + 1;
+static_assert(kMaxSobolDimensions == kJoeKuo.size() + 1);
 
 /// The 32 direction numbers of dimension `dim` (0-based), scaled by 2^32.
 std::array<std::uint32_t, 32> direction_numbers(std::size_t dim) {
@@ -67,50 +57,28 @@ std::vector<double> sobol(std::size_t dim, std::size_t n, std::uint32_t shift) {
 
 }  // namespace
 
-std::vector<ParameterAxis> random_designs(const Json& j, std::uint64_t seed, const model::Vehicle& base) {
-  const std::string w = "sampling";
-  if (!j.is_object()) fail(w, "must be {\"method\": \"latin_hypercube\", \"samples\": N, \"ranges\": {SYMBOL: [lo, hi]}}");
-  check_keys(j, w, {"method", "samples", "ranges"});
-  const bool lhs = j.contains("method") && j["method"] == "latin_hypercube";
-  if (!lhs && !(j.contains("method") && j["method"] == "sobol"))
-    fail(w + ".method", (j.contains("method") ? j["method"].dump() : std::string("missing")) +
-                            ": accepted: \"latin_hypercube\", \"sobol\"");
-  if (!j.contains("samples")) fail(w + ".samples", "missing: the number of designs");
-  const long long n = integer(j["samples"], w + ".samples");
-  if (n < 1 || n > 10'000'000) fail(w + ".samples", std::to_string(n) + ": must be in [1, 10000000]");
-  if (!j.contains("ranges") || !j["ranges"].is_object() || j["ranges"].empty())
-    fail(w + ".ranges", "give at least one parameter range {SYMBOL: [lo, hi]}");
-  std::vector<std::string> symbols;
-  for (const auto& p : model::parameter_table()) symbols.emplace_back(p.key);
-  check_keys(j["ranges"], w + ".ranges", symbols);
-  if (!lhs && j["ranges"].size() > kMaxSobolDimensions)
-    fail(w + ".ranges", std::to_string(j["ranges"].size()) + " parameters: sobol takes at most " +
-                            std::to_string(kMaxSobolDimensions));
-  std::uint64_t state = seed ^ 0x6c68735f6c617469ull;  // the designs' own stream
-  std::vector<ParameterAxis> axes;
-  for (const auto& [key, range] : j["ranges"].items()) {
-    const std::string k = w + ".ranges." + key;
-    if (!range.is_array() || range.size() != 2) fail(k, "must be [lo, hi]");
-    const double lo = number(range[0], k + "[0]"), hi = number(range[1], k + "[1]");
-    if (!(lo < hi)) fail(k, "needs lo < hi");
-    ParameterAxis a{model::find_parameter(key), {}};
-    model::Vehicle probe = base;
-    model::set_file_value(probe, *a.parameter, lo, "spec: " + w + ".ranges");
-    model::set_file_value(probe, *a.parameter, hi, "spec: " + w + ".ranges");
-    if (lhs) {
+DesignTable RandomDesigns::generate(const model::Vehicle&) const {
+  model::SplitMix64 rng{seed ^ 0x6c68735f6c617469ull};  // the designs' own stream
+  DesignTable t;
+  t.count = samples;
+  for (std::size_t k = 0; k < ranges.size(); ++k) {
+    const auto [parameter, lo, hi] = ranges[k];
+    std::vector<double> values;
+    if (method == SamplingMethod::kLatinHypercube) {
       // One sample in each of n equal strata, strata in a random order.
-      std::vector<std::size_t> strata(static_cast<std::size_t>(n));
+      std::vector<std::size_t> strata(samples);
       std::iota(strata.begin(), strata.end(), 0);
-      for (std::size_t i = strata.size(); i > 1; --i) std::swap(strata[i - 1], strata[splitmix64(state) % i]);
+      for (std::size_t i = strata.size(); i > 1; --i) std::swap(strata[i - 1], strata[rng.next() % i]);
       for (std::size_t i = 0; i < strata.size(); ++i)
-        a.values.push_back(lo + (static_cast<double>(strata[i]) + unit(state)) / static_cast<double>(n) * (hi - lo));
+        values.push_back(lo + (static_cast<double>(strata[i]) + rng.unit()) / static_cast<double>(samples) * (hi - lo));
     } else {
-      const auto shift = static_cast<std::uint32_t>(splitmix64(state) >> 32);
-      for (double u : sobol(axes.size(), static_cast<std::size_t>(n), shift)) a.values.push_back(lo + u * (hi - lo));
+      const auto shift = static_cast<std::uint32_t>(rng.next() >> 32);
+      for (double u : sobol(k, samples, shift)) values.push_back(lo + u * (hi - lo));
     }
-    axes.push_back(std::move(a));
+    t.parameters.push_back(parameter);
+    t.values.push_back(std::move(values));
   }
-  return axes;
+  return t;
 }
 
-}  // namespace tailsweep::jobs::internal
+}  // namespace tailsweep::jobs

@@ -8,7 +8,9 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
+#include "design_spec.hpp"
 #include "json_checks.hpp"
 #include "tailsweep/model/units.hpp"
 #include "transition_spec.hpp"
@@ -22,42 +24,6 @@ using internal::integer;
 using internal::number;
 using internal::path;
 using Json = nlohmann::ordered_json;
-
-/// Axis values: a non-empty list, {start, stop, num} or {start, stop, step}.
-std::vector<double> axis_values(const Json& j, const std::string& key) {
-  std::vector<double> v;
-  if (j.is_array()) {
-    if (j.empty()) fail(key, "empty axis: give at least one value");
-    for (std::size_t i = 0; i < j.size(); ++i) v.push_back(number(j[i], key + "[" + std::to_string(i) + "]"));
-  } else if (j.is_object()) {
-    check_keys(j, key, {"start", "stop", "num", "step"});
-    if (!j.contains("start")) fail(key + ".start", "missing (an axis object needs start, stop and num or step)");
-    if (!j.contains("stop")) fail(key + ".stop", "missing (an axis object needs start, stop and num or step)");
-    const double start = number(j["start"], key + ".start");
-    const double stop = number(j["stop"], key + ".stop");
-    if (j.contains("num") == j.contains("step")) fail(key, "give exactly one of num and step");
-    if (j.contains("num")) {
-      const long long n = integer(j["num"], key + ".num");
-      if (n <= 0) fail(key + ".num", std::to_string(n) + ": must be an integer >= 1");
-      if (n > 100'000'000) fail(key + ".num", std::to_string(n) + ": must be <= 100000000");
-      if (n == 1 && start != stop) fail(key + ".num", "1 needs start == stop");
-      for (long long i = 0; i < n; ++i)
-        v.push_back(n == 1 ? start : start + (stop - start) * static_cast<double>(i) / static_cast<double>(n - 1));
-    } else {
-      const double step = number(j["step"], key + ".step");
-      if (!(step > 0)) fail(key + ".step", "must be > 0");
-      if (stop < start) fail(key + ".stop", "must be >= start with a step");
-      const double n = std::floor((stop - start) / step * (1 + 1e-12)) + 1;
-      if (n > 1e8) fail(key + ".step", "gives more than 100000000 values");
-      for (long long i = 0; i < static_cast<long long>(n); ++i) v.push_back(start + step * static_cast<double>(i));
-    }
-  } else {
-    fail(key, "must be a list of numbers or an object {start, stop, num|step}");
-  }
-  for (std::size_t i = 1; i < v.size(); ++i)
-    if (!(v[i] > v[i - 1])) fail(key, "values must be strictly increasing");
-  return v;
-}
 
 model::Vehicle parse_vehicle(const Json& j, const SpecOptions& o) {
   if (!j.is_object()) fail("vehicle", "must be an object: {\"file\": PATH, SYMBOL: VALUE, ...}");
@@ -117,47 +83,12 @@ void parse_trim(const Json& j, engine::TrimOptions& t) {
 
 }  // namespace
 
-std::size_t Spec::design_count() const {
-  std::size_t n = 1;
-  switch (combine) {
-    case Combine::kProduct:
-      for (const auto& a : design_axes) n *= a.values.size();
-      break;
-    case Combine::kZip:
-      if (!design_axes.empty()) n = design_axes.front().values.size();
-      break;
-    case Combine::kOneAtATime:  // the base vehicle, then every value alone
-      for (const auto& a : design_axes) n += a.values.size();
-      break;
-  }
-  return n;
-}
-
 std::size_t Spec::point_count() const { return design_count() * pitch_rad.size() * airspeed_mps.size(); }
-
-double Spec::design_value(std::size_t k, std::size_t d) const {
-  const ParameterAxis& axis = design_axes[k];
-  switch (combine) {
-    case Combine::kZip:
-      return axis.values[d];
-    case Combine::kOneAtATime: {
-      std::size_t first = 1;  // design 0 is the base vehicle
-      for (std::size_t i = 0; i < k; ++i) first += design_axes[i].values.size();
-      if (d >= first && d < first + axis.values.size()) return axis.values[d - first];
-      return model::get_file_value(base_vehicle, *axis.parameter);
-    }
-    case Combine::kProduct:
-      break;
-  }
-  std::size_t stride = 1;
-  for (std::size_t i = k + 1; i < design_axes.size(); ++i) stride *= design_axes[i].values.size();
-  return axis.values[(d / stride) % axis.values.size()];
-}
 
 model::Vehicle Spec::design_vehicle(std::size_t d) const {
   model::Vehicle v = base_vehicle;
-  for (std::size_t k = 0; k < design_axes.size(); ++k)
-    model::set_file_value(v, *design_axes[k].parameter, design_value(k, d), "spec: axes");
+  for (std::size_t k = 0; k < designs.parameters.size(); ++k)
+    model::set_file_value(v, *designs.parameters[k], designs.values[k][d], "spec: axes");
   return v;
 }
 
@@ -200,34 +131,9 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
       s.pitch_rad.push_back(model::deg_to_rad(p));
     }
   }
-  for (const auto& [key, value] : axes.items()) {
-    if (key == "airspeed" || key == "pitch") continue;
-    ParameterAxis a{model::find_parameter(key), axis_values(value, "axes." + key)};
-    model::Vehicle probe = s.base_vehicle;
-    for (double x : a.values) model::set_file_value(probe, *a.parameter, x, "spec: axes");
-    s.design_axes.push_back(std::move(a));
-  }
-  if (j.contains("combine")) {
-    const Json& c = j["combine"];
-    if (c == "product") s.combine = Combine::kProduct;
-    else if (c == "zip") s.combine = Combine::kZip;
-    else if (c == "one_at_a_time") s.combine = Combine::kOneAtATime;
-    else fail("combine", c.dump() + ": accepted: \"product\", \"zip\", \"one_at_a_time\"");
-  }
-  if (j.contains("sampling")) {
-    if (!s.design_axes.empty() || j.contains("combine"))
-      fail("sampling", "random designs replace the design axes: give either sampling or parameter axes/combine");
-    s.design_axes = internal::random_designs(j["sampling"], s.seed, s.base_vehicle);
-    s.combine = Combine::kZip;
-  }
-  if (s.combine == Combine::kZip)
-    for (const ParameterAxis& a : s.design_axes)
-      if (a.values.size() != s.design_axes.front().values.size())
-        fail("axes." + std::string(a.parameter->key),
-             std::to_string(a.values.size()) + " values, but zipped axes need equal lengths (axes." +
-                 std::string(s.design_axes.front().parameter->key) + " has " +
-                 std::to_string(s.design_axes.front().values.size()) + ")");
-  const double points = static_cast<double>(s.design_count()) * static_cast<double>(s.pitch_rad.size()) *
+  const DesignGenerator generator = internal::parse_designs(j, s.base_vehicle, s.seed);
+  const std::size_t n_designs = std::visit([](const auto& g) { return g.count(); }, generator);
+  const double points = static_cast<double>(n_designs) * static_cast<double>(s.pitch_rad.size()) *
                         static_cast<double>(s.airspeed_mps.size());
   if (!o.allow_large && points > static_cast<double>(o.max_points)) {
     std::ostringstream m;
@@ -235,6 +141,7 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
       << "; pass --allow-large to run it anyway";
     fail("axes", m.str());
   }
+  s.designs = std::visit([&](const auto& g) { return g.generate(s.base_vehicle); }, generator);
   return s;
 }
 

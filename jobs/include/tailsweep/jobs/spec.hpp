@@ -12,28 +12,16 @@
 
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
+#include "tailsweep/jobs/designs.hpp"
 #include "tailsweep/model/vehicle.hpp"
 
 namespace tailsweep::jobs {
-
-/// One swept vehicle parameter: its table entry and values in file units.
-struct ParameterAxis {
-  const model::ParameterInfo* parameter = nullptr;
-  std::vector<double> values;
-};
 
 /// One transition case of every design: its options (angles in rad) and the
 /// objective's target value in file units (m/s or m; NaN for backward).
 struct TransitionCaseSpec {
   engine::TransitionOptions options;
   double target_value = 0;
-};
-
-/// How the design axes combine into designs.
-enum class Combine {
-  kProduct,     ///< every combination, first axis slowest
-  kZip,         ///< axes of equal length vary together
-  kOneAtATime,  ///< design 0 the base vehicle, then each value of each axis alone
 };
 
 /// A checked sweep spec.
@@ -43,22 +31,21 @@ struct Spec {
   model::Vehicle base_vehicle;          ///< file + inline overrides
   std::vector<double> airspeed_mps;     ///< static grid, strictly increasing (empty: none)
   std::vector<double> pitch_rad;        ///< static grid, strictly increasing (empty: none)
-  std::vector<ParameterAxis> design_axes;
-  Combine combine = Combine::kProduct;
+  DesignTable designs;                  ///< from the spec's design generator
   engine::TrimOptions trim;
   std::vector<TransitionCaseSpec> transitions;  ///< cases run for every design
   nlohmann::ordered_json source;        ///< the spec as written (provenance)
 
-  std::size_t design_count() const;
+  std::size_t design_count() const { return designs.count; }
   std::size_t point_count() const;      ///< designs x pitch x airspeed
   bool has_static() const { return !airspeed_mps.empty(); }
   /// Transition cases of the whole sweep: designs x transitions; case
   /// design * transitions.size() + k is case k of that design.
   std::size_t transition_count() const { return design_count() * transitions.size(); }
-  /// Vehicle of design `d` (0-based, in the order of `combine`).
+  /// Vehicle of design `d` (0-based, in the generator's order).
   model::Vehicle design_vehicle(std::size_t d) const;
-  /// Value (file units) of design axis `k` at design `d`.
-  double design_value(std::size_t k, std::size_t d) const;
+  /// Value (file units) of swept parameter `k` at design `d`.
+  double design_value(std::size_t k, std::size_t d) const { return designs.values[k][d]; }
 };
 
 /// Options of spec checking.

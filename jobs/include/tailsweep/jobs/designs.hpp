@@ -1,0 +1,97 @@
+// Design generators in the manner of DOE generators: each a small type
+// that turns parameter axes or ranges into the design table, one row of
+// vehicle-parameter values per design. Values are in file units
+// (model::ParameterInfo::unit); design d is row d of every column.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "tailsweep/model/enum_names.hpp"
+#include "tailsweep/model/vehicle.hpp"
+
+namespace tailsweep::jobs {
+
+/// One swept vehicle parameter: its table entry and values in file units.
+struct ParameterAxis {
+  const model::ParameterInfo* parameter = nullptr;
+  std::vector<double> values;
+};
+
+/// A parameter range [lo, hi) in file units, for random designs.
+struct ParameterRange {
+  const model::ParameterInfo* parameter = nullptr;
+  double lo = 0, hi = 1;
+};
+
+/// The design table: values[k][d] is parameter k of design d, file units.
+struct DesignTable {
+  std::size_t count = 1;                               ///< designs, >= 1
+  std::vector<const model::ParameterInfo*> parameters;  ///< the swept parameters
+  std::vector<std::vector<double>> values;              ///< one column per parameter
+};
+
+/// How the design axes combine into designs (the spec's `combine`).
+enum class Combine : std::uint8_t {
+  kProduct = 0,     ///< every combination, first axis slowest
+  kZip = 1,         ///< axes of equal length vary together
+  kOneAtATime = 2,  ///< design 0 the base vehicle, then each value of each axis alone
+};
+
+/// How random designs are drawn (the spec's `sampling.method`).
+enum class SamplingMethod : std::uint8_t {
+  kLatinHypercube = 0,  ///< one sample in each of n equal strata of every range
+  kSobol = 1,           ///< scrambled Sobol points (Joe-Kuo directions, digital shift)
+};
+
+/// Every combination of the axes, the first axis varying slowest.
+struct ProductDesigns {
+  std::vector<ParameterAxis> axes;
+  std::size_t count() const;
+  DesignTable generate(const model::Vehicle& base) const;
+};
+
+/// Axes of equal length varying together: design d takes value d of each.
+struct ZipDesigns {
+  std::vector<ParameterAxis> axes;
+  std::size_t count() const;
+  DesignTable generate(const model::Vehicle& base) const;
+};
+
+/// Design 0 the base vehicle, then each value of each axis with every
+/// other parameter at its base value.
+struct OneAtATimeDesigns {
+  std::vector<ParameterAxis> axes;
+  std::size_t count() const;
+  DesignTable generate(const model::Vehicle& base) const;
+};
+
+/// `samples` random designs over `ranges`, reproducible from `seed`.
+struct RandomDesigns {
+  SamplingMethod method = SamplingMethod::kLatinHypercube;
+  std::vector<ParameterRange> ranges;
+  std::size_t samples = 1;
+  std::uint64_t seed = 1;
+  std::size_t count() const { return samples; }
+  DesignTable generate(const model::Vehicle& base) const;
+};
+
+/// Largest number of ranges a Sobol design takes (its direction numbers).
+inline constexpr std::size_t kMaxSobolDimensions = 10;
+
+using DesignGenerator = std::variant<ProductDesigns, ZipDesigns, OneAtATimeDesigns, RandomDesigns>;
+
+}  // namespace tailsweep::jobs
+
+template <>
+struct tailsweep::EnumNames<tailsweep::jobs::Combine> {
+  static constexpr std::array<std::string_view, 3> names{"product", "zip", "one_at_a_time"};
+};
+template <>
+struct tailsweep::EnumNames<tailsweep::jobs::SamplingMethod> {
+  static constexpr std::array<std::string_view, 2> names{"latin_hypercube", "sobol"};
+};
