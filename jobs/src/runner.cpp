@@ -48,12 +48,10 @@ std::string host_name() {
 outputs::DesignTable design_table(const Spec& s) {
   outputs::DesignTable t;
   t.count = s.design_count();
-  for (std::size_t k = 0; k < s.design_axes.size(); ++k) {
-    t.names.emplace_back(s.design_axes[k].parameter->key);
-    t.units.emplace_back(s.design_axes[k].parameter->unit);
-    std::vector<double> column(t.count);
-    for (std::size_t d = 0; d < t.count; ++d) column[d] = s.design_value(k, d);
-    t.values.push_back(std::move(column));
+  for (std::size_t k = 0; k < s.designs.parameters.size(); ++k) {
+    t.names.emplace_back(s.designs.parameters[k]->key);
+    t.units.emplace_back(s.designs.parameters[k]->unit);
+    t.values.push_back(s.designs.values[k]);
   }
   return t;
 }

@@ -18,6 +18,7 @@
 namespace tailsweep::jobs {
 namespace {
 
+using internal::axis_values;
 using internal::check_keys;
 using internal::fail;
 using internal::integer;

@@ -13,6 +13,12 @@ for attempt in 1 2 3; do
   delay=$(awk -v r=$RANDOM 'BEGIN { printf "%.2f", 0.15 + 0.8 * r / 32767 }')
   "$bin" run "$spec" -o "$dir/killed.h5" --overwrite -q --threads 2 &
   pid=$!
+  # The delay counts from the journal's creation: a kill before the run
+  # has started leaves nothing to resume (on a loaded machine start-up alone
+  # can take longer than the shortest delay).
+  while [ ! -e "$dir/killed.h5.journal" ] && [ ! -e "$dir/killed.h5" ] && kill -0 "$pid" 2>/dev/null; do
+    sleep 0.01
+  done
   sleep "$delay"
   kill -9 "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
