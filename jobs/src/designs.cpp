@@ -15,22 +15,34 @@ DesignTable table_for(const std::vector<ParameterAxis>& axes, std::size_t count)
   return t;
 }
 
+/// The axis sizes of `axes`.
+std::vector<std::size_t> sizes_of(const std::vector<ParameterAxis>& axes) {
+  std::vector<std::size_t> sizes;
+  for (const ParameterAxis& a : axes) sizes.push_back(a.values.size());
+  return sizes;
+}
+
 }  // namespace
 
-std::size_t ProductDesigns::count() const {
+std::size_t product_size(std::span<const std::size_t> sizes) {
   std::size_t n = 1;
-  for (const ParameterAxis& a : axes) n *= a.values.size();
+  for (std::size_t s : sizes) n *= s;
   return n;
 }
 
+std::size_t product_element(std::span<const std::size_t> sizes, std::size_t k, std::size_t i) {
+  std::size_t stride = 1;  // combinations per element of axis k: the product of the later axes
+  for (std::size_t j = k + 1; j < sizes.size(); ++j) stride *= sizes[j];
+  return (i / stride) % sizes[k];
+}
+
+std::size_t ProductDesigns::count() const { return product_size(sizes_of(axes)); }
+
 DesignTable ProductDesigns::generate(const model::Vehicle&) const {
   DesignTable t = table_for(axes, count());
-  std::size_t stride = t.count;
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    const std::vector<double>& values = axes[k].values;
-    stride /= values.size();  // designs per value of axis k: the product of the later axes
-    for (std::size_t d = 0; d < t.count; ++d) t.values[k][d] = values[(d / stride) % values.size()];
-  }
+  const std::vector<std::size_t> sizes = sizes_of(axes);
+  for (std::size_t k = 0; k < axes.size(); ++k)
+    for (std::size_t d = 0; d < t.count; ++d) t.values[k][d] = axes[k].values[product_element(sizes, k, d)];
   return t;
 }
 

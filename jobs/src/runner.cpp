@@ -1,15 +1,14 @@
-// The sweep runner: job list, TBB arena, per-job isolation, envelopes and
-// provenance.
+// The sweep runner: the job list on one TBB arena, each job isolated, its
+// result recorded (tally, journal, writer, progress), then envelopes,
+// comparisons and provenance.
 #include "tailsweep/jobs/runner.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
+#include <atomic>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
-#include <memory>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -18,54 +17,19 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
-#include "build_info.hpp"
+#include "run_info.hpp"
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
+#include "tailsweep/jobs/job_list.hpp"
 #include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/progress.hpp"
 #include "tailsweep/model/units.hpp"
 #include "tailsweep/outputs/schema.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
+#include "tally.hpp"
 
 namespace tailsweep::jobs {
-namespace {
-
-std::string iso_utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-std::string host_name() {
-  char buf[256] = {0};
-  return ::gethostname(buf, sizeof buf - 1) == 0 ? buf : "unknown";
-}
-
-outputs::DesignTable design_table(const Spec& s) {
-  outputs::DesignTable t;
-  t.count = s.design_count();
-  for (std::size_t k = 0; k < s.designs.parameters.size(); ++k) {
-    t.names.emplace_back(s.designs.parameters[k]->key);
-    t.units.emplace_back(s.designs.parameters[k]->unit);
-    t.values.push_back(s.designs.values[k]);
-  }
-  return t;
-}
-
-/// A column of `error` points, for a job that threw.
-std::vector<engine::TrimPoint> failed_column(std::size_t n) {
-  engine::TrimPoint p;
-  p.status = engine::TrimStatus::kError;
-  p.alpha_out = p.alpha_in = p.elevon = p.thrust = p.flight_path = p.residual =
-      std::numeric_limits<double>::quiet_NaN();
-  return std::vector<engine::TrimPoint>(n, p);
-}
-
-}  // namespace
 
 std::uint64_t estimated_output_bytes(const Spec& spec) {
   // Bytes per element of each dimension, from the schema the writer uses.
@@ -89,11 +53,20 @@ std::uint64_t estimated_output_bytes(const Spec& spec) {
   return bytes;
 }
 
-std::size_t static_job_count(const Spec& spec) {
-  return spec.has_static() ? spec.design_count() * spec.airspeed_mps.size() : 0;
-}
+std::size_t static_job_count(const Spec& spec) { return JobList(spec).columns().size(); }
 
 namespace {
+
+using internal::Tally;
+
+/// A column of `error` points, for a job that threw.
+std::vector<engine::TrimPoint> failed_column(std::size_t n) {
+  engine::TrimPoint p;
+  p.status = engine::TrimStatus::kError;
+  p.alpha_out = p.alpha_in = p.elevon = p.thrust = p.flight_path = p.residual =
+      std::numeric_limits<double>::quiet_NaN();
+  return std::vector<engine::TrimPoint>(n, p);
+}
 
 /// The spec with its vehicle resolved to every parameter, so that a resume
 /// needs no vehicle file.
@@ -103,109 +76,161 @@ std::string resolved_spec(const Spec& spec) {
   return j.dump();
 }
 
-/// Runs every job of `spec` not in `preloaded` (which a resume reloaded from
-/// the journal), journals each finished one, writes the file.
-RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptions& options,
-                   JournalContents preloaded, Journal& journal) {
-  namespace fs = std::filesystem;
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::string started = iso_utc_now();
-  const std::string part = out_path + ".part";
-  std::size_t summary_reloaded = 0;
-
-  const std::size_t n_design = spec.design_count();
-  const std::size_t n_air = spec.airspeed_mps.size();
-  const std::size_t n_pitch = spec.pitch_rad.size();
-  const std::size_t n_static = static_job_count(spec);
-  const std::size_t n_cases = spec.transition_count();
-  const std::size_t n_jobs = n_cases + n_static;  // job j < n_cases: transition j; else a static column
-
+outputs::StaticAxes static_axes(const Spec& spec) {
   outputs::StaticAxes axes;
   axes.airspeed_mps = spec.airspeed_mps;
   for (double p : spec.pitch_rad) axes.pitch_deg.push_back(model::rad_to_deg(p));
-  outputs::SweepWriter writer(part, design_table(spec), axes, outputs::TransitionAxes{n_cases});
+  return axes;
+}
 
-  std::vector<model::Vehicle> vehicles(n_design);
-  for (std::size_t d = 0; d < n_design; ++d) vehicles[d] = spec.design_vehicle(d);
-  // trimmed[d][p * n_air + a], written by the job owning (d, a) only.
-  std::vector<std::vector<std::uint8_t>> trimmed(n_design, std::vector<std::uint8_t>(n_pitch * n_air, 0));
-  std::vector<std::array<std::int64_t, enum_count<engine::TrimStatus>>> counts(n_static, std::array<std::int64_t, enum_count<engine::TrimStatus>>{});
-  std::vector<engine::TransitionStatus> case_status(n_cases, engine::TransitionStatus::kNotRun);
-  // Each case's (airspeed, pitch) path, for the static-versus-dynamic comparison.
-  std::vector<std::pair<std::vector<double>, std::vector<double>>> paths(n_static ? n_cases : 0);
-
-  std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
-  std::optional<Progress> progress;
-  if (options.progress) {
-    const bool tty = options.progress_stream == nullptr && is_terminal(2);
-    // Static-only sweeps count trim points, mixed ones count jobs.
-    progress.emplace(err, n_cases ? "jobs" : "points", n_cases ? n_jobs : spec.point_count(), tty,
-                     std::chrono::milliseconds(tty ? 200 : 5000));
+/// One execution of a spec's jobs into `part`: the jobs a resume reloaded
+/// are recorded first, the rest run; each finished job is tallied,
+/// journalled (when computed now), handed to the writer and counted.
+class Execution {
+ public:
+  Execution(const Spec& spec, const std::string& part, const RunOptions& options, Journal& journal)
+      : spec_(spec),
+        jobs_(spec),
+        axes_(static_axes(spec)),
+        writer_(part, internal::output_designs(spec), axes_, outputs::TransitionAxes{jobs_.cases().size()}),
+        journal_(journal),
+        tally_(spec, jobs_),
+        finished_(jobs_.size(), 0) {
+    for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles_.push_back(spec.design_vehicle(d));
+    if (options.progress) start_progress(options);
   }
 
-  // Bookkeeping of a finished job (computed now or reloaded): counts, the
-  // envelope flags, the comparison path, the writer, the journal, progress.
-  std::atomic<std::size_t> cases_done{0}, columns_done{0};
-  if (progress && n_cases && n_static)
-    progress->set_detail([&] {
-      return "transitions " + std::to_string(cases_done.load()) + "/" + std::to_string(n_cases) + ", static " +
-             std::to_string(columns_done.load()) + "/" + std::to_string(n_static);
+  /// Records the jobs of a journal; returns how many.
+  std::size_t reload(JournalContents& preloaded) {
+    std::size_t n = 0;
+    for (auto& [job, c] : preloaded.transitions)
+      if (job < jobs_.size() && jobs_[job].kind == JobKind::kTransition && !finished_[job]) {
+        record_case(jobs_[job].index, c, false);
+        finished_[job] = 1;
+        ++n;
+      }
+    for (auto& [job, column] : preloaded.columns)
+      if (job < jobs_.size() && jobs_[job].kind == JobKind::kStaticColumn &&
+          column.points.size() == spec_.pitch_rad.size() && !finished_[job]) {
+        record_column(jobs_[job].index, std::move(column.points), std::move(column.message), false);
+        finished_[job] = 1;
+        ++n;
+      }
+    done_ = n;
+    return n;
+  }
+
+  /// Runs the jobs not finished on `threads` threads, until done or
+  /// `stop`; returns whether every job finished.
+  bool run(int threads, const std::atomic<bool>* stop) {
+    tbb::task_arena arena(threads);
+    // Self-scheduling in job order: every worker task takes the next job, so
+    // the long transition jobs (first in the order) start first and the short
+    // static columns fill in behind them (longest-first balancing).
+    std::atomic<std::size_t> next{0};
+    arena.execute([&] {
+      tbb::task_group workers;
+      for (int t = 0; t < threads; ++t)
+        workers.run([&] {
+          for (std::size_t j = next++; j < jobs_.size(); j = next++) {
+            if (stop && stop->load()) return;
+            if (finished_[j]) continue;
+            const Job job = jobs_[j];
+            if (job.kind == JobKind::kTransition) run_case(job.index);
+            else run_column(job.index);
+            done_.fetch_add(1, std::memory_order_relaxed);
+          }
+        });
+      workers.wait();
     });
-  const auto record_transition = [&](std::size_t c, const outputs::TransitionCase& out, bool fresh) {
-    ++cases_done;
-    case_status[c] = out.result.status;
-    if (!paths.empty()) {
-      paths[c].first = out.result.trajectory.airspeed;
-      for (const auto& s : out.result.trajectory.state) paths[c].second.push_back(s[model::kTheta]);
+    progress_.reset();
+    journal_.sync();
+    return done_.load() == jobs_.size();
+  }
+
+  /// Envelopes and comparisons (of a complete run), provenance; closes the file.
+  RunSummary finish(bool complete, const std::string& started, double wall_s, int threads) {
+    const bool grid = !jobs_.columns().empty();
+    for (std::size_t d = 0; d < spec_.design_count() && grid && complete; ++d)
+      writer_.submit_envelope(d, engine::extract_envelope(tally_.trimmed(d), axes_.pitch_deg, spec_.airspeed_mps));
+    const std::vector<internal::Path>& paths = tally_.paths();
+    for (std::size_t c = 0; c < paths.size() && complete; ++c) {
+      if (paths[c].airspeed.empty()) continue;  // the case failed before it had a trajectory
+      writer_.submit_comparison(c, engine::compare_with_envelope(paths[c].airspeed, paths[c].pitch,
+                                                                 tally_.trimmed(jobs_.cases()[c].design),
+                                                                 spec_.pitch_rad, spec_.airspeed_mps));
     }
-    if (fresh) journal.append_transition(c, out);
-    writer.submit_transition(c, out);
-    if (progress) {
-      progress->add(1);
-      if (out.result.status != engine::TransitionStatus::kConverged) progress->add_failed(1);
+    RunSummary summary;
+    summary.jobs = jobs_.size();
+    summary.jobs_done = done_.load();
+    summary.complete = complete;
+    summary.point_counts = tally_.point_counts();
+    summary.case_counts = tally_.case_counts();
+    summary.wall_s = wall_s;
+    writer_.finish(internal::run_info(spec_, tally_, started, wall_s, threads, complete));
+    return summary;
+  }
+
+ private:
+  void start_progress(const RunOptions& options) {
+    std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
+    const bool tty = options.progress_stream == nullptr && is_terminal(2);
+    const std::size_t n_cases = jobs_.cases().size(), n_columns = jobs_.columns().size();
+    // Static-only sweeps count trim points, mixed ones count jobs.
+    progress_.emplace(err, n_cases ? "jobs" : "points", n_cases ? jobs_.size() : spec_.point_count(), tty,
+                      std::chrono::milliseconds(tty ? 200 : 5000));
+    if (n_cases && n_columns)
+      progress_->set_detail([this, n_cases, n_columns] {
+        return "transitions " + std::to_string(tally_.cases_done()) + "/" + std::to_string(n_cases) + ", static " +
+               std::to_string(tally_.columns_done()) + "/" + std::to_string(n_columns);
+      });
+  }
+
+  void record_case(std::size_t c, const outputs::TransitionCase& out, bool fresh) {
+    tally_.record_case(c, out);
+    if (fresh) journal_.append_transition(jobs_.case_job(c), out);
+    writer_.submit_transition(c, out);
+    if (progress_) {
+      progress_->add(1);
+      if (out.result.status != engine::TransitionStatus::kConverged) progress_->add_failed(1);
     }
-  };
-  std::vector<std::string> column_messages(n_static);  // why a static job failed, by job
-  const auto record_column = [&](std::size_t job, std::vector<engine::TrimPoint> column, std::string message,
-                                 bool fresh) {
-    ++columns_done;
-    const std::size_t d = job / n_air;
-    const std::size_t a = job % n_air;
-    for (std::size_t p = 0; p < n_pitch; ++p) {
-      trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
-      ++counts[job][static_cast<int>(column[p].status)];
+  }
+
+  void record_column(std::size_t k, std::vector<engine::TrimPoint> column, std::string message, bool fresh) {
+    if (fresh) journal_.append_column(jobs_.column_job(k), column, message);
+    const std::int64_t errors = tally_.record_column(k, column, std::move(message));
+    const ColumnRow row = jobs_.columns()[k];
+    writer_.submit_static_column(row.design, row.airspeed, std::move(column));
+    if (progress_) {
+      progress_->add(jobs_.cases().empty() ? spec_.pitch_rad.size() : 1);
+      if (errors > 0) progress_->add_failed(static_cast<std::uint64_t>(errors));
     }
-    if (fresh) journal.append_column(n_cases + job, column, message);
-    column_messages[job] = std::move(message);
-    writer.submit_static_column(d, a, std::move(column));
-    if (progress) {
-      progress->add(n_cases ? 1 : n_pitch);
-      if (const std::int64_t errors = counts[job][static_cast<int>(engine::TrimStatus::kError)]; errors > 0)
-        progress->add_failed(static_cast<std::uint64_t>(errors));
-    }
-  };
-  const auto run_transition = [&](std::size_t c) {
-    const std::size_t per_design = spec.transitions.size();
-    const std::size_t d = c / per_design;
-    const TransitionCaseSpec& cs = spec.transitions[c % per_design];
-    outputs::TransitionCase out{d, cs.options.objective, cs.options.actuator, cs.options.initial, cs.target_value, {}};
+  }
+
+  void run_case(std::size_t c) {
+    const CaseRow row = jobs_.cases()[c];
+    const TransitionCaseSpec& cs = spec_.transitions[row.transition];
+    outputs::TransitionCase out{row.design, cs.options.objective, cs.options.actuator, cs.options.initial,
+                                cs.target_value, {}};
     try {
-      out.result = engine::solve_transition(vehicles[d], cs.options);
+      out.result = engine::solve_transition(vehicles_[row.design], cs.options);
     } catch (const std::exception& e) {
       out.result.status = engine::TransitionStatus::kError;
       out.result.message = e.what();
     }
-    record_transition(c, out, true);
-  };
-  const auto run_column = [&](std::size_t job) {
-    const std::size_t d = job / n_air;
-    const std::size_t a = job % n_air;
+    record_case(c, out, true);
+  }
+
+  void run_column(std::size_t k) {
+    const ColumnRow row = jobs_.columns()[k];
+    const std::size_t n_pitch = spec_.pitch_rad.size();
     std::vector<engine::TrimPoint> column;
     std::string message;
-    const std::string where = "design " + std::to_string(d) + ", airspeed " + std::to_string(spec.airspeed_mps[a]) + " m/s: ";
+    const std::string where = "design " + std::to_string(row.design) + ", airspeed " +
+                              std::to_string(spec_.airspeed_mps[row.airspeed]) + " m/s: ";
     try {
-      column = engine::trim_airspeed_column(vehicles[d], spec.airspeed_mps[a], spec.pitch_rad, spec.trim,
-                                            static_cast<std::uint64_t>(job) * n_pitch);
+      column = engine::trim_airspeed_column(vehicles_[row.design], spec_.airspeed_mps[row.airspeed], spec_.pitch_rad,
+                                            spec_.trim, static_cast<std::uint64_t>(k) * n_pitch);
       const auto errors = std::count_if(column.begin(), column.end(),
                                         [](const engine::TrimPoint& p) { return p.status == engine::TrimStatus::kError; });
       if (errors > 0) message = where + std::to_string(errors) + " point(s) with a non-finite residual";
@@ -213,94 +238,37 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
       column = failed_column(n_pitch);
       message = where + e.what();
     }
-    record_column(job, std::move(column), std::move(message), true);
-  };
-
-  // Jobs a resume reloaded: recorded first, skipped below.
-  std::vector<char> finished(n_jobs, 0);
-  std::atomic<std::size_t> done{0};
-  for (auto& [job, c] : preloaded.transitions)
-    if (job < n_cases && !finished[job]) {
-      record_transition(job, c, false);
-      finished[job] = 1;
-      ++done;
-    }
-  for (auto& [job, column] : preloaded.columns)
-    if (job >= n_cases && job < n_jobs && column.points.size() == n_pitch && !finished[job]) {
-      record_column(job - n_cases, std::move(column.points), std::move(column.message), false);
-      finished[job] = 1;
-      ++done;
-    }
-  summary_reloaded = done.load();
-
-  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(threads);
-  // Self-scheduling in job order: every worker task takes the next job, so
-  // the long transition jobs (first in the order) start first and the short
-  // static columns fill in behind them (longest-first balancing).
-  std::atomic<std::size_t> next{0};
-  arena.execute([&] {
-    tbb::task_group workers;
-    for (int t = 0; t < threads; ++t)
-      workers.run([&] {
-        for (std::size_t job = next++; job < n_jobs; job = next++) {
-          if (options.stop && options.stop->load()) return;
-          if (finished[job]) continue;
-          if (job < n_cases)
-            run_transition(job);
-          else
-            run_column(job - n_cases);
-          done.fetch_add(1, std::memory_order_relaxed);
-        }
-      });
-    workers.wait();
-  });
-  const bool complete = done.load() == n_jobs;
-  progress.reset();
-  journal.sync();
-
-  for (std::size_t d = 0; d < n_design && n_static && complete; ++d)
-    writer.submit_envelope(d, engine::extract_envelope(trimmed[d], axes.pitch_deg, spec.airspeed_mps));
-  for (std::size_t c = 0; c < paths.size() && complete; ++c) {
-    if (paths[c].first.empty()) continue;  // the case failed before it had a trajectory
-    const std::size_t d = c / spec.transitions.size();
-    writer.submit_comparison(c, engine::compare_with_envelope(paths[c].first, paths[c].second, trimmed[d],
-                                                              spec.pitch_rad, spec.airspeed_mps));
+    record_column(k, std::move(column), std::move(message), true);
   }
 
-  RunSummary summary;
-  summary.jobs = n_jobs;
-  summary.jobs_done = done.load();
-  summary.jobs_reloaded = summary_reloaded;
-  summary.complete = complete;
-  std::array<std::int64_t, enum_count<engine::TrimStatus>> total{};
-  for (const auto& c : counts)
-    for (std::size_t i = 0; i < total.size(); ++i) total[i] += c[i];
-  if (n_static)
-    for (std::size_t i = 1; i < total.size(); ++i) summary.point_counts[std::string(to_string(static_cast<engine::TrimStatus>(i)))] = total[i];
-  for (engine::TransitionStatus st : case_status) ++summary.case_counts[std::string(to_string(st))];
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Spec& spec_;
+  const JobList jobs_;
+  const outputs::StaticAxes axes_;
+  outputs::SweepWriter writer_;
+  Journal& journal_;
+  Tally tally_;
+  std::vector<model::Vehicle> vehicles_;
+  std::optional<Progress> progress_;
+  std::vector<char> finished_;  // by job: reloaded from the journal
+  std::atomic<std::size_t> done_{0};
+};
 
-  outputs::RunInfo info;
-  info.title = spec.title;
-  info.source = std::string("tailsweep ") + build::kVersion + " (" + build::kGitSha + ")";
-  info.spec_json = spec.source.dump(2);
-  info.vehicle_json = model::vehicle_to_json(spec.base_vehicle).dump(2);
-  info.build = std::string(build::kCompiler) + "; " + build::kFlags;
-  info.host = host_name();
-  info.started = started;
-  info.finished = iso_utc_now();
-  info.seed = spec.seed;
-  info.threads = threads;
-  info.wall_s = summary.wall_s;
-  info.job_counts = summary.point_counts;
-  for (const auto& [status, n] : summary.case_counts) info.job_counts["transition_" + status] = n;
-  info.complete = complete;
-  for (std::string& m : column_messages)
-    if (!m.empty()) info.failures.push_back(std::move(m));
-  writer.finish(info);
+/// Runs every job of `spec` not in `preloaded` (which a resume reloaded from
+/// the journal), journals each finished one, writes the file.
+RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptions& options,
+                   JournalContents preloaded, Journal& journal) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string started = internal::iso_utc_now();
+  const std::string part = out_path + ".part";
+  Execution execution(spec, part, options, journal);
+  const std::size_t reloaded = execution.reload(preloaded);
+  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  const bool complete = execution.run(threads, options.stop);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RunSummary summary = execution.finish(complete, started, wall_s, threads);
+  summary.jobs_reloaded = reloaded;
   summary.path = complete ? out_path : part;
-  if (complete) fs::rename(part, out_path);
+  if (complete) std::filesystem::rename(part, out_path);
   return summary;
 }
 

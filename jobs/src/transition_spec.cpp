@@ -168,24 +168,23 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
       fail(key + ".initial", "missing: " + std::string(info.name) + " needs the initial state from the spec");
     std::vector<model::State<double>> starts = has_initial ? given : std::vector{info.default_initial};
     starts = with_component_axes(g, key, starts);
-    for (model::ActuatorMode mode : modes)
-      for (const auto& x0 : starts)
-        for (double vf : finals)
-          for (double wf : climbs)
-            for (double dh : gains) {
-              TransitionCaseSpec c;
-              c.options = base;
-              c.options.objective = ob;
-              c.options.actuator = mode;
-              c.options.initial = x0;
-              c.options.final_airspeed = vf;
-              c.options.climb_speed = wf;
-              c.options.altitude_gain = dh;
-              if (g.contains("weights")) c.options.weights = weights(g["weights"], key + ".weights", ob);
-              if (const std::string e = c.options.validate(); !e.empty()) fail(key, e);
-              c.target_value = target_value(c.options);
-              out.push_back(c);
-            }
+    // Every combination of the lists, the actuator mode varying slowest.
+    const std::array<std::size_t, 5> sizes{modes.size(), starts.size(), finals.size(), climbs.size(), gains.size()};
+    for (std::size_t i = 0; i < product_size(sizes); ++i) {
+      const auto element = [&](std::size_t k) { return product_element(sizes, k, i); };
+      TransitionCaseSpec c;
+      c.options = base;
+      c.options.objective = ob;
+      c.options.actuator = modes[element(0)];
+      c.options.initial = starts[element(1)];
+      c.options.final_airspeed = finals[element(2)];
+      c.options.climb_speed = climbs[element(3)];
+      c.options.altitude_gain = gains[element(4)];
+      if (g.contains("weights")) c.options.weights = weights(g["weights"], key + ".weights", ob);
+      if (const std::string e = c.options.validate(); !e.empty()) fail(key, e);
+      c.target_value = target_value(c.options);
+      out.push_back(c);
+    }
   }
 }
 

@@ -1,6 +1,8 @@
 // The run journal: records round-trip, a torn or corrupt tail is dropped.
 #include "tailsweep/jobs/journal.hpp"
 
+#include <unistd.h>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path journal_file() {
-  const fs::path p = fs::temp_directory_path() / "tailsweep_journal_test.journal";
+  const fs::path p = fs::temp_directory_path() / ("tailsweep_journal_test_" + std::to_string(::getpid()) + ".journal");
   fs::remove(p);
   return p;
 }

@@ -2,6 +2,8 @@
 // per point, outputs never overwritten by accident.
 #include "tailsweep/jobs/runner.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -18,7 +20,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 fs::path temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "tailsweep_runner_test";
+  const fs::path dir = fs::temp_directory_path() / ("tailsweep_runner_test_" + std::to_string(::getpid()));  // per process: test runs of other builds share the directory
   fs::create_directories(dir);
   fs::remove(dir / name);
   return dir / name;

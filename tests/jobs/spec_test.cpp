@@ -1,6 +1,8 @@
 // Spec parsing: grids, design axes and every rejection naming its key.
 #include "tailsweep/jobs/spec.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -139,7 +141,7 @@ TEST(Spec, ScrambledSobolDesignsFormADigitalNet) {
 }
 
 TEST(Spec, VehicleFileResolvesBesideTheSpecAndTakesOverrides) {
-  const auto dir = std::filesystem::temp_directory_path() / "tailsweep_spec_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("tailsweep_spec_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "v.json") << R"({"m": 1.2, "T_cap": 5.0})";
   Json j = minimal();

@@ -3,6 +3,8 @@
 // a complete RunInfo of fixed, checkable values.
 #pragma once
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -18,13 +20,14 @@ namespace tailsweep::outputs::test {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 /// A file path in the test temporary directory named after the running
-/// test, removed at scope exit.
+/// test and the process (test runs of other builds share the directory),
+/// removed at scope exit.
 class TempFile {
  public:
   TempFile()
       : path_(std::filesystem::path(testing::TempDir()) /
               (std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) +
-               ".h5")) {}
+               "_" + std::to_string(::getpid()) + ".h5")) {}
   ~TempFile() { std::filesystem::remove(path_); }
   TempFile(const TempFile&) = delete;
   TempFile& operator=(const TempFile&) = delete;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <variant>
 #include <vector>
@@ -47,6 +48,12 @@ enum class SamplingMethod : std::uint8_t {
   kLatinHypercube = 0,  ///< one sample in each of n equal strata of every range
   kSobol = 1,           ///< scrambled Sobol points (Joe-Kuo directions, digital shift)
 };
+
+/// The number of combinations of axes of `sizes` elements.
+std::size_t product_size(std::span<const std::size_t> sizes);
+/// The element of axis `k` in combination `i` (< product_size) of a product
+/// over axes of `sizes` elements, the first axis varying slowest.
+std::size_t product_element(std::span<const std::size_t> sizes, std::size_t k, std::size_t i);
 
 /// Every combination of the axes, the first axis varying slowest.
 struct ProductDesigns {

@@ -1,0 +1,19 @@
+// The job list (job_list.hpp).
+#include "tailsweep/jobs/job_list.hpp"
+
+namespace tailsweep::jobs {
+
+JobList::JobList(const Spec& spec) : n_airspeed_(spec.airspeed_mps.size()) {
+  // Case design * transitions.size() + k is spec case k of that design.
+  for (std::size_t d = 0; d < spec.design_count(); ++d)
+    for (std::size_t k = 0; k < spec.transitions.size(); ++k) cases_.push_back({d, k});
+  if (spec.has_static())
+    for (std::size_t d = 0; d < spec.design_count(); ++d)
+      for (std::size_t a = 0; a < n_airspeed_; ++a) columns_.push_back({d, a});
+}
+
+Job JobList::operator[](std::size_t j) const {
+  return j < cases_.size() ? Job{JobKind::kTransition, j} : Job{JobKind::kStaticColumn, j - cases_.size()};
+}
+
+}  // namespace tailsweep::jobs

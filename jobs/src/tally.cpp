@@ -1,0 +1,62 @@
+// The tally of a run (tally.hpp).
+#include "tally.hpp"
+
+namespace tailsweep::jobs::internal {
+
+Tally::Tally(const Spec& spec, const JobList& jobs)
+    : jobs_(jobs),
+      n_pitch_(spec.pitch_rad.size()),
+      n_airspeed_(spec.airspeed_mps.size()),
+      trimmed_(spec.design_count(), std::vector<std::uint8_t>(n_pitch_ * n_airspeed_, 0)),
+      column_counts_(jobs.columns().size()),
+      column_messages_(jobs.columns().size()),
+      case_status_(jobs.cases().size(), engine::TransitionStatus::kNotRun),
+      paths_(spec.has_static() ? jobs.cases().size() : 0) {}
+
+void Tally::record_case(std::size_t c, const outputs::TransitionCase& out) {
+  case_status_[c] = out.result.status;
+  if (!paths_.empty()) {
+    paths_[c].airspeed = out.result.trajectory.airspeed;
+    for (const auto& s : out.result.trajectory.state) paths_[c].pitch.push_back(s[model::kTheta]);
+  }
+  ++cases_done_;
+}
+
+std::int64_t Tally::record_column(std::size_t k, const std::vector<engine::TrimPoint>& column, std::string message) {
+  const ColumnRow& row = jobs_.columns()[k];
+  auto& counts = column_counts_[k];
+  for (std::size_t p = 0; p < n_pitch_; ++p) {
+    trimmed_[row.design][p * n_airspeed_ + row.airspeed] = column[p].status == engine::TrimStatus::kTrimmed;
+    ++counts[static_cast<std::size_t>(column[p].status)];
+  }
+  column_messages_[k] = std::move(message);
+  ++columns_done_;
+  return counts[static_cast<std::size_t>(engine::TrimStatus::kError)];
+}
+
+std::map<std::string, std::int64_t> Tally::point_counts() const {
+  std::map<std::string, std::int64_t> out;
+  if (column_counts_.empty()) return out;
+  std::array<std::int64_t, enum_count<engine::TrimStatus>> total{};
+  for (const auto& c : column_counts_)
+    for (std::size_t i = 0; i < total.size(); ++i) total[i] += c[i];
+  for (std::size_t i = 0; i < total.size(); ++i)
+    if (static_cast<engine::TrimStatus>(i) != engine::TrimStatus::kNotRun)
+      out[std::string(to_string(static_cast<engine::TrimStatus>(i)))] = total[i];
+  return out;
+}
+
+std::map<std::string, std::int64_t> Tally::case_counts() const {
+  std::map<std::string, std::int64_t> out;
+  for (engine::TransitionStatus s : case_status_) ++out[std::string(to_string(s))];
+  return out;
+}
+
+std::vector<std::string> Tally::failures() const {
+  std::vector<std::string> out;
+  for (const std::string& m : column_messages_)
+    if (!m.empty()) out.push_back(m);
+  return out;
+}
+
+}  // namespace tailsweep::jobs::internal
