@@ -42,8 +42,9 @@ std::array<S, NX> extended_rates(const model::Vehicle& v, const std::array<S, NX
   model::State<S> r;
   if constexpr (NX == 8) {
     r = model::state_rates(v, body, x[6], x[7]);
-    d[6] = v.w_T * (thrust_c - x[6]);
-    d[7] = v.w_de * (elevon_c - x[7]);
+    const model::Actuators<S> rates = model::lag_rates<S>(v, {x[6], x[7]}, {thrust_c, elevon_c});
+    d[6] = rates.thrust;
+    d[7] = rates.elevon;
   } else {
     r = model::state_rates(v, body, thrust_c, elevon_c);
   }
@@ -291,8 +292,8 @@ Problem::Problem(const model::Vehicle& v, const TransitionOptions& o, Transition
   layout.substeps = o.substeps;
   const bool delay = o.actuator == model::ActuatorMode::kDelay;
   layout.steps = o.intervals * (o.substeps + (delay ? 1 : 0));
-  layout.elevon_scale = model::deg_to_rad(25.0);
-  layout.thrust_scale = 2.0 * std::min(v.T_cap, v.T_static);
+  layout.elevon_scale = o.trim.elevon_limit_rad;  // the trim engine's |de| bound
+  layout.thrust_scale = model::static_thrust_limit(v);
   for (int j = 0; j < model::kStateSize; ++j)
     if (weights.terminal[j] > 0) terminal_index.push_back(j);
   pitch_lo = o.pitch_min;

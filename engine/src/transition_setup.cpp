@@ -7,6 +7,7 @@
 
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
+#include "tailsweep/model/propulsion.hpp"
 #include "tailsweep/model/units.hpp"
 
 namespace tailsweep::engine {
@@ -21,8 +22,7 @@ using model::kZ;
 /// Level-flight trim (flight-path angle 0) at airspeed V: the pitch whose
 /// trim has alpha_out = theta + 90 deg, found by secant iteration on the
 /// flight-path angle of the trim engine's result.
-TrimPoint level_flight_trim(const model::Vehicle& v, double V) {
-  const TrimOptions o;
+TrimPoint level_flight_trim(const model::Vehicle& v, double V, const TrimOptions& o) {
   const auto gamma = [&](double theta, TrimPoint& p) {
     p = trim_point(v, V, theta, o);
     return p.status == TrimStatus::kTrimmed ? p.flight_path : std::numeric_limits<double>::quiet_NaN();
@@ -99,15 +99,15 @@ TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOption
   // Start actuators: the static trim of the initial airspeed and pitch when
   // it trims, else the hover trim.
   const double V0 = std::hypot(x0[kU], x0[kW]);
-  TrimPoint start = trim_point(v, V0, x0[kTheta], TrimOptions{});
-  if (start.status != TrimStatus::kTrimmed) start = trim_point(v, 0.0, 0.0, TrimOptions{});
+  TrimPoint start = trim_point(v, V0, x0[kTheta], o.trim);
+  if (start.status != TrimStatus::kTrimmed) start = trim_point(v, 0.0, 0.0, o.trim);
   s.thrust0 = start.status == TrimStatus::kTrimmed ? start.thrust : v.m * model::kGravity;
   s.elevon0 = start.status == TrimStatus::kTrimmed ? start.elevon : 0.0;
 
   const ObjectiveInfo& info = objective_info(o.objective);
   s.target = {};
   if (info.final_state == FinalState::kLevelFlight || info.final_state == FinalState::kLevelFlightAtAltitude) {
-    const TrimPoint level = level_flight_trim(v, o.final_airspeed);
+    const TrimPoint level = level_flight_trim(v, o.final_airspeed, o.trim);
     s.target = trim_state(o.final_airspeed, level, level.alpha_out - 0.5 * std::numbers::pi);
   } else if (info.final_state == FinalState::kVerticalClimb) {
     s.target[kW] = o.climb_speed;
@@ -118,7 +118,7 @@ TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOption
   const double guess_time = info.guess_time;
   s.guess.final_time = guess_time;
   s.guess.elevon.assign(o.intervals, 0.0);
-  s.guess.thrust.assign(o.intervals, std::min(s.thrust0, 2 * std::min(v.T_cap, v.T_static)));
+  s.guess.thrust.assign(o.intervals, std::min(s.thrust0, model::static_thrust_limit(v)));
   return s;
 }
 

@@ -3,11 +3,13 @@
 #include "tailsweep/jobs/spec.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <variant>
 
 #include "design_spec.hpp"
@@ -46,39 +48,43 @@ model::Vehicle parse_vehicle(const Json& j, const SpecOptions& o) {
   return model::vehicle_from_json(nlohmann::json::parse(overrides.dump()), v, "spec: vehicle");
 }
 
+/// The numeric keys of `trim` and the option each sets.
+constexpr std::array<std::pair<const char*, int engine::TrimOptions::*>, 7> kTrimIntegers{{
+    {"max_tries", &engine::TrimOptions::max_tries},
+    {"no_trim_tries", &engine::TrimOptions::no_trim_tries},
+    {"newton_max_iterations", &engine::TrimOptions::newton_max_iterations},
+    {"curve_alpha_samples", &engine::TrimOptions::curve_alpha_samples},
+    {"curve_thrust_samples", &engine::TrimOptions::curve_thrust_samples},
+    {"paper_max_evaluations", &engine::TrimOptions::paper_max_evaluations},
+    {"paper_population", &engine::TrimOptions::paper_population},
+}};
+constexpr std::array<std::pair<const char*, double engine::TrimOptions::*>, 3> kTrimNumbers{{
+    {"trim_threshold", &engine::TrimOptions::trim_threshold},
+    {"no_trim_threshold", &engine::TrimOptions::no_trim_threshold},
+    {"polish_tolerance", &engine::TrimOptions::polish_tolerance},
+}};
+
 void parse_trim(const Json& j, engine::TrimOptions& t) {
   const std::string w = "trim";
   if (!j.is_object()) fail(w, "must be an object");
-  check_keys(j, w, {"method", "max_tries", "no_trim_tries", "trim_threshold", "no_trim_threshold", "polish_tolerance",
-                    "newton_max_iterations", "curve_alpha_samples", "curve_thrust_samples",
-                    "paper_max_evaluations", "paper_population"});
+  std::vector<std::string> keys{"method"};
+  for (const auto& [key, field] : kTrimIntegers) keys.emplace_back(key);
+  for (const auto& [key, field] : kTrimNumbers) keys.emplace_back(key);
+  check_keys(j, w, keys);
   if (j.contains("method")) {
     const Json& m = j["method"];
-    if (!m.is_string() || (m != "fast" && m != "paper"))
-      fail(path(w, "method"), m.dump() + ": must be \"fast\" or \"paper\"");
-    t.method = m == "paper" ? engine::TrimMethod::kPaper : engine::TrimMethod::kFast;
+    const auto method = m.is_string() ? parse_enum<engine::TrimMethod>(m.get<std::string>()) : std::nullopt;
+    if (!method) fail(path(w, "method"), m.dump() + ": must be \"fast\" or \"paper\"");
+    t.method = *method;
   }
-  const auto as_int = [&](const char* k, int& out) {
-    if (j.contains(k)) {
-      const long long x = integer(j[k], path(w, k));
-      if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
-        fail(path(w, k), "out of range");
-      out = static_cast<int>(x);
-    }
-  };
-  const auto as_double = [&](const char* k, double& out) {
-    if (j.contains(k)) out = number(j[k], path(w, k));
-  };
-  as_int("max_tries", t.max_tries);
-  as_int("no_trim_tries", t.no_trim_tries);
-  as_double("trim_threshold", t.trim_threshold);
-  as_double("no_trim_threshold", t.no_trim_threshold);
-  as_double("polish_tolerance", t.polish_tolerance);
-  as_int("newton_max_iterations", t.newton_max_iterations);
-  as_int("curve_alpha_samples", t.curve_alpha_samples);
-  as_int("curve_thrust_samples", t.curve_thrust_samples);
-  as_int("paper_max_evaluations", t.paper_max_evaluations);
-  as_int("paper_population", t.paper_population);
+  for (const auto& [key, field] : kTrimIntegers) {
+    if (!j.contains(key)) continue;
+    const long long x = integer(j[key], path(w, key));
+    if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max()) fail(path(w, key), "out of range");
+    t.*field = static_cast<int>(x);
+  }
+  for (const auto& [key, field] : kTrimNumbers)
+    if (j.contains(key)) t.*field = number(j[key], path(w, key));
   if (const std::string e = t.validate(); !e.empty()) throw std::invalid_argument("spec: " + e);
 }
 
@@ -112,7 +118,7 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (j.contains("trim")) parse_trim(j["trim"], s.trim);
   s.trim.seed = s.seed;
 
-  if (j.contains("transitions")) s.transitions = internal::parse_transitions(j["transitions"]);
+  if (j.contains("transitions")) s.transitions = internal::parse_transitions(j["transitions"], s.trim);
   const bool has_transitions = !s.transitions.empty();
   if (!j.contains("axes") && !has_transitions)
     fail("axes", "missing: give axes.airspeed and axes.pitch, or transitions");

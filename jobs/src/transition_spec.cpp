@@ -108,7 +108,8 @@ double target_value(const engine::TransitionOptions& o) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-void parse_group(const Json& g, const std::string& key, std::vector<TransitionCaseSpec>& out) {
+void parse_group(const Json& g, const std::string& key, const engine::TrimOptions& trim,
+                 std::vector<TransitionCaseSpec>& out) {
   if (!g.is_object()) fail(key, "a transition group must be an object");
   check_keys(g, key, kGroupKeys);
   if (!g.contains("objective")) fail(key + ".objective", "missing; accepted: " + names(enum_names<Objective>()));
@@ -128,6 +129,7 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
     }
   }
   engine::TransitionOptions base;
+  base.trim = trim;
   const auto integer_option = [&](const char* k, int& field, long long lo) {
     if (!g.contains(k)) return;
     const long long x = integer(g[k], key + "." + k);
@@ -190,12 +192,12 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
 
 }  // namespace
 
-std::vector<TransitionCaseSpec> parse_transitions(const Json& j) {
+std::vector<TransitionCaseSpec> parse_transitions(const Json& j, const engine::TrimOptions& trim) {
   const Json list = j.is_array() ? j : Json::array({j});
   if (list.empty()) fail("transitions", "empty list: give at least one group");
   std::vector<TransitionCaseSpec> out;
   for (std::size_t i = 0; i < list.size(); ++i)
-    parse_group(list[i], "transitions[" + std::to_string(i) + "]", out);
+    parse_group(list[i], "transitions[" + std::to_string(i) + "]", trim, out);
   return out;
 }
 

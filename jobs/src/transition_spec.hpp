@@ -8,7 +8,8 @@
 
 namespace tailsweep::jobs::internal {
 
-/// Parses `transitions`: a list of groups, each the product of its lists.
-std::vector<TransitionCaseSpec> parse_transitions(const Json& j);
+/// Parses `transitions`: a list of groups, each the product of its lists;
+/// every case's target and start trims take `trim` (the spec's).
+std::vector<TransitionCaseSpec> parse_transitions(const Json& j, const engine::TrimOptions& trim);
 
 }  // namespace tailsweep::jobs::internal

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tailsweep/engine/objectives.hpp"
+#include "tailsweep/engine/trim.hpp"
 #include "tailsweep/model/actuators.hpp"
 #include "tailsweep/model/dynamics.hpp"
 #include "tailsweep/model/vehicle.hpp"
@@ -73,6 +74,9 @@ struct TransitionOptions {
   double time_limit_s = 30.0;        ///< wall-time limit of the job, s
   double tolerance = 1e-6;           ///< relative objective tolerance of the optimiser
   double target_tolerance = 0.05;    ///< final-error norm counted as reaching the target
+  /// Options of the trims behind the target and start states (the spec's
+  /// `trim`); its elevon_limit_rad also bounds the elevon commands.
+  TrimOptions trim;
 
   /// Empty if valid, else a message naming the first violated option.
   std::string validate() const;

@@ -37,11 +37,8 @@ Actuators<S> lag_rates(const Vehicle& v, const Actuators<S>& realised, const Act
   return {v.w_T * (command.thrust - realised.thrust), v.w_de * (command.elevon - realised.elevon)};
 }
 
-/// Realised values at time t (s) of the `delay` mode for a command history
-/// `command_at(t)`: the command of tau seconds earlier, `initial` before it.
-template <class S, class CommandAt>
-Actuators<S> delayed(const Vehicle& v, double t, const Actuators<S>& initial, CommandAt&& command_at) {
-  return t < v.tau ? initial : command_at(t - v.tau);
-}
+// The `delay` mode (realised = the command of tau seconds earlier) needs no
+// function: the transition integrator aligns its steps with the delayed
+// command switches (engine/src/transition_problem.cpp).
 
 }  // namespace tailsweep::model
