@@ -1,21 +1,34 @@
 cmake_minimum_required(VERSION 3.22)
 project(tailsweep VERSION 0.1.0 LANGUAGES C CXX)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# Build type and flags are the including project's business when tailsweep
+# is a subproject; on its own it defaults to Release at -O3.
+if(PROJECT_IS_TOP_LEVEL)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 endif()
 
-string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" TAILSWEEP_IS_TOP_LEVEL)
-option(TAILSWEEP_BUILD_TESTS "Build the tests" ${TAILSWEEP_IS_TOP_LEVEL})
-option(TAILSWEEP_BUILD_BENCH "Build the benchmarks" ${TAILSWEEP_IS_TOP_LEVEL})
+option(TAILSWEEP_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(TAILSWEEP_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(TAILSWEEP_WERROR "Treat warnings as errors" OFF)
-
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+# HDF5 as one interface target of its libraries and headers: exported with
+# the package, so that consumers need not run FindHDF5 (which wants the C
+# language enabled for the C bindings).
+add_library(tailsweep_hdf5 INTERFACE)
+add_library(tailsweep::hdf5 ALIAS tailsweep_hdf5)
+target_include_directories(tailsweep_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(tailsweep_hdf5 INTERFACE ${HDF5_C_LIBRARIES} ${HDF5_HL_LIBRARIES})
+target_compile_definitions(tailsweep_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+set_target_properties(tailsweep_hdf5 PROPERTIES EXPORT_NAME hdf5)
+install(TARGETS tailsweep_hdf5 EXPORT tailsweepTargets)
 find_package(ZLIB REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -36,7 +49,7 @@ if(NOT _git_rc EQUAL 0 OR TAILSWEEP_GIT_SHA STREQUAL "")
   set(TAILSWEEP_GIT_SHA "unknown")
 endif()
 
-# Common settings for every project target.
+# Common settings of the project's own targets (warnings): never exported.
 add_library(tailsweep_settings INTERFACE)
 target_compile_features(tailsweep_settings INTERFACE cxx_std_20)
 target_compile_options(tailsweep_settings INTERFACE -Wall -Wextra -Wpedantic
@@ -52,12 +65,13 @@ function(tailsweep_layer name)
   add_library(tailsweep::${name} ALIAS tailsweep_${name})
   target_include_directories(tailsweep_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(tailsweep_${name} PUBLIC ${L_DEPS} PRIVATE $<BUILD_INTERFACE:tailsweep_settings>)
   target_compile_features(tailsweep_${name} PUBLIC cxx_std_20)
   set_target_properties(tailsweep_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
-  install(TARGETS tailsweep_${name} EXPORT tailsweepTargets)
-  install(DIRECTORY include/ DESTINATION include)
+  install(TARGETS tailsweep_${name} EXPORT tailsweepTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
 add_subdirectory(model)
@@ -77,11 +91,11 @@ if(TAILSWEEP_BUILD_BENCH)
 endif()
 
 include(CMakePackageConfigHelpers)
-install(TARGETS tailsweep_settings EXPORT tailsweepTargets)
-install(EXPORT tailsweepTargets NAMESPACE tailsweep:: DESTINATION lib/cmake/tailsweep)
+set(TAILSWEEP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tailsweep)
+install(EXPORT tailsweepTargets NAMESPACE tailsweep:: DESTINATION ${TAILSWEEP_CMAKE_DIR})
 configure_package_config_file(cmake/tailsweepConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfig.cmake INSTALL_DESTINATION lib/cmake/tailsweep)
+  ${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfig.cmake INSTALL_DESTINATION ${TAILSWEEP_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfigVersion.cmake DESTINATION lib/cmake/tailsweep)
+  ${CMAKE_CURRENT_BINARY_DIR}/tailsweepConfigVersion.cmake DESTINATION ${TAILSWEEP_CMAKE_DIR})

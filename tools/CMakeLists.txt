@@ -6,4 +6,4 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 add_executable(tailsweep cli/main.cpp)
 target_include_directories(tailsweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tailsweep PRIVATE tailsweep::jobs CLI11::CLI11 tailsweep_settings)
-install(TARGETS tailsweep)
+install(TARGETS tailsweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -118,3 +118,11 @@ add_test(NAME tools.python_tools_read_schema_variables
                  ${PROJECT_SOURCE_DIR}/tools/plot_conceptual.py ${PROJECT_SOURCE_DIR}/tools/plot_comparison.py
                  ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py)
 set_tests_properties(tools.python_tools_read_schema_variables PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")
+
+# tailsweep as an installed package: install to a temporary prefix, build a
+# C++-only consumer with find_package(tailsweep) and trim one point.
+add_test(NAME tools.installed_package_builds_a_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/installed)
+set_tests_properties(tools.installed_package_builds_a_consumer PROPERTIES TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "hover trim: status trimmed")
