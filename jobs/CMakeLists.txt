@@ -2,6 +2,6 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(TAILSWEEP_BUILD_TYPE_FLAGS "${CMAKE_CXX_FLAGS_${_bt}}")
 configure_file(src/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.hpp @ONLY)
 tailsweep_layer(jobs
-  SOURCES src/spec.cpp src/json_checks.cpp src/transition_spec.cpp src/sampling.cpp src/progress.cpp src/journal.cpp src/runner.cpp
+  SOURCES src/build.cpp src/suggest.cpp src/spec.cpp src/json_checks.cpp src/transition_spec.cpp src/sampling.cpp src/progress.cpp src/journal.cpp src/output_lock.cpp src/runner.cpp
   DEPS tailsweep::engine tailsweep::outputs TBB::tbb ZLIB::ZLIB)
 target_include_directories(tailsweep_jobs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

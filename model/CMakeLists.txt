@@ -1,3 +1,3 @@
 tailsweep_layer(model
-  SOURCES src/vehicle.cpp src/actuators.cpp
+  SOURCES src/json_file.cpp src/vehicle.cpp src/actuators.cpp
   DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)

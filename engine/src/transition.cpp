@@ -252,6 +252,14 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     const TransitionResult c = optimise(v, oc, setup, resample(setup.guess, coarse), elapsed);
     coarse_iterations = c.iterations;
     coarse_evaluations = c.evaluations;
+    if (c.status == TransitionStatus::kTimeLimit) {
+      // A guess cut short depends on the machine's speed: refuse to build on
+      // it, so that a converged answer never depends on the time limit.
+      r = c;
+      r.message = "coarse first solve: " + c.message;
+      r.wall_s = elapsed();
+      return r;
+    }
     if (c.status != TransitionStatus::kError) coarse_guess = resample(c.commands, o.intervals);
   }
   r = optimise(v, o, setup, warm_start ? *warm_start : (coarse_guess ? *coarse_guess : setup.guess), elapsed);

@@ -28,17 +28,22 @@ std::string TrimOptions::validate() const {
     e << "trim.no_trim_threshold = " << no_trim_threshold << ": must be >= trim_threshold (" << trim_threshold << ")";
   else if (!(polish_tolerance > 0 && polish_tolerance <= trim_threshold))
     e << "trim.polish_tolerance = " << polish_tolerance << ": must be in (0, trim_threshold]";
-  else if (max_tries < 1) e << "trim.max_tries = " << max_tries << ": must be >= 1";
+  else if (max_tries < 1 || max_tries > 1000) e << "trim.max_tries = " << max_tries << ": must be in [1, 1000]";
   else if (no_trim_tries < 1 || no_trim_tries > max_tries)
     e << "trim.no_trim_tries = " << no_trim_tries << ": must be in [1, max_tries = " << max_tries << "]";
-  else if (newton_max_iterations < 1) e << "trim.newton_max_iterations = " << newton_max_iterations << ": must be >= 1";
+  else if (newton_max_iterations < 1 || newton_max_iterations > 10000)
+    e << "trim.newton_max_iterations = " << newton_max_iterations << ": must be in [1, 10000]";
   else if (!(elevon_limit_rad > 0)) e << "trim.elevon_limit = " << elevon_limit_rad << ": must be > 0";
   else if (!(alpha_limit_rad > 0 && alpha_limit_rad <= 1.5707963267948966))
     e << "trim.alpha_limit = " << alpha_limit_rad << " rad: must be in (0, 90] deg";
-  else if (curve_alpha_samples < 8) e << "trim.curve_alpha_samples = " << curve_alpha_samples << ": must be >= 8";
-  else if (curve_thrust_samples < 3) e << "trim.curve_thrust_samples = " << curve_thrust_samples << ": must be >= 3";
-  else if (paper_max_evaluations < 100) e << "trim.paper_max_evaluations = " << paper_max_evaluations << ": must be >= 100";
-  else if (paper_population < 0) e << "trim.paper_population = " << paper_population << ": must be >= 0";
+  else if (curve_alpha_samples < 8 || curve_alpha_samples > 100000)
+    e << "trim.curve_alpha_samples = " << curve_alpha_samples << ": must be in [8, 100000]";
+  else if (curve_thrust_samples < 3 || curve_thrust_samples > 100000)
+    e << "trim.curve_thrust_samples = " << curve_thrust_samples << ": must be in [3, 100000]";
+  else if (paper_max_evaluations < 100 || paper_max_evaluations > 10000000)
+    e << "trim.paper_max_evaluations = " << paper_max_evaluations << ": must be in [100, 10000000]";
+  else if (paper_population < 0 || paper_population > 100000)
+    e << "trim.paper_population = " << paper_population << ": must be in [0, 100000]";
   return e.str();
 }
 

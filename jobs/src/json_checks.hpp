@@ -11,6 +11,9 @@ namespace tailsweep::jobs::internal {
 
 using Json = nlohmann::ordered_json;
 
+/// Most transition cases of a spec (designs x cases per design).
+inline constexpr double kMaxTransitionCases = 1e6;
+
 [[noreturn]] void fail(const std::string& key, const std::string& what);
 
 /// Rejects keys of `j` outside `allowed`, suggesting the nearest one.

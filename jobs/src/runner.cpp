@@ -2,9 +2,12 @@
 // provenance.
 #include "tailsweep/jobs/runner.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -19,7 +22,9 @@
 #include <tbb/task_group.h>
 
 #include "build_info.hpp"
+#include "output_lock.hpp"
 #include "tailsweep/engine/comparison.hpp"
+#include "tailsweep/jobs/build.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/jobs/journal.hpp"
@@ -96,6 +101,41 @@ std::string resolved_spec(const Spec& spec) {
   return j.dump();
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// fsync(2) of a file or folder; throws naming it.
+void sync_to_disk(const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot open '" + path + "' to sync it: " + std::strerror(errno));
+  const int rc = ::fsync(fd);
+  const int e = errno;
+  ::close(fd);
+  if (rc != 0) throw std::runtime_error("cannot sync '" + path + "' to disk: " + std::strerror(e));
+}
+
+/// Refuses an output path that cannot be a file: a folder, a name ending in
+/// '/', a file in a missing folder (created instead when `create`).
+void check_output_path(const std::string& out_path, bool create) {
+  namespace fs = std::filesystem;
+  if (out_path.empty()) throw std::invalid_argument("output: empty path: give a file name such as out/sweep.h5");
+  if (out_path.back() == '/')
+    throw std::invalid_argument("output '" + out_path + "' ends in '/': give a file name, such as " + out_path +
+                                "sweep.h5");
+  if (fs::is_directory(out_path))
+    throw std::invalid_argument("output '" + out_path + "' is a folder: give a file name, such as " + out_path +
+                                "/sweep.h5");
+  const fs::path parent = fs::path(out_path).parent_path();
+  if (parent.empty() || fs::is_directory(parent)) return;
+  if (fs::exists(parent))
+    throw std::invalid_argument("output '" + out_path + "': '" + parent.string() + "' is not a folder");
+  if (!create)
+    throw std::invalid_argument("output '" + out_path + "': the folder '" + parent.string() +
+                                "' does not exist; create it first");
+  fs::create_directories(parent);
+}
+
 /// Runs every job of `spec` not in `preloaded` (which a resume reloaded from
 /// the journal), journals each finished one, writes the file.
 RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptions& options,
@@ -127,25 +167,24 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   // Each case's (airspeed, pitch) path, for the static-versus-dynamic comparison.
   std::vector<std::pair<std::vector<double>, std::vector<double>>> paths(n_static ? n_cases : 0);
 
+  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
   std::optional<Progress> progress;
   if (options.progress) {
     const bool tty = options.progress_stream == nullptr && is_terminal(2);
-    // Static-only sweeps count trim points, mixed ones count jobs.
-    progress.emplace(err, n_cases ? "jobs" : "points", n_cases ? n_jobs : spec.point_count(), tty,
+    // Static-only sweeps count trim points, mixed ones jobs of each kind
+    // (the ETA weights each kind by its measured cost).
+    std::vector<ProgressKind> kinds;
+    if (n_cases) kinds.push_back({"transitions", n_cases});
+    if (n_static) kinds.push_back({n_cases ? "static" : "points", n_cases ? n_static : spec.point_count()});
+    progress.emplace(err, n_cases ? "jobs" : "points", std::move(kinds), threads, tty,
                      std::chrono::milliseconds(tty ? 200 : 5000));
   }
+  const std::size_t static_kind = n_cases ? 1 : 0;
 
   // Bookkeeping of a finished job (computed now or reloaded): counts, the
   // envelope flags, the comparison path, the writer, the journal, progress.
-  std::atomic<std::size_t> cases_done{0}, columns_done{0};
-  if (progress && n_cases && n_static)
-    progress->set_detail([&] {
-      return "transitions " + std::to_string(cases_done.load()) + "/" + std::to_string(n_cases) + ", static " +
-             std::to_string(columns_done.load()) + "/" + std::to_string(n_static);
-    });
-  const auto record_transition = [&](std::size_t c, const outputs::TransitionCase& out, bool fresh) {
-    ++cases_done;
+  const auto record_transition = [&](std::size_t c, const outputs::TransitionCase& out, bool fresh, double busy_s) {
     case_status[c] = out.result.status;
     if (!paths.empty()) {
       paths[c].first = out.result.trajectory.airspeed;
@@ -154,14 +193,14 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     if (fresh) journal.append_transition(c, out);
     writer.submit_transition(c, out);
     if (progress) {
-      progress->add(1);
+      if (fresh) progress->add(0, 1, busy_s);
+      else progress->add_reloaded(0, 1);
       if (out.result.status != engine::TransitionStatus::kConverged) progress->add_failed(1);
     }
   };
   std::vector<std::string> column_messages(n_static);  // why a static job failed, by job
   const auto record_column = [&](std::size_t job, std::vector<engine::TrimPoint> column, std::string message,
-                                 bool fresh) {
-    ++columns_done;
+                                 bool fresh, double busy_s) {
     const std::size_t d = job / n_air;
     const std::size_t a = job % n_air;
     for (std::size_t p = 0; p < n_pitch; ++p) {
@@ -172,7 +211,8 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     column_messages[job] = std::move(message);
     writer.submit_static_column(d, a, std::move(column));
     if (progress) {
-      progress->add(n_cases ? 1 : n_pitch);
+      if (fresh) progress->add(static_kind, n_cases ? 1 : n_pitch, busy_s);
+      else progress->add_reloaded(static_kind, n_cases ? 1 : n_pitch);
       if (const std::int64_t errors = counts[job][static_cast<int>(engine::TrimStatus::kError)]; errors > 0)
         progress->add_failed(static_cast<std::uint64_t>(errors));
     }
@@ -182,13 +222,14 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     const std::size_t d = c / per_design;
     const TransitionCaseSpec& cs = spec.transitions[c % per_design];
     outputs::TransitionCase out{d, cs.options.objective, cs.options.actuator, cs.options.initial, cs.target_value, {}};
+    const auto t_job = std::chrono::steady_clock::now();
     try {
       out.result = engine::solve_transition(vehicles[d], cs.options);
     } catch (const std::exception& e) {
       out.result.status = engine::TransitionStatus::kError;
       out.result.message = e.what();
     }
-    record_transition(c, out, true);
+    record_transition(c, out, true, seconds_since(t_job));
   };
   const auto run_column = [&](std::size_t job) {
     const std::size_t d = job / n_air;
@@ -196,6 +237,7 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     std::vector<engine::TrimPoint> column;
     std::string message;
     const std::string where = "design " + std::to_string(d) + ", airspeed " + std::to_string(spec.airspeed_mps[a]) + " m/s: ";
+    const auto t_job = std::chrono::steady_clock::now();
     try {
       column = engine::trim_airspeed_column(vehicles[d], spec.airspeed_mps[a], spec.pitch_rad, spec.trim,
                                             static_cast<std::uint64_t>(job) * n_pitch);
@@ -206,7 +248,7 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
       column = failed_column(n_pitch);
       message = where + e.what();
     }
-    record_column(job, std::move(column), std::move(message), true);
+    record_column(job, std::move(column), std::move(message), true, seconds_since(t_job));
   };
 
   // Jobs a resume reloaded: recorded first, skipped below.
@@ -214,19 +256,18 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   std::atomic<std::size_t> done{0};
   for (auto& [job, c] : preloaded.transitions)
     if (job < n_cases && !finished[job]) {
-      record_transition(job, c, false);
+      record_transition(job, c, false, 0);
       finished[job] = 1;
       ++done;
     }
   for (auto& [job, column] : preloaded.columns)
     if (job >= n_cases && job < n_jobs && column.points.size() == n_pitch && !finished[job]) {
-      record_column(job - n_cases, std::move(column.points), std::move(column.message), false);
+      record_column(job - n_cases, std::move(column.points), std::move(column.message), false, 0);
       finished[job] = 1;
       ++done;
     }
   summary_reloaded = done.load();
 
-  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
   // Self-scheduling in job order: every worker task takes the next job, so
   // the long transition jobs (first in the order) start first and the short
@@ -276,7 +317,7 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
 
   outputs::RunInfo info;
   info.title = spec.title;
-  info.source = std::string("tailsweep ") + build::kVersion + " (" + build::kGitSha + ")";
+  info.source = build_id();
   info.spec_json = spec.source.dump(2);
   info.vehicle_json = model::vehicle_to_json(spec.base_vehicle).dump(2);
   info.build = std::string(build::kCompiler) + "; " + build::kFlags;
@@ -293,7 +334,12 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     if (!m.empty()) info.failures.push_back(std::move(m));
   writer.finish(info);
   summary.path = complete ? out_path : part;
-  if (complete) fs::rename(part, out_path);
+  if (complete) {
+    sync_to_disk(part, O_RDONLY);  // the data, before the name says complete
+    fs::rename(part, out_path);
+    sync_to_disk(fs::path(out_path).parent_path().empty() ? "." : fs::path(out_path).parent_path().string(),
+                 O_RDONLY | O_DIRECTORY);  // the rename itself
+  }
   return summary;
 }
 
@@ -302,10 +348,25 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
 std::string journal_path(const std::string& out_path) { return out_path + ".journal"; }
 
 RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options) {
+  check_output_path(out_path, options.create_directory);
+  const internal::OutputLock lock(out_path);
   if (std::filesystem::exists(out_path) && !options.overwrite)
     throw std::invalid_argument("output '" + out_path + "' exists; pass --overwrite to replace it");
-  if (std::filesystem::path(out_path).has_parent_path())
-    std::filesystem::create_directories(std::filesystem::path(out_path).parent_path());
+  const std::string jpath = journal_path(out_path);
+  if (std::filesystem::exists(jpath)) {
+    std::string held;
+    try {
+      const JournalContents old = Journal::read(jpath);
+      held = std::to_string(old.columns.size() + old.transitions.size()) + " finished job(s)";
+    } catch (const std::runtime_error&) {
+      held = "no readable job";
+    }
+    if (!options.overwrite)
+      throw std::invalid_argument("'" + jpath + "' holds " + held + " of an interrupted run; continue it with: " +
+                                  "tailsweep resume " + out_path + " (or pass --overwrite to discard them)");
+    (options.notice_stream ? *options.notice_stream : std::cerr)
+        << "tailsweep: --overwrite: discarding '" << jpath << "' (" << held << " of an interrupted run)\n";
+  }
   RunSummary s;
   {
     Journal journal(journal_path(out_path), spec.source.dump(), resolved_spec(spec));
@@ -316,6 +377,8 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
 }
 
 RunSummary resume_sweep(const std::string& out_path, const RunOptions& options) {
+  check_output_path(out_path, false);
+  const internal::OutputLock lock(out_path);
   const std::string jpath = journal_path(out_path);
   if (!std::filesystem::exists(jpath)) {
     if (std::filesystem::exists(out_path))

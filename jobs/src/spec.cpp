@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "json_checks.hpp"
+#include "tailsweep/model/json_file.hpp"
 #include "tailsweep/model/units.hpp"
 #include "transition_spec.hpp"
 
@@ -23,40 +25,92 @@ using internal::number;
 using internal::path;
 using Json = nlohmann::ordered_json;
 
-/// Axis values: a non-empty list, {start, stop, num} or {start, stop, step}.
-std::vector<double> axis_values(const Json& j, const std::string& key) {
-  std::vector<double> v;
+/// Most values of one axis.
+constexpr double kMaxAxisValues = 1e8;
+
+/// Number of values of an axis (a non-empty list, {start, stop, num} or
+/// {start, stop, step}), checked without making them.
+std::size_t axis_size(const Json& j, const std::string& key) {
   if (j.is_array()) {
     if (j.empty()) fail(key, "empty axis: give at least one value");
-    for (std::size_t i = 0; i < j.size(); ++i) v.push_back(number(j[i], key + "[" + std::to_string(i) + "]"));
-  } else if (j.is_object()) {
-    check_keys(j, key, {"start", "stop", "num", "step"});
-    if (!j.contains("start")) fail(key + ".start", "missing (an axis object needs start, stop and num or step)");
-    if (!j.contains("stop")) fail(key + ".stop", "missing (an axis object needs start, stop and num or step)");
-    const double start = number(j["start"], key + ".start");
-    const double stop = number(j["stop"], key + ".stop");
-    if (j.contains("num") == j.contains("step")) fail(key, "give exactly one of num and step");
-    if (j.contains("num")) {
-      const long long n = integer(j["num"], key + ".num");
-      if (n <= 0) fail(key + ".num", std::to_string(n) + ": must be an integer >= 1");
-      if (n > 100'000'000) fail(key + ".num", std::to_string(n) + ": must be <= 100000000");
-      if (n == 1 && start != stop) fail(key + ".num", "1 needs start == stop");
-      for (long long i = 0; i < n; ++i)
-        v.push_back(n == 1 ? start : start + (stop - start) * static_cast<double>(i) / static_cast<double>(n - 1));
-    } else {
-      const double step = number(j["step"], key + ".step");
-      if (!(step > 0)) fail(key + ".step", "must be > 0");
-      if (stop < start) fail(key + ".stop", "must be >= start with a step");
-      const double n = std::floor((stop - start) / step * (1 + 1e-12)) + 1;
-      if (n > 1e8) fail(key + ".step", "gives more than 100000000 values");
-      for (long long i = 0; i < static_cast<long long>(n); ++i) v.push_back(start + step * static_cast<double>(i));
-    }
+    return j.size();
+  }
+  if (!j.is_object()) fail(key, "must be a list of numbers or an object {start, stop, num|step}");
+  check_keys(j, key, {"start", "stop", "num", "step"});
+  if (!j.contains("start")) fail(key + ".start", "missing (an axis object needs start, stop and num or step)");
+  if (!j.contains("stop")) fail(key + ".stop", "missing (an axis object needs start, stop and num or step)");
+  const double start = number(j["start"], key + ".start");
+  const double stop = number(j["stop"], key + ".stop");
+  if (j.contains("num") == j.contains("step")) fail(key, "give exactly one of num and step");
+  if (j.contains("num")) {
+    const long long n = integer(j["num"], key + ".num");
+    if (n <= 0) fail(key + ".num", std::to_string(n) + ": must be an integer >= 1");
+    if (static_cast<double>(n) > kMaxAxisValues) fail(key + ".num", std::to_string(n) + ": must be <= 100000000");
+    if (n == 1 && start != stop) fail(key + ".num", "1 needs start == stop");
+    return static_cast<std::size_t>(n);
+  }
+  const double step = number(j["step"], key + ".step");
+  if (!(step > 0)) fail(key + ".step", "must be > 0");
+  if (stop < start) fail(key + ".stop", "must be >= start with a step");
+  const double n = std::floor((stop - start) / step * (1 + 1e-12)) + 1;
+  if (!(n <= kMaxAxisValues)) fail(key + ".step", "gives more than 100000000 values");
+  return static_cast<std::size_t>(n);
+}
+
+/// The values of an axis (axis_size() checked it), strictly increasing.
+std::vector<double> axis_values(const Json& j, const std::string& key) {
+  const std::size_t n = axis_size(j, key);
+  std::vector<double> v;
+  v.reserve(n);
+  if (j.is_array()) {
+    for (std::size_t i = 0; i < n; ++i) v.push_back(number(j[i], key + "[" + std::to_string(i) + "]"));
   } else {
-    fail(key, "must be a list of numbers or an object {start, stop, num|step}");
+    const double start = j["start"].get<double>(), stop = j["stop"].get<double>();
+    const double step = j.contains("step") ? j["step"].get<double>() : 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      v.push_back(j.contains("step") ? start + step * static_cast<double>(i)
+                  : n == 1           ? start
+                                     : start + (stop - start) * static_cast<double>(i) / static_cast<double>(n - 1));
   }
   for (std::size_t i = 1; i < v.size(); ++i)
     if (!(v[i] > v[i - 1])) fail(key, "values must be strictly increasing");
   return v;
+}
+
+/// Most designs, and most transition cases (designs x cases per design).
+constexpr double kMaxDesigns = 1e8, kMaxCases = internal::kMaxTransitionCases;
+
+/// Refuses, before any axis or design is made, a design count, a grid or a
+/// number of transition cases beyond the limits (counted in double: no
+/// overflow).
+void check_sizes(const Json& j, const Json& axes, Combine combine, bool has_static, std::size_t cases_per_design,
+                 const SpecOptions& o) {
+  double designs = combine == Combine::kProduct || combine == Combine::kOneAtATime ? 1 : 0;
+  for (const auto& [key, value] : axes.items()) {
+    if (key == "airspeed" || key == "pitch") continue;
+    const auto n = static_cast<double>(axis_size(value, "axes." + key));
+    designs = combine == Combine::kProduct ? designs * n : combine == Combine::kZip ? n : designs + n;
+  }
+  if (designs == 0 || j.contains("sampling")) designs = 1;  // sampling bounds its own count
+  std::ostringstream m;
+  m << std::fixed << std::setprecision(0);
+  if (designs > kMaxDesigns) {
+    m << "the design axes give " << designs << " designs, more than " << kMaxDesigns;
+    fail("axes", m.str());
+  }
+  if (designs * static_cast<double>(cases_per_design) > kMaxCases) {
+    m << designs * static_cast<double>(cases_per_design) << " transition cases (" << designs << " design(s) x "
+      << cases_per_design << "), more than " << kMaxCases;
+    fail("transitions", m.str());
+  }
+  if (!has_static) return;
+  const double points = designs * static_cast<double>(axis_size(axes["airspeed"], "axes.airspeed")) *
+                        static_cast<double>(axis_size(axes["pitch"], "axes.pitch"));
+  if (!o.allow_large && points > static_cast<double>(o.max_points)) {
+    m << "the grid has " << points << " points, more than " << o.max_points
+      << "; pass --allow-large to run it anyway";
+    fail("axes", m.str());
+  }
 }
 
 model::Vehicle parse_vehicle(const Json& j, const SpecOptions& o) {
@@ -190,9 +244,18 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   for (const auto& p : model::parameter_table()) allowed.emplace_back(p.key);
   check_keys(axes, "axes", allowed);
   const bool has_static = axes.contains("airspeed") || axes.contains("pitch") || !has_transitions;
-  if (has_static) {
+  if (has_static)
     for (const char* k : {"airspeed", "pitch"})
       if (!axes.contains(k)) fail(std::string("axes.") + k, "missing (the static grid needs airspeed and pitch)");
+  if (j.contains("combine")) {
+    const Json& c = j["combine"];
+    if (c == "product") s.combine = Combine::kProduct;
+    else if (c == "zip") s.combine = Combine::kZip;
+    else if (c == "one_at_a_time") s.combine = Combine::kOneAtATime;
+    else fail("combine", c.dump() + ": accepted: \"product\", \"zip\", \"one_at_a_time\"");
+  }
+  check_sizes(j, axes, s.combine, has_static, s.transitions.size(), o);
+  if (has_static) {
     s.airspeed_mps = axis_values(axes["airspeed"], "axes.airspeed");
     if (s.airspeed_mps.front() < 0) fail("axes.airspeed", "airspeeds must be >= 0 m/s");
     for (double p : axis_values(axes["pitch"], "axes.pitch")) {
@@ -207,13 +270,6 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
     for (double x : a.values) model::set_file_value(probe, *a.parameter, x, "spec: axes");
     s.design_axes.push_back(std::move(a));
   }
-  if (j.contains("combine")) {
-    const Json& c = j["combine"];
-    if (c == "product") s.combine = Combine::kProduct;
-    else if (c == "zip") s.combine = Combine::kZip;
-    else if (c == "one_at_a_time") s.combine = Combine::kOneAtATime;
-    else fail("combine", c.dump() + ": accepted: \"product\", \"zip\", \"one_at_a_time\"");
-  }
   if (j.contains("sampling")) {
     if (!s.design_axes.empty() || j.contains("combine"))
       fail("sampling", "random designs replace the design axes: give either sampling or parameter axes/combine");
@@ -227,26 +283,14 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
              std::to_string(a.values.size()) + " values, but zipped axes need equal lengths (axes." +
                  std::string(s.design_axes.front().parameter->key) + " has " +
                  std::to_string(s.design_axes.front().values.size()) + ")");
-  const double points = static_cast<double>(s.design_count()) * static_cast<double>(s.pitch_rad.size()) *
-                        static_cast<double>(s.airspeed_mps.size());
-  if (!o.allow_large && points > static_cast<double>(o.max_points)) {
-    std::ostringstream m;
-    m << "the grid has " << points << " points, more than " << o.max_points
-      << "; pass --allow-large to run it anyway";
-    fail("axes", m.str());
-  }
+  if (static_cast<double>(s.transition_count()) > kMaxCases)  // random designs times the cases
+    fail("transitions", std::to_string(s.transition_count()) + " transition cases (designs x cases), more than " +
+                            std::to_string(static_cast<long long>(kMaxCases)));
   return s;
 }
 
 Spec load_spec(const std::filesystem::path& file, SpecOptions options) {
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument("spec: cannot open '" + file.string() + "'");
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument("spec: '" + file.string() + "' is not valid JSON: " + e.what());
-  }
+  const Json j = model::read_json_file(file.string(), "spec");
   options.base_dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
   return parse_spec(j, options);
 }

@@ -166,6 +166,14 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
   const bool has_initial = g.contains("initial");
   const std::vector<model::State<double>> given = has_initial ? initial_states(g["initial"], key + ".initial")
                                                               : std::vector<model::State<double>>{};
+  double cases = static_cast<double>(out.size()) + static_cast<double>(objectives.size() * modes.size()) *
+                                                      static_cast<double>(has_initial ? given.size() : 1) *
+                                                      static_cast<double>(finals.size() * climbs.size() * gains.size());
+  for (const char* c : {"u0", "w0", "q0", "x0", "z0", "theta0"})
+    if (g.contains(c)) cases *= static_cast<double>(as_list(g[c], key + "." + c).size());
+  if (cases > kMaxTransitionCases)
+    fail(key, "gives more than " + std::to_string(static_cast<long long>(kMaxTransitionCases)) +
+                  " transition cases (the product of its lists)");
   for (Objective ob : objectives) {
     if (!has_initial && ob == Objective::kForwardFlight)
       fail(key + ".initial", "missing: forward_flight starts from a level-flight state the spec must give");

@@ -1,6 +1,8 @@
 // Parameter table, range checks and JSON conversion of the vehicle.
 #include "tailsweep/model/vehicle.hpp"
 
+#include "tailsweep/model/json_file.hpp"
+
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -114,15 +116,8 @@ Vehicle vehicle_from_json(const nlohmann::json& j, const Vehicle& base, std::str
 }
 
 Vehicle load_vehicle(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open vehicle file '" + path + "'");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument("vehicle file '" + path + "': not valid JSON: " + e.what());
-  }
-  return vehicle_from_json(j, Vehicle{}, path);
+  const nlohmann::ordered_json j = read_json_file(path, "vehicle file");
+  return vehicle_from_json(nlohmann::json::parse(j.dump()), Vehicle{}, path);
 }
 
 nlohmann::ordered_json vehicle_to_json(const Vehicle& v) {

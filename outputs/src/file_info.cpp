@@ -36,6 +36,8 @@ bool FileInfo::complete() const {
 }
 
 FileInfo read_file_info(const std::string& path) {
+  internal::silence_automatic_printing();
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error("'" + path + "' is not an HDF5 file");
   const Handle file = open_file(path);
   FileInfo info;
   for (const char* key : {"title", "source", "format_version", "created", "run_status"}) {
@@ -64,8 +66,9 @@ FileInfo read_file_info(const std::string& path) {
       if (name == "spec_json" || name == "vehicle_json" || name == "failure") continue;
       const Handle d = open_dataset(g.id(), name);
       if (name == "failure_message") {  // one text per failed static job
-        info.provenance["failed static jobs"] = std::to_string(dataset_dims(d.id()).at(0)) + " (first: " +
-                                                read_string_dataset(d.id()) + ")";
+        const std::vector<std::string> texts = read_string_array(d.id());
+        info.provenance["failed static jobs"] =
+            std::to_string(texts.size()) + (texts.empty() ? "" : " (first: " + texts.front() + ")");
         continue;
       }
       const Handle type = make_handle("H5Dget_type", H5Dget_type, d.id());

@@ -349,9 +349,13 @@ Handle create_dataset(hid_t location, const std::string& name, hid_t type,
     }
     call_checked("H5Pset_chunk " + name, H5Pset_chunk, dcpl.id(), static_cast<int>(chunk.size()),
                  chunk.data());
-    call_checked("H5Pset_shuffle", H5Pset_shuffle, dcpl.id());
-    call_checked("H5Pset_deflate", H5Pset_deflate, dcpl.id(),
-                 static_cast<unsigned>(options.deflate_level));
+    // netCDF-C refuses filters on variable-length data (NC_STRING): "NetCDF:
+    // Filter error" in nccopy, and xarray's to_netcdf() fails.
+    if (call_checked("H5Tis_variable_str", H5Tis_variable_str, type) <= 0) {
+      call_checked("H5Pset_shuffle", H5Pset_shuffle, dcpl.id());
+      call_checked("H5Pset_deflate", H5Pset_deflate, dcpl.id(),
+                   static_cast<unsigned>(options.deflate_level));
+    }
   }
   if (fill) call_checked("H5Pset_fill_value " + name, H5Pset_fill_value, dcpl.id(), type, fill);
 
@@ -415,6 +419,24 @@ std::string read_string_dataset(hid_t dataset) {
     call_checked("H5Dread(string)", H5Dread, dataset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                  buffer);
   });
+}
+
+std::vector<std::string> read_string_array(hid_t dataset) {
+  Handle type = make_handle("H5Dget_type", H5Dget_type, dataset);
+  const std::vector<hsize_t> dims = dataset_dims(dataset);
+  if (dims.size() != 1 || call_checked("H5Tis_variable_str", H5Tis_variable_str, type.id()) <= 0)
+    throw Error("read_string_array " + object_name(dataset) + ": not a 1-D variable-length string dataset");
+  std::vector<char*> pointers(dims[0], nullptr);
+  if (pointers.empty()) return {};
+  Handle mem_type = vlen_string_type();
+  Handle space = make_handle("H5Dget_space", H5Dget_space, dataset);
+  call_checked("H5Dread(strings)", H5Dread, dataset, mem_type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+               pointers.data());
+  std::vector<std::string> texts;
+  texts.reserve(pointers.size());
+  for (const char* p : pointers) texts.emplace_back(p ? p : "");
+  H5Dvlen_reclaim(mem_type.id(), space.id(), H5P_DEFAULT, pointers.data());
+  return texts;
 }
 
 // ---------------------------------------------------------------- attributes

@@ -12,6 +12,9 @@ namespace tailsweep::outputs::internal {
 namespace {
 
 constexpr std::string_view kFormatVersion = "1.0";
+constexpr std::string_view kReferences =
+    "Zhong J., Wang C. (2021): Transition characteristics for a small tail-sitter unmanned aerial vehicle, "
+    "Chinese Journal of Aeronautics 34(10). Model: docs/model.md of tailsweep.";
 
 /// Creates the scalar variable `name` with its units and long name.
 template <Numeric T>
@@ -65,10 +68,15 @@ void write_provenance(hid_t group, const RunInfo& info) {
   }
 }
 
-void write_root_attributes(hid_t file, const RunInfo& info) {
+void write_root_attributes(hid_t file, const RunInfo& info, bool has_trajectories) {
   set_attribute(file, "Conventions", "CF-1.8");
+  // CF reads featureType at file level only; the static grid is gridded
+  // data, not a discrete sampling geometry, so it names the trajectories.
+  if (has_trajectories) set_attribute(file, "featureType", "trajectory");
   set_attribute(file, "title", info.title);
   set_attribute(file, "source", info.source);
+  set_attribute(file, "references", kReferences);
+  set_attribute(file, "history", info.started + " " + info.source + ": sweep run, finished " + info.finished);
   set_attribute(file, "format_version", kFormatVersion);
   set_attribute(file, "created", info.started);
   set_attribute<std::uint64_t>(file, "seed", info.seed);

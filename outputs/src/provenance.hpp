@@ -16,8 +16,9 @@ void validate_run_info(const RunInfo& info);
 /// start and end, wall time (s) and one jobs_<status> count per status.
 void write_provenance(hid_t group, const RunInfo& info);
 
-/// Sets the root attributes of `file`: Conventions, title, source,
-/// format_version, created, seed, run_status.
-void write_root_attributes(hid_t file, const RunInfo& info);
+/// Sets the root attributes of `file`: Conventions, featureType (when it
+/// has trajectories), title, source, references, history, format_version,
+/// created, seed, run_status.
+void write_root_attributes(hid_t file, const RunInfo& info, bool has_trajectories);
 
 }  // namespace tailsweep::outputs::internal

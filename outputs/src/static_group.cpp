@@ -43,7 +43,7 @@ constexpr GridVariable<std::uint8_t> kTrimmed{
     [](const TrimPoint& p) -> std::uint8_t { return p.status == TrimStatus::kTrimmed ? 1 : 0; }};
 
 constexpr GridVariable<std::int8_t> kStatus{
-    "status", {"1", "outcome of the trim"}, 0,
+    "status", {"1", "outcome of the trim"}, std::nullopt,  // unwritten: HDF5's fill 0, not_run
     [](const TrimPoint& p) { return static_cast<std::int8_t>(p.status); }};
 
 constexpr std::array<std::int8_t, 5> kStatusFlagValues{
@@ -245,13 +245,14 @@ void StaticGroup::write_envelopes(
                              envelope.boundary_airspeed.end());
   }
 
-  // CF contiguous ragged array: the boundary of design d is the row_size[d]
-  // points after those of designs 0..d-1.
-  Handle rows = create_variable<std::int32_t>(group_.id(), "boundary_row_size",
-                                              {design_.id()},
-                                              {"1", "number of boundary points of the design"},
-                                              std::nullopt);
-  set_attribute(rows.id(), "sample_dimension", "boundary_point");
+  // A contiguous ragged layout: the boundary of design d is the row_size[d]
+  // points after those of designs 0..d-1. Not declared as a CF ragged array
+  // (sample_dimension): that is a discrete sampling geometry, which needs a
+  // featureType of its own, and a file has one (its trajectories).
+  Handle rows = create_variable<std::int32_t>(
+      group_.id(), "boundary_row_size", {design_.id()},
+      {"1", "number of boundary points of the design; design d's follow those of designs 0..d-1"},
+      std::nullopt);
   write_dataset<std::int32_t>(rows.id(), row_size);
   Handle point = create_coordinate<std::int32_t>(group_.id(), "boundary_point",
                                                  indices(boundary_pitch.size()),

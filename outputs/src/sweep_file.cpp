@@ -295,7 +295,7 @@ void SweepWriter::finish(const RunInfo& info) {
     }
     impl_->write_transition_groups();
     internal::write_provenance(impl_->provenance_.id(), info);
-    internal::write_root_attributes(impl_->file_.id(), info);
+    internal::write_root_attributes(impl_->file_.id(), info, impl_->n_cases_ > 0);
     impl_->close_objects();
     impl_->file_.close();
   } catch (...) {

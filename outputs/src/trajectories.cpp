@@ -101,9 +101,10 @@ EncodedTrajectory encode_trajectory(std::size_t case_index, const engine::Trajec
 TrajectoriesGroup::TrajectoriesGroup(hid_t file, std::size_t n_cases) {
   group_ = create_group(file, "trajectories");
   const hid_t group = group_.id();
-  set_attribute(group, "featureType", "trajectory");
+  // featureType is a root attribute (provenance.cpp), where CF tools look.
   case_ = create_coordinate<std::int32_t>(group, "case", indices(n_cases),
                                           {"1", "transition case index"});
+  set_attribute(case_.id(), "cf_role", "trajectory_id");
   DatasetOptions appended;  // extent 0, unlimited, grown a whole chunk at a time
   appended.chunk_dims = {kObsChunk};
   obs_ = create_coordinate<std::int64_t>(group, "obs", {},

@@ -48,8 +48,8 @@ constexpr CaseVariable<std::int8_t> kCaseActuator{
     "actuator_mode", {"1", "actuator model: ideal, first-order lag or pure delay"}, std::nullopt,
     [](const TransitionCase& c) { return static_cast<std::int8_t>(c.actuator); }};
 
-/// Initial state and target; angles converted from rad to degree.
-constexpr std::array<CaseVariable<double>, 7> kCaseInitial{{
+/// Initial state; angles converted from rad to degree.
+constexpr std::array<CaseVariable<double>, 6> kCaseInitial{{
     {"u0", {"m s-1", "initial body-axis velocity u"}, kNaN,
      [](const TransitionCase& c) { return c.initial[model::kU]; }},
     {"w0", {"m s-1", "initial body-axis velocity w"}, kNaN,
@@ -62,12 +62,24 @@ constexpr std::array<CaseVariable<double>, 7> kCaseInitial{{
      [](const TransitionCase& c) { return c.initial[model::kZ]; }},
     {"theta0", {"degree", "initial pitch angle theta (0: hover, -90 degree: level flight)"}, kNaN,
      [](const TransitionCase& c) { return model::rad_to_deg(c.initial[model::kTheta]); }},
-    {"target",
-     {"1",
-      "target of the objective: final airspeed in m s-1 (forward_J1, forward_J2, "
-      "forward_flight), climb speed w_f in m s-1, < 0 climbs (hover_climb), altitude gain in m "
-      "(forward_J3); not used by backward_J1..J3"},
-     kNaN, [](const TransitionCase& c) { return c.target_value; }},
+}};
+
+/// The objective's target, split by its unit: a speed or an altitude gain.
+constexpr std::array<CaseVariable<double>, 2> kCaseTarget{{
+    {"target_speed",
+     {"m s-1",
+      "target speed of the objective: final airspeed (forward_J1, forward_J2, forward_flight) or climb "
+      "speed w_f, < 0 climbs (hover_climb); NaN for the other objectives"},
+     kNaN,
+     [](const TransitionCase& c) {
+       return c.objective == engine::Objective::kForwardJ3 ? kNaN : c.target_value;
+     }},
+    {"target_altitude_gain",
+     {"m", "target altitude gain of forward_J3; NaN for the other objectives"},
+     kNaN,
+     [](const TransitionCase& c) {
+       return c.objective == engine::Objective::kForwardJ3 ? c.target_value : kNaN;
+     }},
 }};
 
 /// Summary of the optimised transition; angles converted from rad to degree.
@@ -100,7 +112,7 @@ constexpr CaseVariable<std::uint8_t> kCaseTailFirst{
 constexpr std::string_view kTailFirstFlagMeanings = "no_tail_first_flow tail_first_flow";
 
 constexpr CaseVariable<std::int8_t> kCaseStatus{
-    "status", {"1", "outcome of the transition optimisation"}, 0,
+    "status", {"1", "outcome of the transition optimisation"}, std::nullopt,  // unwritten: 0, not_run
     [](const TransitionCase& c) { return static_cast<std::int8_t>(c.result.status); }};
 
 constexpr std::array<CaseVariable<std::int32_t>, 2> kCaseCounts{{
@@ -158,6 +170,7 @@ void write_transition_rows(hid_t file, hid_t group,
   Handle actuator = write_row_variable(group, c, kCaseActuator, rows);
   set_flags<std::int8_t>(actuator.id(), flag_values<std::int8_t>(kActuatorModes), actuator_meanings());
   for (const auto& variable : kCaseInitial) write_row_variable(group, c, variable, rows);
+  for (const auto& variable : kCaseTarget) write_row_variable(group, c, variable, rows);
   for (const auto& variable : kCaseSummary) write_row_variable(group, c, variable, rows);
   Handle feasible = write_row_variable(group, c, kCaseFeasible, rows);
   set_flags<std::uint8_t>(feasible.id(), kFeasibleFlagValues, kFeasibleFlagMeanings);

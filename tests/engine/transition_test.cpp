@@ -200,6 +200,27 @@ TEST(Transition, ATimeLimitStopsTheJobWithAStatus) {
   EXPECT_LT(r.wall_s, 1.0);
 }
 
+TEST(Transition, ATimeLimitNeverChangesAConvergedAnswer) {
+  // Limits from far below to about the unlimited wall time cut the coarse
+  // first solve or the fine one at machine-dependent moments: each case
+  // must then end time_limit, never converged with another answer.
+  const model::Vehicle v;
+  const TransitionOptions o = options(Objective::kForwardJ1);
+  const TransitionResult reference = solve_transition(v, o);
+  ASSERT_EQ(reference.status, TransitionStatus::kConverged);
+  for (double fraction = 0.05; fraction < 1.2; fraction *= 1.35) {
+    TransitionOptions limited = o;
+    limited.time_limit_s = fraction * reference.wall_s;
+    const TransitionResult r = solve_transition(v, limited);
+    SCOPED_TRACE("time limit " + std::to_string(limited.time_limit_s) + " s");
+    if (r.status == TransitionStatus::kTimeLimit) continue;
+    ASSERT_EQ(r.status, TransitionStatus::kConverged);
+    EXPECT_EQ(r.commands.elevon, reference.commands.elevon);
+    EXPECT_EQ(r.commands.thrust, reference.commands.thrust);
+    EXPECT_EQ(r.final_time, reference.final_time);
+  }
+}
+
 TEST(Transition, AnImpossibleCaseFailsWithAMessage) {
   // Far too little thrust to leave hover: the forward target cannot be met.
   model::Vehicle v;

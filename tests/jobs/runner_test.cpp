@@ -2,13 +2,20 @@
 // per point, outputs never overwritten by accident.
 #include "tailsweep/jobs/runner.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "tailsweep/outputs/file_info.hpp"
 #include "tailsweep/outputs/h5.hpp"
 
 namespace tailsweep::jobs {
@@ -17,10 +24,13 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
+/// `name` in a folder of this source tree's tests, with its .part,
+/// .journal and .lock removed.
 fs::path temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "tailsweep_runner_test";
+  const fs::path dir = fs::temp_directory_path() /
+                       ("tailsweep_runner_test_" + std::to_string(std::hash<std::string>{}(TAILSWEEP_SOURCE_DIR)));
   fs::create_directories(dir);
-  fs::remove(dir / name);
+  for (const char* suffix : {"", ".part", ".journal", ".lock"}) fs::remove(dir / (name + suffix));
   return dir / name;
 }
 
@@ -114,7 +124,13 @@ TEST(Runner, AFailingDesignDoesNotStopTheSweep) {
   // Each failed job left its reason in the provenance.
   const outputs::Handle f = outputs::open_file(out.string());
   const outputs::Handle messages = outputs::open_dataset(f.id(), "/provenance/failure_message");
-  EXPECT_GT(outputs::dataset_dims(messages.id()).at(0), 0u);
+  const std::size_t failed_jobs = outputs::dataset_dims(messages.id()).at(0);
+  EXPECT_GE(failed_jobs, 2u);  // the failing design's columns (at V = 0 nothing overflows)
+  // info reads the 1-D texts as an array (once a scalar read that overran
+  // its one-pointer buffer with two or more).
+  const outputs::FileInfo info = outputs::read_file_info(out.string());
+  EXPECT_EQ(info.provenance.at("failed static jobs").rfind(std::to_string(failed_jobs) + " (first: design 1, ", 0), 0u)
+      << info.provenance.at("failed static jobs");
 }
 
 TEST(Runner, AStopRequestSavesAPartialFileMarkedAsSuch) {
@@ -141,6 +157,69 @@ TEST(Runner, RefusesToOverwriteWithoutPermission) {
   o.overwrite = true;
   o.progress = false;
   EXPECT_NO_THROW(run_sweep(small_spec(R"({})"), out.string(), o));
+}
+
+std::string failure(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Runner, ASecondWriterOfTheSameOutputStopsAtOnceNamingTheFirst) {
+  const fs::path out = temp_file("locked.h5");
+  // Another process's lock: flock on OUT.lock holding its pid.
+  const int fd = ::open((out.string() + ".lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  ASSERT_EQ(::write(fd, "4242\n", 5), 5);
+  const std::string run_error = failure([&] { run(small_spec(), out, 1); });
+  EXPECT_NE(run_error.find("is being written by another tailsweep process (pid 4242)"), std::string::npos)
+      << run_error;
+  const std::string resume_error = failure([&] { resume_sweep(out.string(), RunOptions{.progress = false}); });
+  EXPECT_NE(resume_error.find("(pid 4242)"), std::string::npos) << resume_error;
+  // Nothing was touched: no journal, no HDF5 file.
+  EXPECT_FALSE(fs::exists(out.string() + ".journal"));
+  EXPECT_FALSE(fs::exists(out.string() + ".part"));
+  ::close(fd);  // released: the next run takes the lock and removes it at the end
+  EXPECT_TRUE(run(small_spec(), out, 1).complete);
+  EXPECT_FALSE(fs::exists(out.string() + ".lock"));
+}
+
+TEST(Runner, ARunOntoAnInterruptedRunsJournalPointsToResume) {
+  const fs::path out = temp_file("interrupted.h5");
+  const std::atomic<bool> stop{true};
+  RunOptions stopped{.progress = false, .stop = &stop};
+  run_sweep(small_spec(), out.string(), stopped);
+  ASSERT_TRUE(fs::exists(out.string() + ".journal"));
+  const auto journal_bytes = fs::file_size(out.string() + ".journal");
+  const std::string e = failure([&] { run(small_spec(), out, 1); });
+  EXPECT_NE(e.find("of an interrupted run; continue it with: tailsweep resume " + out.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("--overwrite"), std::string::npos) << e;
+  EXPECT_EQ(fs::file_size(out.string() + ".journal"), journal_bytes);  // kept as it was
+  std::ostringstream notices;
+  RunOptions overwrite{.overwrite = true, .progress = false, .notice_stream = &notices};
+  EXPECT_TRUE(run_sweep(small_spec(), out.string(), overwrite).complete);
+  EXPECT_NE(notices.str().find("--overwrite: discarding '" + out.string() + ".journal' ("), std::string::npos)
+      << notices.str();
+}
+
+TEST(Runner, RefusesOutputPathsThatCannotBeAFile) {
+  const fs::path dir = temp_file("a_folder");
+  fs::create_directories(dir);
+  EXPECT_NE(failure([&] { run(small_spec(), dir, 1); }).find("is a folder: give a file name"), std::string::npos);
+  EXPECT_NE(failure([&] { run(small_spec(), dir.string() + "/", 1); }).find("ends in '/'"), std::string::npos);
+  const fs::path missing = dir / "missing" / "x.h5";
+  EXPECT_NE(failure([&] { run(small_spec(), missing, 1); }).find("the folder '" + missing.parent_path().string() +
+                                                                  "' does not exist; create it first"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(missing.parent_path()));
+  // The default output's folder is made on demand.
+  RunOptions create{.progress = false, .create_directory = true};
+  EXPECT_TRUE(run_sweep(small_spec(R"({})"), missing.string(), create).complete);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "tailsweep/model/units.hpp"
@@ -175,7 +177,7 @@ TEST(Spec, RejectsBadSpecsNamingTheKey) {
       {R"({"vehicle": {"fin": 0.3}})", "spec: vehicle.fin: unknown vehicle parameter"},
       {R"({"vehicle": {"file": "/nonexistent.json"}})", "spec: vehicle.file: cannot open"},
       {R"({"trim": {"method": "genetic"}})", "spec: trim.method: \"genetic\": must be \"fast\" or \"paper\""},
-      {R"({"trim": {"max_tries": 0}})", "spec: trim.max_tries = 0: must be >= 1"},
+      {R"({"trim": {"max_tries": 0}})", "spec: trim.max_tries = 0: must be in [1, 1000]"},
       {R"({"trim": {"maxtries": 3}})", "spec: trim.maxtries: unknown key (did you mean 'max_tries'?)"},
   };
   for (const Case& c : cases) {
@@ -247,12 +249,75 @@ TEST(Spec, RefusesGridsAbove1e8PointsUnlessAllowed) {
   Json j = minimal();
   j["axes"]["airspeed"] = {{"start", 0}, {"stop", 26}, {"num", 20000}};
   j["axes"]["pitch"] = {{"start", -100}, {"stop", 10}, {"num", 10000}};
-  EXPECT_NE(rejection(j).find("spec: axes: the grid has 2e+08 points, more than 100000000; pass --allow-large"),
+  EXPECT_NE(rejection(j).find("spec: axes: the grid has 200000000 points, more than 100000000; pass --allow-large"),
             std::string::npos)
       << rejection(j);
   SpecOptions o;
   o.allow_large = true;
   EXPECT_EQ(parse_spec(j, o).point_count(), 200'000'000u);
+}
+
+TEST(Spec, RefusesHugeGridsBeforeMakingTheirAxes) {
+  // Two axes of 10^8 values: refused from their sizes, not after making
+  // 1.6 GB of values.
+  Json j = minimal();
+  j["axes"]["airspeed"] = {{"start", 0}, {"stop", 26}, {"num", 100'000'000}};
+  j["axes"]["pitch"] = {{"start", -100}, {"stop", 10}, {"num", 100'000'000}};
+  EXPECT_NE(rejection(j).find("spec: axes: the grid has 10000000000000000 points"), std::string::npos) << rejection(j);
+}
+
+TEST(Spec, RefusesADesignProductThatWouldOverflow) {
+  // 16 axes of 16 values: 2^64 designs, 0 in 64-bit arithmetic. Refused
+  // from the axis sizes, before any value is made or checked.
+  Json j = Json::parse(R"({"transitions": {"objective": "forward_J1"}, "axes": {}})");
+  std::size_t used = 0;
+  for (const auto& p : model::parameter_table())
+    if (used < 16) {
+      j["axes"][std::string(p.key)] = {{"start", 0}, {"stop", 1}, {"num", 16}};
+      ++used;
+    }
+  ASSERT_EQ(used, 16u);
+  EXPECT_NE(rejection(j).find("spec: axes: the design axes give 18446744073709551616 designs, more than 100000000"),
+            std::string::npos)
+      << rejection(j);
+}
+
+TEST(Spec, RefusesTooManyTransitionCasesBeforeMakingThem) {
+  Json j = Json::parse(R"({"transitions": {"objective": "forward_J1"}})");
+  Json values = Json::array();
+  for (int i = 0; i < 200; ++i) values.push_back(0.01 * i);
+  for (const char* c : {"u0", "w0", "x0", "z0"}) j["transitions"][c] = values;  // 1.6e9 starts
+  EXPECT_NE(rejection(j).find("spec: transitions[0]: gives more than 1000000 transition cases"), std::string::npos)
+      << rejection(j);
+  // Within a group's limit, but not times the designs.
+  Json k = Json::parse(R"({"transitions": {"objective": "forward_J1"}, "axes": {"m": {"start": 0.5, "stop": 1.5, "num": 2000}}})");
+  k["transitions"]["u0"] = values;
+  k["transitions"]["w0"] = values;  // 40000 cases x 2000 designs
+  EXPECT_NE(rejection(k).find("spec: transitions: 80000000 transition cases (2000 design(s) x 40000), more than 1000000"),
+            std::string::npos)
+      << rejection(k);
+}
+
+TEST(Spec, BoundsTrimSampleCountsBeforeAnyJobAllocates) {
+  Json j = minimal();
+  j["trim"] = {{"curve_alpha_samples", 2147483647}};
+  EXPECT_NE(rejection(j).find("trim.curve_alpha_samples = 2147483647: must be in [8, 100000]"), std::string::npos)
+      << rejection(j);
+}
+
+TEST(Spec, LoadRefusesDuplicateKeysInTheFile) {
+  const auto path = std::filesystem::temp_directory_path() / ("tailsweep_spec_dup_" + std::to_string(::getpid()) + ".json");
+  {
+    std::ofstream out(path);
+    out << R"({"vehicle": {"m": -1, "m": 0.8}, "axes": {"airspeed": [0], "pitch": [0]}})";
+  }
+  try {
+    load_spec(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("key vehicle.m: duplicate key 'm'"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -155,8 +155,7 @@ TEST(SweepWriter, StoresFillValuesAsHdf5FillAndAsFillValueAttributeOfTheSameType
   };
   for (const Expected& e : {Expected{"alpha_out", H5T_FLOAT, 8, true},
                             Expected{"residual", H5T_FLOAT, 8, true},
-                            Expected{"v_min", H5T_FLOAT, 8, true},
-                            Expected{"status", H5T_INTEGER, 1, false}}) {
+                            Expected{"v_min", H5T_FLOAT, 8, true}}) {
     SCOPED_TRACE(e.name);
     Handle dataset = open_dataset(group.id(), e.name);
     Handle type = make_handle("H5Dget_type", H5Dget_type, dataset.id());
@@ -168,16 +167,16 @@ TEST(SweepWriter, StoresFillValuesAsHdf5FillAndAsFillValueAttributeOfTheSameType
     const double fill = read_fill_value<double>(dataset.id());
     const std::vector<double> attribute_fill = read_attribute<double>(dataset.id(), "_FillValue");
     ASSERT_EQ(attribute_fill.size(), 1u);
-    if (e.is_nan) {
-      EXPECT_TRUE(std::isnan(fill));
-      EXPECT_TRUE(std::isnan(attribute_fill[0]));
-    } else {
-      EXPECT_EQ(fill, 0);
-      EXPECT_EQ(attribute_fill[0], 0);
-    }
+    EXPECT_EQ(std::isnan(fill), e.is_nan);
+    EXPECT_EQ(std::isnan(attribute_fill[0]), e.is_nan);
   }
-  // Coordinates carry no _FillValue, nor do variables where 0 is a value.
-  for (const char* name : {"design", "pitch", "airspeed", "boundary_point", "trimmed", "iterations"}) {
+  // Coordinates carry no _FillValue, nor do variables where 0 is a value;
+  // nor does status, whose unwritten elements read as HDF5's fill 0, the
+  // flag not_run (a _FillValue would collide with that flag and make xarray
+  // decode the int8 flags to float).
+  Handle status_variable = open_dataset(group.id(), "status");
+  EXPECT_EQ(read_fill_value<double>(status_variable.id()), 0);
+  for (const char* name : {"design", "pitch", "airspeed", "boundary_point", "trimmed", "iterations", "status"}) {
     Handle dataset = open_dataset(group.id(), name);
     EXPECT_FALSE(has_attribute(dataset.id(), "_FillValue")) << name;
   }
@@ -307,8 +306,9 @@ TEST(SweepWriter, WritesEnvelopesAsRaggedArraysInDesignOrder) {
   EXPECT_EQ(v_min[9], 5);
   EXPECT_EQ(read("v_max")[10], 20);
   EXPECT_EQ(intervals[2], 2);
+  // Not declared a CF ragged array: that would be a second featureType.
   Handle row_size = open_dataset(group.id(), "boundary_row_size");
-  EXPECT_EQ(read_string_attribute(row_size.id(), "sample_dimension"), "boundary_point");
+  EXPECT_FALSE(has_attribute(row_size.id(), "sample_dimension"));
 }
 
 TEST(SweepWriter, DeclaresAnEmptyBoundaryDimensionWhenNoEnvelopeWasSubmitted) {

@@ -178,7 +178,8 @@ TEST(TransitionFile, CasesSubmittedOutOfOrderFromTwoThreadsComeBackInCaseOrder) 
   const auto iterations = read<int>(transitions.id(), "iterations");
   const auto evaluations = read<int>(transitions.id(), "evaluations");
   const auto u0 = read<double>(transitions.id(), "u0");
-  const auto target = read<double>(transitions.id(), "target");
+  const auto target_speed = read<double>(transitions.id(), "target_speed");
+  const auto target_gain = read<double>(transitions.id(), "target_altitude_gain");
   const auto t_final = read<double>(transitions.id(), "t_final");
   const auto dh_final = read<double>(transitions.id(), "dh_final");
   const auto objective_value = read<double>(transitions.id(), "objective_value");
@@ -194,15 +195,22 @@ TEST(TransitionFile, CasesSubmittedOutOfOrderFromTwoThreadsComeBackInCaseOrder) 
     EXPECT_EQ(iterations[k], c.result.iterations);
     EXPECT_EQ(evaluations[k], c.result.evaluations);
     EXPECT_DOUBLE_EQ(u0[k], c.initial[model::kU]);
-    EXPECT_DOUBLE_EQ(target[k], c.target_value);
+    // The target under its own unit: a speed, or forward_J3's altitude gain.
+    const bool gain = c.objective == engine::Objective::kForwardJ3;
+    EXPECT_TRUE(std::isnan(gain ? target_speed[k] : target_gain[k]));
+    EXPECT_DOUBLE_EQ(gain ? target_gain[k] : target_speed[k], c.target_value);
     EXPECT_DOUBLE_EQ(t_final[k], c.result.final_time);
     EXPECT_DOUBLE_EQ(dh_final[k], c.result.dh_final);
     EXPECT_DOUBLE_EQ(objective_value[k], c.result.objective_value);
     for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(thrust_cmd_k[k * 3 + i], c.result.commands.thrust[i]);
   }
 
+  // featureType at file level, where CF tools look; the case variable is
+  // the trajectory's identifier.
+  EXPECT_EQ(read_string_attribute(h5.id(), "featureType"), "trajectory");
   Handle trajectories = open_group(h5.id(), "trajectories");
-  EXPECT_EQ(read_string_attribute(trajectories.id(), "featureType"), "trajectory");
+  EXPECT_FALSE(has_attribute(trajectories.id(), "featureType"));
+  EXPECT_EQ(read_string_attribute(open_dataset(trajectories.id(), "case").id(), "cf_role"), "trajectory_id");
   const auto row_size = read<std::int32_t>(trajectories.id(), "row_size");
   const auto row_start = read<std::int64_t>(trajectories.id(), "row_start");
   const auto time = read<double>(trajectories.id(), "time");
@@ -431,7 +439,7 @@ TEST(TransitionFile, AttachesTheDimensionScalesOfItsOwnGroupToEveryAxis) {
   EXPECT_EQ(flags("feasible"), "infeasible feasible");
   Handle status = open_dataset(transitions.id(), "status");
   EXPECT_EQ(read_attribute<int>(status.id(), "flag_values"), (std::vector<int>{0, 1, 2, 3, 4, 5}));
-  EXPECT_EQ(read_attribute<int>(status.id(), "_FillValue"), (std::vector<int>{0}));
+  EXPECT_FALSE(has_attribute(status.id(), "_FillValue"));  // 0 is the flag not_run
   Handle t_final = open_dataset(transitions.id(), "t_final");
   EXPECT_TRUE(std::isnan(read_attribute<double>(t_final.id(), "_FillValue").at(0)));
   for (const char* name : {"design", "objective", "feasible", "iterations", "message_id"}) {

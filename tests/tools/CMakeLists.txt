@@ -74,7 +74,7 @@ set_tests_properties(tools.info_summarises_a_file PROPERTIES FIXTURES_REQUIRED t
                      PASS_REGULAR_EXPRESSION "small.h5: complete.*static: 2 design\\(s\\) x 23 pitch x 27 airspeed; .*trimmed")
 add_test(NAME tools.info_explains_a_file_that_is_not_hdf5 COMMAND tailsweep info ${_data}/bad-spec.json)
 set_tests_properties(tools.info_explains_a_file_that_is_not_hdf5 PROPERTIES
-                     PASS_REGULAR_EXPRESSION "tailsweep: error: H5Fopen .* Not an HDF5 file")
+                     PASS_REGULAR_EXPRESSION "tailsweep: error: .*bad-spec.json. is not an HDF5 file\n$")
 
 # Crash safety: kill -9 at random moments, resume, identical datasets.
 add_test(NAME tools.kill_9_then_resume_gives_identical_datasets
@@ -84,3 +84,10 @@ set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIE
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")
+
+# Safety of the command line: usage errors, output paths, bad input, two
+# writers, SIGHUP, the journal of an interrupted run.
+add_test(NAME tools.cli_refuses_careless_use_safely
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_safety_test.sh $<TARGET_FILE:tailsweep>
+                 ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/cli-safety)
+set_tests_properties(tools.cli_refuses_careless_use_safely PROPERTIES TIMEOUT 300)

@@ -9,7 +9,7 @@ import numpy as np
 
 IGNORED = {"/provenance/started", "/provenance/finished", "/provenance/wall_s", "/provenance/host",
            "/provenance/threads", "/transitions/wall_s"}
-IGNORED_ATTRIBUTES = {"created"}
+IGNORED_ATTRIBUTES = {"created", "history"}
 
 
 def items(f):

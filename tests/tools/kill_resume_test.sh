@@ -18,6 +18,11 @@ for attempt in 1 2 3; do
   wait "$pid" 2>/dev/null || true
   if [ -f "$dir/killed.h5" ]; then
     echo "attempt $attempt: the run finished before the kill at $delay s"
+  elif [ ! -e "$dir/killed.h5.journal" ]; then
+    # Killed before its journal existed: nothing had finished, nothing to resume.
+    echo "attempt $attempt: killed after $delay s, before the run started"
+    if "$bin" resume "$dir/killed.h5" -q 2>/dev/null; then echo "resume of a run that never started succeeded"; exit 1; fi
+    continue
   else
     echo "attempt $attempt: killed after $delay s; journal $(stat -c %s "$dir/killed.h5.journal" 2>/dev/null || echo none) bytes"
     "$bin" resume "$dir/killed.h5" -q --threads 2

@@ -11,7 +11,11 @@ Asserts on layout, not on values, so that it passes on the synthetic file of
 tests/outputs/write_synthetic_file.cpp and on a file from a real run alike.
 Exits nonzero on failure.
 """
+import os
+import shutil
+import subprocess
 import sys
+import tempfile
 import unittest
 
 import h5py
@@ -49,7 +53,8 @@ GROUPS = ("/", "provenance", "designs", "static")
 TRANSITION_GROUPS = ("transitions", "trajectories", "messages", "comparison")
 TRANSITION_VARIABLES = {
     "design": "1", "objective": "1", "actuator_mode": "1", "u0": "m s-1", "w0": "m s-1",
-    "q0": "degree s-1", "x0": "m", "z0": "m", "theta0": "degree", "target": "1", "t_final": "s",
+    "q0": "degree s-1", "x0": "m", "z0": "m", "theta0": "degree", "target_speed": "m s-1",
+    "target_altitude_gain": "m", "t_final": "s",
     "final_error": "1", "dh_final": "m", "dh_max_loss": "m", "alpha_in_max": "degree",
     "alpha_out_max": "degree", "q_max": "degree s-1", "feasible": "1", "status": "1",
     "message_id": "1", "iterations": "1", "evaluations": "1", "wall_s": "s",
@@ -183,6 +188,11 @@ class Hdf5Layout(unittest.TestCase):
             for name, dataset in self.datasets(group):
                 with self.subTest(dataset=f"{group}/{name}"):
                     self.assertIsNotNone(dataset.chunks)
+                    if h5py.check_string_dtype(dataset.dtype) is not None:
+                        # netCDF-C refuses any filter on a variable-length type.
+                        self.assertFalse(dataset.shuffle)
+                        self.assertIsNone(dataset.compression)
+                        continue
                     self.assertTrue(dataset.shuffle)
                     self.assertEqual(dataset.compression, "gzip")
                     self.assertIn(dataset.compression_opts, (1, 2, 3, 4))
@@ -269,8 +279,12 @@ class TransitionGroups(unittest.TestCase):
                     self.assertTrue(np.isin(raw[name].values, values).all())
 
     def test_trajectories_are_a_contiguous_ragged_array_with_readable_slices(self):
-        with open_group("trajectories") as ds, open_group("transitions") as cases:
-            self.assertEqual(ds.attrs["featureType"], "trajectory")
+        with open_group("trajectories") as ds, open_group("transitions") as cases, \
+                xr.open_dataset(PATH, engine="h5netcdf") as root:
+            # CF tools read featureType at file level only.
+            self.assertEqual(root.attrs["featureType"], "trajectory")
+            self.assertNotIn("featureType", ds.attrs)
+            self.assertEqual(ds["case"].attrs["cf_role"], "trajectory_id")
             self.assertEqual(set(ds.dims), {"case", "obs"})
             self.assertEqual(ds.dims["case"], cases.dims["case"])
             np.testing.assert_array_equal(ds["obs"].values, np.arange(ds.dims["obs"]))
@@ -364,7 +378,8 @@ class XarrayAccess(unittest.TestCase):
     def test_boundary_is_a_contiguous_ragged_array_of_closed_polylines(self):
         with open_group("static") as ds:
             rows = ds["boundary_row_size"]
-            self.assertEqual(rows.attrs["sample_dimension"], "boundary_point")
+            # Not a CF ragged array declaration: that needs a featureType of its own.
+            self.assertNotIn("sample_dimension", rows.attrs)
             sizes = rows.values.astype(int)
             self.assertEqual(sizes.sum(), ds.dims["boundary_point"])
             starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
@@ -406,6 +421,40 @@ class XarrayAccess(unittest.TestCase):
         with xr.open_dataset(PATH, engine="h5netcdf") as root:
             self.assertEqual(root.attrs["Conventions"], "CF-1.8")
             self.assertIn(root.attrs["run_status"], ("complete", "partial"))
+            self.assertIn("Transition characteristics for a small tail-sitter", root.attrs["references"])
+            self.assertIn(root.attrs["source"], root.attrs["history"])
+
+    def test_status_flags_stay_integers_in_xarray(self):
+        # No _FillValue on status: 0 is the flag not_run, and a _FillValue
+        # makes xarray decode the int8 flags to float with NaN.
+        for group in ("static", "transitions"):
+            if group not in h5py.File(PATH, "r"):
+                continue
+            with self.subTest(group=group), open_group(group) as ds:
+                self.assertNotIn("_FillValue", ds["status"].encoding)
+                self.assertEqual(ds["status"].dtype, np.int8)
+
+
+class NetcdfTools(unittest.TestCase):
+    """netCDF-C and xarray copy the file: no filter on a variable-length
+    string, every group a valid netCDF-4 group."""
+
+    def test_nccopy_copies_the_file(self):
+        nccopy = shutil.which("nccopy")
+        self.assertIsNotNone(nccopy, "nccopy (Debian's netcdf-bin) is not installed")
+        with tempfile.TemporaryDirectory() as tmp:
+            copy = os.path.join(tmp, "copy.nc")
+            done = subprocess.run([nccopy, PATH, copy], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            self.assertGreater(os.path.getsize(copy), 0)
+
+    def test_xarray_writes_every_group_back_to_netcdf(self):
+        with h5py.File(PATH, "r") as f:
+            groups = [name for name in f if isinstance(f[name], h5py.Group)]
+        with tempfile.TemporaryDirectory() as tmp:
+            for group in groups:
+                with self.subTest(group=group), open_group(group) as ds:
+                    ds.to_netcdf(os.path.join(tmp, group + ".nc"), engine="h5netcdf")
 
 
 def main():

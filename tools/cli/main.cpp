@@ -1,17 +1,22 @@
 // The `tailsweep` command line: argument parsing and wiring only.
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "default_spec.hpp"
+#include "tailsweep/jobs/build.hpp"
 #include "tailsweep/jobs/runner.hpp"
 #include "tailsweep/jobs/spec.hpp"
+#include "tailsweep/jobs/suggest.hpp"
 #include "tailsweep/model/vehicle.hpp"
 #include "tailsweep/outputs/file_info.hpp"
 
@@ -19,7 +24,11 @@ namespace {
 
 using namespace tailsweep;
 
-/// Set by SIGINT/SIGTERM: the run stops taking jobs and saves what finished.
+/// Exit status of a usage error (unknown command or option, bad value).
+constexpr int kUsageError = 2;
+
+/// Set by SIGINT/SIGTERM/SIGHUP: the run stops taking jobs and saves what
+/// finished.
 std::atomic<bool> g_stop{false};
 extern "C" void request_stop(int) { g_stop.store(true); }
 
@@ -56,6 +65,52 @@ void print_info(const std::string& path, const outputs::FileInfo& f) {
   for (const auto& [key, value] : f.provenance) std::cout << "  provenance " << key << ": " << value << "\n";
 }
 
+/// Usage errors CLI11 reports poorly: a mistyped subcommand (CLI11 says "A
+/// subcommand is required") and a mistyped option (taken as a positional,
+/// e.g. "--thread 2" gives "SPEC: File does not exist: 2"). Returns the
+/// message, "" when the command line looks well formed.
+std::string misspelt_word(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return "";
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+  const std::string word = argv[1];
+  const CLI::App* sub = nullptr;
+  for (const CLI::App* s : app.get_subcommands({}))
+    if (s->get_name() == word) sub = s;
+  std::string list;
+  for (const auto& c : commands) list += (list.empty() ? "" : ", ") + c;
+  if (!sub) {
+    const std::string best = jobs::nearest(word, commands);
+    return "unknown command '" + word + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+           "; commands: " + list;
+  }
+  std::vector<std::string> options{"--help"};
+  for (const CLI::Option* o : sub->get_options()) {
+    for (const auto& n : o->get_lnames()) options.push_back("--" + n);
+    for (const auto& n : o->get_snames()) options.push_back("-" + n);
+  }
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() < 2 || arg[0] != '-' || std::isdigit(static_cast<unsigned char>(arg[1]))) continue;
+    const std::string name = arg.substr(0, arg.find('='));
+    if (name == "-h" || std::find(options.begin(), options.end(), name) != options.end()) continue;
+    if (name.size() > 2 && name[1] != '-') continue;  // -qo FILE style flag groups: CLI11 checks them
+    const std::string best = jobs::nearest(name, options);
+    return word + ": unknown option '" + name + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+           "; see tailsweep " + word + " --help";
+  }
+  return "";
+}
+
+/// Refuses an output that is the spec file itself (--overwrite would
+/// replace the spec).
+void check_not_spec(const std::string& out, const std::string& spec_file) {
+  std::error_code ec;
+  if (!spec_file.empty() && std::filesystem::equivalent(out, spec_file, ec))
+    throw std::invalid_argument("output '" + out + "' is the spec file itself; give another -o");
+}
+
 std::string default_output(const std::string& spec_file) {
   const std::string stem = spec_file.empty() ? "paper-envelope" : std::filesystem::path(spec_file).stem().string();
   return "out/" + stem + ".h5";
@@ -66,6 +121,7 @@ std::string default_output(const std::string& spec_file) {
 int main(int argc, char** argv) {
   CLI::App app{"tailsweep: static trim envelopes and transition sweeps of a small tail-sitter UAV"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", jobs::build_id());
 
   std::string spec_file, out_file;
   int threads = 0;
@@ -102,7 +158,16 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile)
       ->excludes(defaults_flag);
 
-  CLI11_PARSE(app, argc, argv);
+  if (const std::string m = misspelt_word(app, argc, argv); !m.empty()) {
+    std::cerr << "tailsweep: " << m << "\n";
+    return kUsageError;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help, the version or the error
+    return code == 0 ? 0 : kUsageError;
+  }
 
   try {
     if (*run || *resume) {
@@ -113,11 +178,14 @@ int main(int argc, char** argv) {
       o.stop = &g_stop;
       std::signal(SIGINT, request_stop);
       std::signal(SIGTERM, request_stop);
+      std::signal(SIGHUP, request_stop);  // an ssh session dropping
       std::string out = resume_file;
       jobs::RunSummary s;
       if (*run) {
         const jobs::Spec spec = read_spec(spec_file, allow_large);
         out = out_file.empty() ? default_output(spec_file) : out_file;
+        o.create_directory = out_file.empty();
+        check_not_spec(out, spec_file);
         s = jobs::run_sweep(spec, out, o);
       } else {
         s = jobs::resume_sweep(out, o);
@@ -151,11 +219,14 @@ int main(int argc, char** argv) {
     } else if (*vehicle) {
       if (!defaults && vehicle_file.empty()) {
         std::cerr << "tailsweep vehicle: give --defaults or --check FILE\n";
-        return 2;
+        return kUsageError;
       }
       const model::Vehicle v = vehicle_file.empty() ? model::Vehicle{} : model::load_vehicle(vehicle_file);
       std::cout << model::vehicle_to_json(v).dump(2) << "\n";
     }
+  } catch (const std::bad_alloc&) {
+    std::cerr << "tailsweep: error: out of memory\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "tailsweep: error: " << e.what() << "\n";
     return 1;

@@ -45,8 +45,8 @@ struct TrimOptions {
   double elevon_limit_rad = 0.4363323129985824;  ///< |de| bound, 25 deg
   double alpha_limit_rad = 1.5707963267948966;   ///< |alpha_out| bound, 90 deg
   // fast method
-  int curve_alpha_samples = 121;     ///< alpha_out samples of the trim curve, >= 8
-  int curve_thrust_samples = 17;     ///< throttle samples bracketing its roots, >= 3
+  int curve_alpha_samples = 121;     ///< alpha_out samples of the trim curve, [8, 100000]
+  int curve_thrust_samples = 17;     ///< throttle samples bracketing its roots, [3, 100000]
   // paper method
   int paper_max_evaluations = 4000;  ///< residual evaluations per global search
   int paper_population = 200;        ///< evolution-strategy population, 0: NLopt's default

@@ -19,6 +19,12 @@ struct RunOptions {
   bool overwrite = false;      ///< replace an existing output file
   bool progress = true;        ///< progress line on `progress_stream`
   std::ostream* progress_stream = nullptr;  ///< nullptr: std::cerr
+  /// Notices that are not progress (a discarded journal, dropped journal
+  /// records); nullptr: std::cerr.
+  std::ostream* notice_stream = nullptr;
+  /// Create the output's missing folder (the default output, out/); an
+  /// explicit output into a missing folder is refused.
+  bool create_directory = false;
   /// When set (e.g. from a SIGINT handler), no further job starts; the jobs
   /// in flight finish and the file is closed as a partial run.
   const std::atomic<bool>* stop = nullptr;
@@ -45,15 +51,20 @@ std::size_t static_job_count(const Spec& spec);
 /// Runs the spec and writes `out_path` (first as `out_path`.part, renamed
 /// when complete; a stopped run stays `.part`, marked partial). Every
 /// finished job is journalled in `out_path`.journal (removed when the run
-/// completes), so that a killed run can be resumed. Throws
-/// std::invalid_argument if the output exists and overwrite is off; a
-/// failing job never stops the sweep (its points get status `error`).
+/// completes), so that a killed run can be resumed. The output is locked
+/// (`out_path`.lock) for the whole run. Throws std::invalid_argument if the
+/// output path is a folder, ends in '/' or lies in a missing folder (unless
+/// create_directory), if the output or the journal of an interrupted run
+/// exists and overwrite is off; std::runtime_error if another process holds
+/// the lock. A failing job never stops the sweep (its points get status
+/// `error`).
 RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options = {});
 
 /// Finishes an interrupted or killed run of `out_path` from its journal: the
 /// spec stored there, the jobs finished there reloaded (a torn last record
 /// dropped), the rest run, the file rebuilt. Throws std::invalid_argument if
-/// there is nothing to resume, std::runtime_error for a corrupt journal.
+/// there is nothing to resume, std::runtime_error for a corrupt journal or
+/// when another process holds the output's lock.
 RunSummary resume_sweep(const std::string& out_path, const RunOptions& options = {});
 
 /// The journal of a run writing `out_path`.

@@ -252,4 +252,8 @@ std::string read_string_attribute(hid_t object, const std::string& name);
 /// The text of a scalar string dataset (fixed or variable length).
 std::string read_string_dataset(hid_t dataset);
 
+/// The texts of a 1-D variable-length string dataset (write_string_array).
+/// Throws Error for any other dataset.
+std::vector<std::string> read_string_array(hid_t dataset);
+
 }  // namespace tailsweep::outputs
