@@ -43,6 +43,7 @@ set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPER
 
 # The conceptual study end to end: one-at-a-time designs, transitions, figure.
 set(_examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
+file(MAKE_DIRECTORY ${_examples})  # an explicit -o never creates its folder
 set(_concept ${_examples}/conceptual-study.h5)
 add_test(NAME tools.conceptual_study_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/conceptual-study.json -o ${_concept} --overwrite -q)
