@@ -1,6 +1,9 @@
-// Journal records: [magic u32][kind u8][job u64][length u64][payload][crc32 u32],
-// the crc over kind, job, length and payload. Reading stops at the first
-// record that is short or fails its checksum: that is where a kill -9 cut.
+// Journal file: [magic "TSJ2" u32], then records [magic u32][kind u8][job u64]
+// [length u64][payload][crc32 u32], the crc over kind, job, length and
+// payload. The first record is the header: layout version, build id, the
+// spec. A record that is short, fails its checksum or holds a value out of
+// range is dropped and counted, and reading resumes at the next record
+// magic; what follows the last intact record is the torn tail of a kill.
 #include "tailsweep/jobs/journal.hpp"
 
 #include <fcntl.h>
@@ -16,12 +19,19 @@
 
 #include <zlib.h>
 
+#include "tailsweep/jobs/build.hpp"
+
 namespace tailsweep::jobs {
 namespace {
 
-constexpr std::uint32_t kFileMagic = 0x314a5354;    // "TSJ1"
-constexpr std::uint32_t kRecordMagic = 0x31525354;  // "TSR1"
+constexpr std::uint32_t kFileMagic = 0x324a5354;       // "TSJ2"
+constexpr std::uint32_t kLayoutOneMagic = 0x314a5354;  // "TSJ1": layout 1, without a version
+constexpr std::uint32_t kRecordMagic = 0x31525354;     // "TSR1"
+constexpr std::uint32_t kLayoutVersion = 2;
 enum Kind : std::uint8_t { kHeader = 0, kColumn = 1, kTransition = 2 };
+constexpr std::size_t kActuatorModes = 3;       // model::ActuatorMode ideal lag delay
+constexpr std::size_t kTransitionStatuses = 6;  // engine::TransitionStatus not_run .. error
+constexpr std::size_t kTrimStatuses = 5;        // engine::TrimStatus not_run .. error
 
 /// Appends plain values, vectors and strings to a byte buffer.
 struct Bytes {
@@ -81,11 +91,14 @@ std::uint32_t checksum(std::uint8_t kind, std::uint64_t job, std::uint64_t lengt
   return static_cast<std::uint32_t>(crc);
 }
 
-void write_all(int fd, const char* data, std::size_t n) {
+/// strerror, with a full disk spelt as users search for it.
+std::string reason(int e) { return e == ENOSPC ? "no space left on device" : std::strerror(e); }
+
+void write_all(int fd, const char* data, std::size_t n, const std::string& path) {
   while (n > 0) {
     const ssize_t w = ::write(fd, data, n);
     if (w < 0 && errno == EINTR) continue;
-    if (w < 0) throw std::runtime_error(std::string("journal write failed: ") + std::strerror(errno));
+    if (w < 0) throw std::runtime_error("cannot write the journal '" + path + "': " + reason(errno));
     data += w;
     n -= static_cast<std::size_t>(w);
   }
@@ -121,15 +134,25 @@ std::string encode_transition(const outputs::TransitionCase& c) {
   return b.data;
 }
 
+/// Throws (the record is dropped) unless `x` is one of the `n` members of
+/// an enumeration numbered 0..n-1.
+template <class Enum>
+Enum checked_enum(Enum x, std::size_t n, const char* what) {
+  const auto v = static_cast<long long>(x);
+  if (v < 0 || v >= static_cast<long long>(n))
+    throw std::runtime_error(std::string("journal record: ") + what + " " + std::to_string(v) + " out of range");
+  return x;
+}
+
 outputs::TransitionCase decode_transition(Reader& in) {
   outputs::TransitionCase c;
   engine::TransitionResult& r = c.result;
   c.design = in.get<std::uint64_t>();
-  c.objective = in.get<engine::Objective>();
-  c.actuator = in.get<model::ActuatorMode>();
+  c.objective = checked_enum(in.get<engine::Objective>(), engine::kObjectiveNames.size(), "objective");
+  c.actuator = checked_enum(in.get<model::ActuatorMode>(), kActuatorModes, "actuator mode");
   c.initial = in.get<model::State<double>>();
   c.target_value = in.get<double>();
-  r.status = in.get<engine::TransitionStatus>();
+  r.status = checked_enum(in.get<engine::TransitionStatus>(), kTransitionStatuses, "transition status");
   r.message = in.get_string();
   r.target = in.get<model::State<double>>();
   for (double* x : {&r.final_time, &r.final_error, &r.dh_final, &r.dh_max_loss, &r.alpha_in_max, &r.alpha_out_max,
@@ -146,48 +169,92 @@ outputs::TransitionCase decode_transition(Reader& in) {
   t.time = in.get_vector<double>();
   t.state = in.get_vector<model::State<double>>();
   for (auto* v : {&t.thrust_cmd, &t.elevon_cmd, &t.thrust, &t.elevon, &t.thrust_limit, &t.alpha_in, &t.alpha_out,
-                  &t.airspeed})
+                  &t.airspeed}) {
     *v = in.get_vector<double>();
+    if (v->size() != t.time.size()) throw std::runtime_error("journal record: trajectory arrays of unequal length");
+  }
+  if (t.state.size() != t.time.size() || r.commands.elevon.size() != r.commands.thrust.size() ||
+      r.iterations < 0 || r.evaluations < 0 || in.p != in.end)
+    throw std::runtime_error("journal record: inconsistent transition");
   return c;
 }
 
-/// Parses `bytes`; returns the offset after the last valid record.
+JournalColumn decode_column(Reader& in) {
+  JournalColumn c;
+  c.points = in.get_vector<engine::TrimPoint>();
+  for (const engine::TrimPoint& p : c.points) checked_enum(p.status, kTrimStatuses, "trim status");
+  c.message = in.get_string();
+  if (c.points.empty() || in.p != in.end) throw std::runtime_error("journal record: inconsistent column");
+  return c;
+}
+
+/// The next record magic at or after `from` (`end` if none).
+const unsigned char* next_record(const unsigned char* from, const unsigned char* end) {
+  unsigned char magic[4];
+  std::memcpy(magic, &kRecordMagic, 4);
+  for (const unsigned char* p = from; end - p >= 4; ++p)
+    if (std::memcmp(p, magic, 4) == 0) return p;
+  return end;
+}
+
+/// Stores one intact record in `out` (`header`: whether the header was
+/// read). Throws std::runtime_error for content out of range,
+/// std::invalid_argument for a header of another layout.
+void store_record(std::uint8_t kind, std::uint64_t job, Reader record, const std::string& path, bool& header,
+                  JournalContents& out) {
+  if (kind == kHeader && !header) {
+    const auto layout = record.get<std::uint32_t>();
+    if (layout != kLayoutVersion)
+      throw std::invalid_argument("'" + path + "' has journal layout " + std::to_string(layout) +
+                                  "; this build reads layout " + std::to_string(kLayoutVersion));
+    out.build_id = record.get_string();
+    out.spec_source = record.get_string();
+    out.spec_resolved = record.get_string();
+    header = true;
+  } else if (kind == kColumn && header) {
+    out.columns[job] = decode_column(record);
+  } else if (kind == kTransition && header) {
+    out.transitions[job] = decode_transition(record);
+  } else {
+    throw std::runtime_error("journal record of unknown kind " + std::to_string(kind));
+  }
+}
+
+/// Parses `bytes`; returns the offset after the last intact record.
 std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& path, JournalContents& out) {
   Reader in{bytes.data(), bytes.data() + bytes.size()};
-  if (bytes.size() < 4 || in.get<std::uint32_t>() != kFileMagic)
-    throw std::runtime_error("'" + path + "' is not a tailsweep journal");
+  const auto magic = bytes.size() < 4 ? 0u : in.get<std::uint32_t>();
+  if (magic == kLayoutOneMagic)
+    throw std::runtime_error("'" + path + "' has journal layout 1 (an older tailsweep); this build reads layout " +
+                             std::to_string(kLayoutVersion) +
+                             ": finish that run with the build that started it, or discard it with run --overwrite");
+  if (magic != kFileMagic) throw std::runtime_error("'" + path + "' is not a tailsweep journal");
   std::uint64_t valid = 4;
   bool header = false;
   while (in.p < in.end) {
     const unsigned char* start = in.p;
     try {
-      if (in.get<std::uint32_t>() != kRecordMagic) break;
+      if (in.get<std::uint32_t>() != kRecordMagic) throw std::runtime_error("no record magic");
       const auto kind = in.get<std::uint8_t>();
       const auto job = in.get<std::uint64_t>();
       const auto length = in.get<std::uint64_t>();
       if (length > static_cast<std::uint64_t>(in.end - in.p) || static_cast<std::uint64_t>(in.end - in.p) - length < 4)
-        break;
+        throw std::runtime_error("record runs past the end");
       const unsigned char* payload = in.p;
       in.p += length;
-      if (in.get<std::uint32_t>() != checksum(kind, job, length, payload)) break;
-      Reader record{payload, payload + length};
-      if (kind == kHeader) {
-        out.spec_source = record.get_string();
-        out.spec_resolved = record.get_string();
-        header = true;
-      } else if (kind == kColumn) {
-        JournalColumn& c = out.columns[job];
-        c.points = record.get_vector<engine::TrimPoint>();
-        c.message = record.get_string();
-      } else if (kind == kTransition) {
-        out.transitions[job] = decode_transition(record);
-      } else {
-        break;
+      if (in.get<std::uint32_t>() != checksum(kind, job, length, payload)) throw std::runtime_error("checksum");
+      valid = static_cast<std::uint64_t>(in.p - bytes.data());  // intact, if perhaps not meaningful
+      try {
+        store_record(kind, job, Reader{payload, payload + length}, path, header, out);
+      } catch (const std::runtime_error&) {
+        ++out.dropped_records;  // checksum right, content wrong: a bug or another layout's record
       }
-      valid = static_cast<std::uint64_t>(in.p - bytes.data());
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());  // an intact header of another layout: nothing can be read
     } catch (const std::runtime_error&) {
-      in.p = start;
-      break;
+      // Damaged: skip to the next record; none after it means a torn tail.
+      in.p = next_record(start + 1, in.end);
+      if (in.p != in.end) ++out.dropped_records;
     }
   }
   if (!header) throw std::runtime_error("'" + path + "' has no intact header: the run died before it started");
@@ -203,19 +270,22 @@ std::vector<unsigned char> slurp(const std::string& path) {
 
 }  // namespace
 
-Journal::Journal(const std::string& path, const std::string& spec_source, const std::string& spec_resolved) {
+Journal::Journal(const std::string& path, const std::string& spec_source, const std::string& spec_resolved)
+    : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot create journal '" + path + "': " + std::strerror(errno));
   const std::uint32_t magic = kFileMagic;
-  write_all(fd_, reinterpret_cast<const char*>(&magic), sizeof magic);
+  write_all(fd_, reinterpret_cast<const char*>(&magic), sizeof magic, path_);
   Bytes header;
+  header.put(kLayoutVersion);
+  header.put_string(build_id());
   header.put_string(spec_source);
   header.put_string(spec_resolved);
   append(kHeader, 0, header.data);
   sync();
 }
 
-Journal::Journal(const std::string& path) {
+Journal::Journal(const std::string& path) : path_(path) {
   JournalContents ignored;
   const std::uint64_t valid = parse(slurp(path), path, ignored);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
@@ -237,10 +307,11 @@ void Journal::append(std::uint8_t kind, std::uint64_t job, const std::string& pa
   r.put_raw(payload.data(), payload.size());
   r.put(checksum(kind, job, payload.size(), reinterpret_cast<const unsigned char*>(payload.data())));
   const std::lock_guard lock(mutex_);
-  write_all(fd_, r.data.data(), r.data.size());  // one write: the record is whole or torn at the end
+  write_all(fd_, r.data.data(), r.data.size(), path_);  // one write: the record is whole or torn at the end
 }
 
-void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column, const std::string& message) {
+void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column,
+                            const std::string& message) {
   Bytes b;
   b.put_vector(std::vector<engine::TrimPoint>(column.begin(), column.end()));
   b.put_string(message);
@@ -253,7 +324,7 @@ void Journal::append_transition(std::uint64_t job, const outputs::TransitionCase
 
 void Journal::sync() {
   const std::lock_guard lock(mutex_);
-  ::fdatasync(fd_);
+  if (::fdatasync(fd_) != 0) throw std::runtime_error("cannot sync the journal '" + path_ + "' to disk: " + reason(errno));
 }
 
 JournalContents Journal::read(const std::string& path) {

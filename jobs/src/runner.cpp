@@ -11,6 +11,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -30,6 +31,7 @@
 #include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/progress.hpp"
 #include "tailsweep/model/units.hpp"
+#include "tailsweep/outputs/h5.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
 
 namespace tailsweep::jobs {
@@ -254,19 +256,30 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   // Jobs a resume reloaded: recorded first, skipped below.
   std::vector<char> finished(n_jobs, 0);
   std::atomic<std::size_t> done{0};
+  // A record must fit the spec: its job in range, its case of that job's
+  // design, its column of the grid's pitch count; others are dropped.
+  std::size_t misfits = 0;
   for (auto& [job, c] : preloaded.transitions)
-    if (job < n_cases && !finished[job]) {
+    if (job < n_cases && c.design == job / spec.transitions.size() && !finished[job]) {
       record_transition(job, c, false, 0);
       finished[job] = 1;
       ++done;
+    } else {
+      ++misfits;
     }
   for (auto& [job, column] : preloaded.columns)
     if (job >= n_cases && job < n_jobs && column.points.size() == n_pitch && !finished[job]) {
       record_column(job - n_cases, std::move(column.points), std::move(column.message), false, 0);
       finished[job] = 1;
       ++done;
+    } else {
+      ++misfits;
     }
   summary_reloaded = done.load();
+  std::ostream& notices = options.notice_stream ? *options.notice_stream : std::cerr;
+  if (misfits > 0)
+    notices << "tailsweep: " << misfits << " journal record(s) do not fit the spec (job, design or size out of "
+            << "range): dropped, their jobs run again\n";
 
   tbb::task_arena arena(threads);
   // Self-scheduling in job order: every worker task takes the next job, so
@@ -343,6 +356,15 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   return summary;
 }
 
+/// Runs `f`, its HDF5 errors prefixed with the file they concern.
+RunSummary naming_the_file(const std::string& out_path, const std::function<RunSummary()>& f) {
+  try {
+    return f();
+  } catch (const outputs::Error& e) {
+    throw std::runtime_error("cannot write '" + out_path + ".part': " + e.what());
+  }
+}
+
 }  // namespace
 
 std::string journal_path(const std::string& out_path) { return out_path + ".journal"; }
@@ -370,7 +392,7 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   RunSummary s;
   {
     Journal journal(journal_path(out_path), spec.source.dump(), resolved_spec(spec));
-    s = execute(spec, out_path, options, {}, journal);
+    s = naming_the_file(out_path, [&] { return execute(spec, out_path, options, {}, journal); });
   }
   if (s.complete) std::filesystem::remove(journal_path(out_path));
   return s;
@@ -386,12 +408,22 @@ RunSummary resume_sweep(const std::string& out_path, const RunOptions& options) 
     throw std::invalid_argument("no run to resume at '" + out_path + "': neither it nor '" + jpath + "' exists");
   }
   JournalContents contents = Journal::read(jpath);
+  std::ostream& notices = options.notice_stream ? *options.notice_stream : std::cerr;
+  if (contents.dropped_records > 0)
+    notices << "tailsweep: '" << jpath << "': " << contents.dropped_records
+            << " damaged record(s) (checksum or values out of range) dropped; their jobs run again\n";
+  if (contents.discarded_bytes > 0)
+    notices << "tailsweep: '" << jpath << "': a torn last record (" << contents.discarded_bytes
+            << " bytes, the job being written when the run died) dropped; it runs again\n";
+  if (contents.build_id != build_id())
+    notices << "tailsweep: '" << jpath << "' was written by " << contents.build_id << "; resuming with "
+            << build_id() << "\n";
   Spec spec = parse_spec(nlohmann::ordered_json::parse(contents.spec_resolved), SpecOptions{.allow_large = true});
   spec.source = nlohmann::ordered_json::parse(contents.spec_source);
   RunSummary s;
   {
     Journal journal(jpath);  // appends after the last intact record
-    s = execute(spec, out_path, options, std::move(contents), journal);
+    s = naming_the_file(out_path, [&] { return execute(spec, out_path, options, std::move(contents), journal); });
   }
   if (s.complete) std::filesystem::remove(jpath);
   return s;

@@ -176,6 +176,8 @@ void throw_hdf5_error(std::string_view what) {
     H5Ewalk2(stack, H5E_WALK_DOWNWARD, append_frame, &frames);
     H5Eclose_stack(stack);
   }
+  // A full disk is the user's to fix: one line, not HDF5's stack.
+  if (frames.find("No space left on device") != std::string::npos) throw Error(message + ": no space left on device");
   message += frames.empty() ? std::string(" (HDF5 reported no error stack)")
                             : ": HDF5 error stack:" + frames;
   throw Error(message);

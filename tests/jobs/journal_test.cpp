@@ -1,8 +1,16 @@
 // The run journal: records round-trip, a torn or corrupt tail is dropped.
 #include "tailsweep/jobs/journal.hpp"
 
+#include "tailsweep/jobs/build.hpp"
+
+#include <zlib.h>
+
+#include <cstddef>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -11,8 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// A journal path of this test in this source tree (tests run in parallel).
 fs::path journal_file() {
-  const fs::path p = fs::temp_directory_path() / "tailsweep_journal_test.journal";
+  const fs::path p = fs::temp_directory_path() /
+                     ("tailsweep_journal_test_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                      "_" + std::to_string(std::hash<std::string>{}(TAILSWEEP_SOURCE_DIR)) + ".journal");
   fs::remove(p);
   return p;
 }
@@ -36,10 +47,42 @@ outputs::TransitionCase transition() {
   c.result.message = "a message";
   c.result.final_time = 2.07;
   c.result.commands = {{0.1, 0.2}, {9.0, 10.0}, 2.07};
-  c.result.trajectory.time = {0.0, 1.0};
-  c.result.trajectory.state = {model::State<double>{}, model::State<double>{1, 2, 3, 4, 5, 6}};
-  c.result.trajectory.airspeed = {0.0, 2.2};
+  engine::Trajectory& t = c.result.trajectory;
+  t.time = {0.0, 1.0};
+  t.state = {model::State<double>{}, model::State<double>{1, 2, 3, 4, 5, 6}};
+  for (auto* v : {&t.thrust_cmd, &t.elevon_cmd, &t.thrust, &t.elevon, &t.thrust_limit, &t.alpha_in, &t.alpha_out})
+    *v = {0.5, 0.5};
+  t.airspeed = {0.0, 2.2};
   return c;
+}
+
+/// Overwrites the byte at `offset` of `p`.
+void poke(const fs::path& p, std::uint64_t offset, unsigned char byte) {
+  std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(static_cast<std::streamoff>(offset));
+  f.put(static_cast<char>(byte));
+}
+
+/// Rewrites the last record of `p` with its payload byte at `payload_offset`
+/// replaced and a checksum that matches again (a valid record, a bad value).
+void rewrite_last_record(const fs::path& p, std::uint64_t record_start, std::uint64_t payload_offset,
+                         unsigned char byte) {
+  std::vector<unsigned char> bytes;
+  {
+    std::ifstream in(p, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  constexpr std::size_t kHead = 4 + 1 + 8 + 8;  // magic, kind, job, length
+  bytes[record_start + kHead + payload_offset] = byte;
+  std::uint64_t length = 0;
+  std::memcpy(&length, &bytes[record_start + 4 + 1 + 8], 8);
+  uLong crc = crc32(0L, Z_NULL, 0);
+  crc = crc32(crc, &bytes[record_start + 4], 1 + 8 + 8);
+  crc = crc32(crc, &bytes[record_start + kHead], static_cast<uInt>(length));
+  const auto c = static_cast<std::uint32_t>(crc);
+  std::memcpy(&bytes[record_start + kHead + length], &c, 4);
+  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                           static_cast<std::streamsize>(bytes.size()));
 }
 
 TEST(Journal, RecordsRoundTrip) {
@@ -83,19 +126,72 @@ TEST(Journal, ATornLastRecordIsDroppedAndAppendingContinuesAfterTheIntactOnes) {
   EXPECT_EQ(c.discarded_bytes, 0u);
 }
 
-TEST(Journal, ACorruptRecordEndsTheIntactPart) {
+TEST(Journal, ADamagedRecordIsDroppedAndCountedAndTheRecordsAfterItKept) {
   const fs::path p = journal_file();
+  std::uint64_t second = 0;
   {
     Journal j(p.string(), "{}", "{}");
     j.append_column(0, column(1), "");
+    j.sync();
+    second = fs::file_size(p);
+    j.append_column(1, column(2), "");
+    j.append_column(2, column(3), "");
   }
-  const auto size = fs::file_size(p);
-  {
-    std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekp(static_cast<std::streamoff>(size - 12));
-    f.put('\x5a');  // flips a payload byte: the checksum fails
+  poke(p, second + 40, 0x5a);  // a flipped payload byte of record 1: its checksum fails
+  const JournalContents c = Journal::read(p.string());
+  EXPECT_EQ(c.columns.size(), 2u);
+  EXPECT_EQ(c.columns.count(1), 0u);
+  EXPECT_DOUBLE_EQ(c.columns.at(2).points[0].thrust, 3.0);
+  EXPECT_EQ(c.dropped_records, 1u);
+  EXPECT_EQ(c.discarded_bytes, 0u);
+}
+
+TEST(Journal, AValidChecksumOverAnOutOfRangeValueIsDroppedNotTrusted) {
+  // Status bytes -1, 127 and 5 once indexed arrays out of bounds or gave
+  // wrong counts: each is refused as damaged.
+  for (const unsigned char status : {0xffu, 0x7fu, 0x05u}) {
+    SCOPED_TRACE(static_cast<int>(status));
+    const fs::path p = journal_file();
+    std::uint64_t start = 0;
+    {
+      Journal j(p.string(), "{}", "{}");
+      j.sync();
+      start = fs::file_size(p);
+      j.append_column(4, column(1), "");
+    }
+    // Payload: u64 count, then TrimPoints; status is the last byte but padding.
+    rewrite_last_record(p, start, 8 + offsetof(engine::TrimPoint, status), status);
+    const JournalContents c = Journal::read(p.string());
+    EXPECT_TRUE(c.columns.empty());
+    EXPECT_EQ(c.dropped_records, 1u);
+    EXPECT_EQ(c.discarded_bytes, 0u);
   }
-  EXPECT_TRUE(Journal::read(p.string()).columns.empty());
+  for (const unsigned char objective : {0x08u, 0xffu}) {
+    const fs::path p = journal_file();
+    std::uint64_t start = 0;
+    {
+      Journal j(p.string(), "{}", "{}");
+      j.sync();
+      start = fs::file_size(p);
+      j.append_transition(3, transition());
+    }
+    rewrite_last_record(p, start, 8, objective);  // after the u64 design
+    EXPECT_TRUE(Journal::read(p.string()).transitions.empty()) << static_cast<int>(objective);
+  }
+}
+
+TEST(Journal, TheHeaderCarriesTheLayoutAndTheBuild) {
+  const fs::path p = journal_file();
+  { Journal j(p.string(), "{}", "{}"); }
+  EXPECT_EQ(Journal::read(p.string()).build_id, build_id());
+  // A journal of layout 1 (magic "TSJ1") is named as such, not as garbage.
+  poke(p, 3, '1');
+  try {
+    Journal::read(p.string());
+    ADD_FAILURE() << "read a layout-1 journal";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("journal layout 1"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Journal, AFileThatIsNotAJournalIsRejected) {

@@ -111,3 +111,9 @@ add_test(NAME tools.examples_match_their_digests
                  ${_examples}/paper-backward.h5 ${_examples}/paper-hover.h5 ${_concept} ${_svd})
 set_tests_properties(tools.examples_match_their_digests PROPERTIES FIXTURES_REQUIRED "${_example_fixtures}"
                      PASS_REGULAR_EXPRESSION "6 examples identical")
+
+# A full disk: one line, exit 1, no crash, resumable.
+add_test(NAME tools.disk_full_is_one_line_and_resumable
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:tailsweep>
+                 ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/disk-full)
+set_tests_properties(tools.disk_full_is_one_line_and_resumable PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cctype>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -224,12 +225,18 @@ int main(int argc, char** argv) {
       const model::Vehicle v = vehicle_file.empty() ? model::Vehicle{} : model::load_vehicle(vehicle_file);
       std::cout << model::vehicle_to_json(v).dump(2) << "\n";
     }
-  } catch (const std::bad_alloc&) {
-    std::cerr << "tailsweep: error: out of memory\n";
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "tailsweep: error: " << e.what() << "\n";
-    return 1;
+    std::string what = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
+    const std::string out = *resume ? resume_file : out_file.empty() ? default_output(spec_file) : out_file;
+    std::error_code ec;
+    if ((*run || *resume) && std::filesystem::file_size(jobs::journal_path(out), ec) > 0 && !ec &&
+        what.find("another tailsweep process") == std::string::npos && what.find("tailsweep resume") == std::string::npos)
+      what += "; the finished jobs are kept in its journal: fix that, then tailsweep resume " + out;
+    std::cerr << "tailsweep: error: " << what << "\n";
+    // Leave without exit handlers: HDF5's crashes on a file whose close
+    // failed (a full disk), and there is nothing left to flush but stdout.
+    std::cout.flush();
+    std::_Exit(1);
   }
   return 0;
 }

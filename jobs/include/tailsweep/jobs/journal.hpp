@@ -1,5 +1,6 @@
-// The crash-safe journal of a run (OUT.journal beside OUT.part): the spec,
-// then one checksummed record per finished job, appended with write(2) so
+// The crash-safe journal of a run (OUT.journal beside OUT.part): a header
+// (layout version, build id, the spec), then one checksummed record per
+// finished job, appended with write(2) so
 // that a killed process loses at most the jobs in flight. `tailsweep
 // resume` reloads the finished jobs from it and runs the rest; the HDF5
 // file is rebuilt, never trusted after a crash.
@@ -25,11 +26,13 @@ struct JournalColumn {
 
 /// What a journal holds.
 struct JournalContents {
+  std::string build_id;       ///< the build that wrote it (tailsweep/jobs/build.hpp)
   std::string spec_source;    ///< the spec as written (JSON)
   std::string spec_resolved;  ///< the spec with the vehicle resolved to its parameters (JSON)
   std::map<std::uint64_t, JournalColumn> columns;                      ///< by job index
   std::map<std::uint64_t, outputs::TransitionCase> transitions;        ///< by job index
-  std::uint64_t discarded_bytes = 0;  ///< a torn or corrupt tail, dropped
+  std::uint64_t dropped_records = 0;  ///< damaged records (checksum, values out of range) skipped
+  std::uint64_t discarded_bytes = 0;  ///< after the last intact record: a torn tail, dropped
 };
 
 /// Append-only journal; thread-safe appends.
@@ -46,7 +49,8 @@ class Journal {
 
   void append_column(std::uint64_t job, std::span<const engine::TrimPoint> column, const std::string& message);
   void append_transition(std::uint64_t job, const outputs::TransitionCase& c);
-  /// Flushes to stable storage (fdatasync).
+  /// Flushes to stable storage (fdatasync). Throws std::runtime_error
+  /// naming the journal if that fails.
   void sync();
 
   /// Reads a journal. Throws std::runtime_error naming the problem.
@@ -54,6 +58,7 @@ class Journal {
 
  private:
   void append(std::uint8_t kind, std::uint64_t job, const std::string& payload);
+  std::string path_;
   int fd_ = -1;
   std::mutex mutex_;
 };
