@@ -9,6 +9,8 @@ string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" TAILSWEEP_IS_
 option(TAILSWEEP_BUILD_TESTS "Build the tests" ${TAILSWEEP_IS_TOP_LEVEL})
 option(TAILSWEEP_BUILD_BENCH "Build the benchmarks" ${TAILSWEEP_IS_TOP_LEVEL})
 option(TAILSWEEP_WERROR "Treat warnings as errors" OFF)
+set(TAILSWEEP_SANITIZE "" CACHE STRING "Sanitizers of every target: address,undefined or thread (CI)")
+option(TAILSWEEP_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -44,6 +46,12 @@ target_compile_options(tailsweep_settings INTERFACE -Wall -Wextra -Wpedantic
                        # GCC 12 reports -Wrestrict on std::string concatenation
                        # that cannot overlap (GCC bug 105651).
                        $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+if(TAILSWEEP_SANITIZE)
+  # Any finding fails the test that meets it.
+  target_compile_options(tailsweep_settings INTERFACE -fsanitize=${TAILSWEEP_SANITIZE} -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer -g)
+  target_link_options(tailsweep_settings INTERFACE -fsanitize=${TAILSWEEP_SANITIZE})
+endif()
 
 # tailsweep_layer(NAME SOURCES... DEPS ...): one library per layer.
 function(tailsweep_layer name)
@@ -71,6 +79,9 @@ endforeach()
 if(TAILSWEEP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TAILSWEEP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TAILSWEEP_BUILD_BENCH)
   add_subdirectory(bench)

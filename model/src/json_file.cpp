@@ -43,8 +43,10 @@ class StrictBuilder {
     std::string text = e.what();
     if (const auto colon = text.find(": "); text.rfind("[json.exception.parse_error", 0) == 0 && colon != std::string::npos)
       text = text.substr(colon + 2);  // drop nlohmann's prefix and its own position
-    else if (e.id == 406)
+    else if (e.id == 406) {
       text = "number '" + token + "' is beyond the range of a double";
+      position_ = position - std::min(position, token.size());  // where the number starts
+    }
     else if (const auto bracket = text.find("] "); bracket != std::string::npos)
       text = text.substr(bracket + 2);
     return refuse(text, "");

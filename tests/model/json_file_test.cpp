@@ -45,7 +45,7 @@ TEST(JsonFile, RefusesDeepNestingWithoutRecursing) {
 
 TEST(JsonFile, NamesLineColumnAndKeyOfAnOverflowingNumber) {
   EXPECT_EQ(refusal("{\"axes\": {\"airspeed\": [0,\n  1e309]}}"),
-            "spec 's.json': line 2, column 8: key axes.airspeed[1]: number '1e309' is beyond the range of a double");
+            "spec 's.json': line 2, column 3: key axes.airspeed[1]: number '1e309' is beyond the range of a double");
 }
 
 TEST(JsonFile, NamesLineAndColumnOfASyntaxError) {
