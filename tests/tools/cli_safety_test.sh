@@ -57,6 +57,15 @@ done
 printf '{"axes": {"airspeed": [0], "pitch": [0]}, "trim": {"curve_alpha_samples": 2147483647}}' >samples.json
 expect 1 "trim.curve_alpha_samples = 2147483647: must be in \[8, 100000\]" "$bin" validate samples.json
 
+# A damaged HDF5 file: one line, no HDF5 error stack.
+printf '\x89HDF\r\n\x1a\n' >damaged.h5 && head -c 2000 /dev/zero >>damaged.h5
+out=$("$bin" info damaged.h5 2>&1)
+if [ "$?" -ne 1 ] || [ "$(wc -l <<<"$out")" -ne 1 ] || grep -q "error stack" <<<"$out"; then
+  echo "FAIL: info on a damaged file:"; echo "$out"; failures=$((failures + 1))
+else
+  echo "ok: info on a damaged file: $out"
+fi
+
 # A progress line into a file: one line per period, no carriage returns.
 "$bin" run "$spec" -o log.h5 --threads 2 2>log.txt >/dev/null
 if grep -q $'\r' log.txt || ! grep -q '100.0%' log.txt; then

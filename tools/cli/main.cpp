@@ -104,6 +104,17 @@ std::string misspelt_word(const CLI::App& app, int argc, char** argv) {
   return "";
 }
 
+/// One line for users: an HDF5 error stack (outputs::Error) reduced to what
+/// failed and its innermost cause, any other message to its first line.
+std::string one_line(const std::string& message) {
+  const auto stack = message.find(": HDF5 error stack:");
+  if (stack == std::string::npos) return message.substr(0, message.find('\n'));
+  std::string cause = message.substr(message.rfind('\n') + 1);  // "  func(): what [major; minor]"
+  if (const auto call = cause.find("(): "); call != std::string::npos) cause = cause.substr(call + 4);
+  if (const auto kind = cause.rfind(" ["); kind != std::string::npos) cause = cause.substr(0, kind);
+  return message.substr(0, stack) + ": " + cause;
+}
+
 /// Refuses an output that is the spec file itself (--overwrite would
 /// replace the spec).
 void check_not_spec(const std::string& out, const std::string& spec_file) {
@@ -226,7 +237,7 @@ int main(int argc, char** argv) {
       std::cout << model::vehicle_to_json(v).dump(2) << "\n";
     }
   } catch (const std::exception& e) {
-    std::string what = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
+    std::string what = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : one_line(e.what());
     const std::string out = *resume ? resume_file : out_file.empty() ? default_output(spec_file) : out_file;
     std::error_code ec;
     if ((*run || *resume) && std::filesystem::file_size(jobs::journal_path(out), ec) > 0 && !ec &&
