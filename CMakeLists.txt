@@ -46,6 +46,10 @@ target_compile_options(tailsweep_settings INTERFACE -Wall -Wextra -Wpedantic
                        # GCC 12 reports -Wrestrict on std::string concatenation
                        # that cannot overlap (GCC bug 105651).
                        $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+if(TAILSWEEP_FUZZ)
+  # Coverage for libFuzzer in every target; the fuzz targets add its runtime.
+  target_compile_options(tailsweep_settings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(TAILSWEEP_SANITIZE)
   # Any finding fails the test that meets it.
   target_compile_options(tailsweep_settings INTERFACE -fsanitize=${TAILSWEEP_SANITIZE} -fno-sanitize-recover=all

@@ -3,7 +3,7 @@
 # Release tests): an ASan+UBSan build of the unit tests, a TSan run of the
 # runner and journal tests, and libFuzzer (clang) on the spec and vehicle
 # parsers for TAILSWEEP_FUZZ_SECONDS (default 60) over tests/fuzz/corpus.
-# Build trees: $TAILSWEEP_BUILD_DIR-{asan,tsan,fuzz} (default build-*).
+# Build trees: $TAILSWEEP_BUILD_DIR-asan (clang) and -tsan (gcc).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 base="${TAILSWEEP_BUILD_DIR:-$root/build}"
@@ -15,12 +15,22 @@ extra=(${TAILSWEEP_CMAKE_ARGS:-})
 
 stage() { echo "== sanitizers: $* ($(date -u +%H:%M:%S))"; }
 
-stage "ASan+UBSan build of the unit tests"
-cmake -S "$root" -B "$base-asan" "${common[@]}" "${extra[@]}" -DTAILSWEEP_SANITIZE=address,undefined >/dev/null
+# One clang tree serves the ASan+UBSan unit tests and the fuzz target (its
+# libraries carry libFuzzer's coverage instrumentation, which the tests
+# ignore): one library build fewer than two trees.
+stage "clang ASan+UBSan build of the unit tests and the fuzz target"
+CC=clang CXX=clang++ cmake -S "$root" -B "$base-asan" "${common[@]}" "${extra[@]}" -DTAILSWEEP_FUZZ=ON \
+  -DTAILSWEEP_SANITIZE=address,undefined >/dev/null
 cmake --build "$base-asan" -j "$jobs"
 stage "ASan+UBSan unit tests"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$base-asan" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure -E '^tools\.|python'
+
+stage "fuzzing for ${TAILSWEEP_FUZZ_SECONDS:-60} s"
+found="$(mktemp -d)"  # new inputs go here, never into the repository's corpus
+trap 'rm -rf "$found"' EXIT
+"$base-asan/tests/fuzz/tailsweep_fuzz_parsers" -max_len=1048576 -max_total_time="${TAILSWEEP_FUZZ_SECONDS:-60}" \
+  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$base-asan/" "$found" "$root/tests/fuzz/corpus"
 
 stage "TSan build of the runner and journal tests"
 cmake -S "$root" -B "$base-tsan" "${common[@]}" "${extra[@]}" -DTAILSWEEP_SANITIZE=thread >/dev/null
@@ -28,14 +38,4 @@ cmake --build "$base-tsan" -j "$jobs" --target jobs_runner_test jobs_journal_tes
 stage "TSan runner and journal tests"
 TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan.supp" \
   ctest --test-dir "$base-tsan" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure -R '^jobs\.(Runner|Journal)\.'
-
-stage "libFuzzer build of the spec and vehicle parsers"
-CC=clang CXX=clang++ cmake -S "$root" -B "$base-fuzz" "${common[@]}" "${extra[@]}" -DTAILSWEEP_BUILD_TESTS=OFF \
-  -DTAILSWEEP_FUZZ=ON -DTAILSWEEP_SANITIZE=address,undefined >/dev/null
-cmake --build "$base-fuzz" -j "$jobs" --target tailsweep_fuzz_parsers
-stage "fuzzing for ${TAILSWEEP_FUZZ_SECONDS:-60} s"
-found="$(mktemp -d)"  # new inputs go here, never into the repository's corpus
-trap 'rm -rf "$found"' EXIT
-"$base-fuzz/tests/fuzz/tailsweep_fuzz_parsers" -max_len=1048576 -max_total_time="${TAILSWEEP_FUZZ_SECONDS:-60}" \
-  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$base-fuzz/" "$found" "$root/tests/fuzz/corpus"
 stage "done"
