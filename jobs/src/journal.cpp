@@ -1,19 +1,26 @@
-// Journal file: [magic "TSJ2" u32], then records [magic u32][kind u8][job u64]
-// [length u64][payload][crc32 u32], the crc over kind, job, length and
-// payload. The first record is the header: layout version, build id, the
-// spec. A record that is short, fails its checksum or holds a value out of
-// range is dropped and counted, and reading resumes at the next record
-// magic; what follows the last intact record is the torn tail of a kill.
+// Journal records: [magic u32][kind u8][job u64][length u64][payload][crc32 u32],
+// the crc over kind, job, length and payload. A record that is short, fails
+// its checksum or holds a value out of range is dropped and counted, and
+// reading resumes at the next record magic; what follows the last intact
+// record is the torn tail of a kill.
+// Payloads are encoded and decoded by one visitor over the fields of
+// journal_fields.hpp; the header record starts with the layout version
+// those fields give, then the build id; a journal of another layout is
+// refused.
 #include "tailsweep/jobs/journal.hpp"
+
+#include "journal_fields.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -24,14 +31,10 @@
 namespace tailsweep::jobs {
 namespace {
 
-constexpr std::uint32_t kFileMagic = 0x324a5354;       // "TSJ2"
-constexpr std::uint32_t kLayoutOneMagic = 0x314a5354;  // "TSJ1": layout 1, without a version
-constexpr std::uint32_t kRecordMagic = 0x31525354;     // "TSR1"
-constexpr std::uint32_t kLayoutVersion = 2;
+constexpr std::uint32_t kFileMagic = 0x324a5354;    // "TSJ2": the header carries the layout version
+constexpr std::uint32_t kOldFileMagic = 0x314a5354; // "TSJ1": before layout versions
+constexpr std::uint32_t kRecordMagic = 0x31525354;  // "TSR1"
 enum Kind : std::uint8_t { kHeader = 0, kColumn = 1, kTransition = 2 };
-constexpr std::size_t kActuatorModes = 3;       // model::ActuatorMode ideal lag delay
-constexpr std::size_t kTransitionStatuses = 6;  // engine::TransitionStatus not_run .. error
-constexpr std::size_t kTrimStatuses = 5;        // engine::TrimStatus not_run .. error
 
 /// Appends plain values, vectors and strings to a byte buffer.
 struct Bytes {
@@ -82,6 +85,8 @@ struct Reader {
   }
 };
 
+constexpr const char* kRerun = "resume it with the build that wrote it, or rerun the spec with tailsweep run";
+
 std::uint32_t checksum(std::uint8_t kind, std::uint64_t job, std::uint64_t length, const unsigned char* payload) {
   uLong crc = crc32(0L, Z_NULL, 0);
   crc = crc32(crc, &kind, 1);
@@ -104,88 +109,82 @@ void write_all(int fd, const char* data, std::size_t n, const std::string& path)
   }
 }
 
-std::string encode_transition(const outputs::TransitionCase& c) {
+template <class T>
+struct IsVector : std::false_type {};
+template <class T>
+struct IsVector<std::vector<T>> : std::true_type {};
+
+/// Writes each visited field: vectors and strings length-prefixed, bools as
+/// one byte, the rest (numbers, enums, states) as their bytes.
+struct Encoder {
+  Bytes& out;
+  template <class T>
+  void operator()(const char*, const T& x) {
+    if constexpr (IsVector<T>::value) out.put_vector(x);
+    else if constexpr (std::is_same_v<T, std::string>) out.put_string(x);
+    else if constexpr (std::is_same_v<T, bool>) out.put<std::uint8_t>(x ? 1 : 0);
+    else out.put(x);
+  }
+};
+
+/// Reads what Encoder wrote; throws on a short record or an enumeration
+/// value out of range.
+struct Decoder {
+  Reader& in;
+  template <class T>
+  void operator()(const char* name, T& x) {
+    if constexpr (IsVector<T>::value) {
+      x = in.get_vector<typename T::value_type>();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      x = in.get_string();
+    } else if constexpr (std::is_same_v<T, bool>) {
+      x = in.get<std::uint8_t>() != 0;
+    } else {
+      x = in.get<T>();
+      if constexpr (NamedEnum<T>)
+        if (static_cast<std::size_t>(x) >= enum_count<T>)
+          throw std::runtime_error(std::string("journal record: ") + name + " out of range");
+    }
+  }
+};
+
+/// Describes each visited field by name and encoded size, for the layout.
+struct Describer {
+  std::string& text;
+  template <class T>
+  void operator()(const char* name, const T&) {
+    text += name;
+    if constexpr (IsVector<T>::value) text += ":v" + std::to_string(sizeof(typename T::value_type));
+    else if constexpr (std::is_same_v<T, std::string>) text += ":s";
+    else text += ":" + std::to_string(sizeof(T));
+    text += ';';
+  }
+};
+
+template <class Record>
+std::string encode(const Record& r) {
   Bytes b;
-  const engine::TransitionResult& r = c.result;
-  b.put<std::uint64_t>(c.design);
-  b.put(c.objective);
-  b.put(c.actuator);
-  b.put(c.initial);
-  b.put(c.target_value);
-  b.put(r.status);
-  b.put_string(r.message);
-  b.put(r.target);
-  for (double x : {r.final_time, r.final_error, r.dh_final, r.dh_max_loss, r.alpha_in_max, r.alpha_out_max, r.q_max,
-                   r.objective_value, r.wall_s})
-    b.put(x);
-  b.put<std::uint8_t>(r.feasible);
-  b.put<std::uint8_t>(r.tail_first);
-  b.put<std::int32_t>(r.iterations);
-  b.put<std::int32_t>(r.evaluations);
-  b.put_vector(r.commands.elevon);
-  b.put_vector(r.commands.thrust);
-  b.put(r.commands.final_time);
-  const engine::Trajectory& t = r.trajectory;
-  b.put_vector(t.time);
-  b.put_vector(t.state);
-  for (const auto* v : {&t.thrust_cmd, &t.elevon_cmd, &t.thrust, &t.elevon, &t.thrust_limit, &t.alpha_in,
-                        &t.alpha_out, &t.airspeed})
-    b.put_vector(*v);
+  internal::visit_fields(r, Encoder{b});
   return b.data;
 }
 
-/// Throws (the record is dropped) unless `x` is one of the `n` members of
-/// an enumeration numbered 0..n-1.
-template <class Enum>
-Enum checked_enum(Enum x, std::size_t n, const char* what) {
-  const auto v = static_cast<long long>(x);
-  if (v < 0 || v >= static_cast<long long>(n))
-    throw std::runtime_error(std::string("journal record: ") + what + " " + std::to_string(v) + " out of range");
-  return x;
+template <class Record>
+Record decode(Reader& in) {
+  Record r{};
+  internal::visit_fields(r, Decoder{in});
+  return r;
 }
 
-outputs::TransitionCase decode_transition(Reader& in) {
-  outputs::TransitionCase c;
-  engine::TransitionResult& r = c.result;
-  c.design = in.get<std::uint64_t>();
-  c.objective = checked_enum(in.get<engine::Objective>(), engine::kObjectiveNames.size(), "objective");
-  c.actuator = checked_enum(in.get<model::ActuatorMode>(), kActuatorModes, "actuator mode");
-  c.initial = in.get<model::State<double>>();
-  c.target_value = in.get<double>();
-  r.status = checked_enum(in.get<engine::TransitionStatus>(), kTransitionStatuses, "transition status");
-  r.message = in.get_string();
-  r.target = in.get<model::State<double>>();
-  for (double* x : {&r.final_time, &r.final_error, &r.dh_final, &r.dh_max_loss, &r.alpha_in_max, &r.alpha_out_max,
-                    &r.q_max, &r.objective_value, &r.wall_s})
-    *x = in.get<double>();
-  r.feasible = in.get<std::uint8_t>() != 0;
-  r.tail_first = in.get<std::uint8_t>() != 0;
-  r.iterations = in.get<std::int32_t>();
-  r.evaluations = in.get<std::int32_t>();
-  r.commands.elevon = in.get_vector<double>();
-  r.commands.thrust = in.get_vector<double>();
-  r.commands.final_time = in.get<double>();
-  engine::Trajectory& t = r.trajectory;
-  t.time = in.get_vector<double>();
-  t.state = in.get_vector<model::State<double>>();
-  for (auto* v : {&t.thrust_cmd, &t.elevon_cmd, &t.thrust, &t.elevon, &t.thrust_limit, &t.alpha_in, &t.alpha_out,
-                  &t.airspeed}) {
-    *v = in.get_vector<double>();
-    if (v->size() != t.time.size()) throw std::runtime_error("journal record: trajectory arrays of unequal length");
-  }
-  if (t.state.size() != t.time.size() || r.commands.elevon.size() != r.commands.thrust.size() ||
-      r.iterations < 0 || r.evaluations < 0 || in.p != in.end)
+/// Throws (the record is dropped) unless a decoded transition is consistent:
+/// trajectory arrays of one length, as many elevon as thrust commands.
+void check_transition(const outputs::TransitionCase& c) {
+  const engine::Trajectory& t = c.result.trajectory;
+  for (std::size_t n : {t.state.size(), t.thrust_cmd.size(), t.elevon_cmd.size(), t.thrust.size(), t.elevon.size(),
+                        t.thrust_limit.size(), t.alpha_in.size(), t.alpha_out.size(), t.airspeed.size()})
+    if (n != t.time.size()) throw std::runtime_error("journal record: trajectory arrays of unequal length");
+  if (c.result.commands.elevon.size() != c.result.commands.thrust.size() || c.result.iterations < 0 ||
+      c.result.evaluations < 0)
     throw std::runtime_error("journal record: inconsistent transition");
-  return c;
-}
-
-JournalColumn decode_column(Reader& in) {
-  JournalColumn c;
-  c.points = in.get_vector<engine::TrimPoint>();
-  for (const engine::TrimPoint& p : c.points) checked_enum(p.status, kTrimStatuses, "trim status");
-  c.message = in.get_string();
-  if (c.points.empty() || in.p != in.end) throw std::runtime_error("journal record: inconsistent column");
-  return c;
 }
 
 /// The next record magic at or after `from` (`end` if none).
@@ -198,23 +197,33 @@ const unsigned char* next_record(const unsigned char* from, const unsigned char*
 }
 
 /// Stores one intact record in `out` (`header`: whether the header was
-/// read). Throws std::runtime_error for content out of range,
-/// std::invalid_argument for a header of another layout.
-void store_record(std::uint8_t kind, std::uint64_t job, Reader record, const std::string& path, bool& header,
-                  JournalContents& out) {
+/// read; `foreign_layout` set by a header of another layout). Throws
+/// std::runtime_error for content out of range.
+void store_record(std::uint8_t kind, std::uint64_t job, Reader record, bool& header,
+                  std::optional<std::uint32_t>& foreign_layout, JournalContents& out) {
   if (kind == kHeader && !header) {
-    const auto layout = record.get<std::uint32_t>();
-    if (layout != kLayoutVersion)
-      throw std::invalid_argument("'" + path + "' has journal layout " + std::to_string(layout) +
-                                  "; this build reads layout " + std::to_string(kLayoutVersion));
+    if (const auto layout = record.get<std::uint32_t>(); layout != journal_layout_version()) {
+      foreign_layout = layout;
+      return;
+    }
     out.build_id = record.get_string();
     out.spec_source = record.get_string();
     out.spec_resolved = record.get_string();
     header = true;
   } else if (kind == kColumn && header) {
-    out.columns[job] = decode_column(record);
+    JournalColumn c;
+    const auto n = record.get<std::uint64_t>();
+    if (n == 0 || n > static_cast<std::uint64_t>(record.end - record.p)) throw std::runtime_error("journal record: bad column");
+    c.points.resize(n);
+    for (engine::TrimPoint& p : c.points) internal::visit_fields(p, Decoder{record});
+    c.message = record.get_string();
+    if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
+    out.columns[job] = std::move(c);
   } else if (kind == kTransition && header) {
-    out.transitions[job] = decode_transition(record);
+    outputs::TransitionCase c = decode<outputs::TransitionCase>(record);
+    if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
+    check_transition(c);
+    out.transitions[job] = std::move(c);
   } else {
     throw std::runtime_error("journal record of unknown kind " + std::to_string(kind));
   }
@@ -223,15 +232,15 @@ void store_record(std::uint8_t kind, std::uint64_t job, Reader record, const std
 /// Parses `bytes`; returns the offset after the last intact record.
 std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& path, JournalContents& out) {
   Reader in{bytes.data(), bytes.data() + bytes.size()};
-  const auto magic = bytes.size() < 4 ? 0u : in.get<std::uint32_t>();
-  if (magic == kLayoutOneMagic)
-    throw std::runtime_error("'" + path + "' has journal layout 1 (an older tailsweep); this build reads layout " +
-                             std::to_string(kLayoutVersion) +
-                             ": finish that run with the build that started it, or discard it with run --overwrite");
+  const std::uint32_t magic = bytes.size() < 4 ? 0 : in.get<std::uint32_t>();
+  if (magic == kOldFileMagic)
+    throw std::runtime_error("'" + path + "' was written by an older tailsweep (journal without a layout version); " +
+                             kRerun);
   if (magic != kFileMagic) throw std::runtime_error("'" + path + "' is not a tailsweep journal");
   std::uint64_t valid = 4;
   bool header = false;
-  while (in.p < in.end) {
+  std::optional<std::uint32_t> foreign_layout;
+  while (in.p < in.end && !foreign_layout) {
     const unsigned char* start = in.p;
     try {
       if (in.get<std::uint32_t>() != kRecordMagic) throw std::runtime_error("no record magic");
@@ -245,17 +254,21 @@ std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& 
       if (in.get<std::uint32_t>() != checksum(kind, job, length, payload)) throw std::runtime_error("checksum");
       valid = static_cast<std::uint64_t>(in.p - bytes.data());  // intact, if perhaps not meaningful
       try {
-        store_record(kind, job, Reader{payload, payload + length}, path, header, out);
+        store_record(kind, job, Reader{payload, payload + length}, header, foreign_layout, out);
       } catch (const std::runtime_error&) {
-        ++out.dropped_records;  // checksum right, content wrong: a bug or another layout's record
+        ++out.dropped_records;  // checksum right, content wrong
       }
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(e.what());  // an intact header of another layout: nothing can be read
     } catch (const std::runtime_error&) {
       // Damaged: skip to the next record; none after it means a torn tail.
       in.p = next_record(start + 1, in.end);
       if (in.p != in.end) ++out.dropped_records;
     }
+  }
+  if (foreign_layout) {
+    char text[96];
+    std::snprintf(text, sizeof text, "record layout %08x, and this build reads layout %08x", *foreign_layout,
+                  journal_layout_version());
+    throw std::runtime_error("'" + path + "' was written by another tailsweep build (" + text + "); " + kRerun);
   }
   if (!header) throw std::runtime_error("'" + path + "' has no intact header: the run died before it started");
   out.discarded_bytes = bytes.size() - valid;
@@ -270,6 +283,20 @@ std::vector<unsigned char> slurp(const std::string& path) {
 
 }  // namespace
 
+std::uint32_t journal_layout_version() {
+  static const std::uint32_t version = [] {
+    std::string text;
+    const engine::TrimPoint point{};
+    const outputs::TransitionCase transition{};
+    internal::visit_fields(point, Describer{text});
+    internal::visit_fields(transition, Describer{text});
+    text += "header:layout;build_id:s;spec_source:s;spec_resolved:s;";
+    return static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(text.data()),
+                                            static_cast<uInt>(text.size())));
+  }();
+  return version;
+}
+
 Journal::Journal(const std::string& path, const std::string& spec_source, const std::string& spec_resolved)
     : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -277,7 +304,7 @@ Journal::Journal(const std::string& path, const std::string& spec_source, const 
   const std::uint32_t magic = kFileMagic;
   write_all(fd_, reinterpret_cast<const char*>(&magic), sizeof magic, path_);
   Bytes header;
-  header.put(kLayoutVersion);
+  header.put(journal_layout_version());
   header.put_string(build_id());
   header.put_string(spec_source);
   header.put_string(spec_resolved);
@@ -310,16 +337,16 @@ void Journal::append(std::uint8_t kind, std::uint64_t job, const std::string& pa
   write_all(fd_, r.data.data(), r.data.size(), path_);  // one write: the record is whole or torn at the end
 }
 
-void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column,
-                            const std::string& message) {
+void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column, const std::string& message) {
   Bytes b;
-  b.put_vector(std::vector<engine::TrimPoint>(column.begin(), column.end()));
+  b.put<std::uint64_t>(column.size());
+  for (const engine::TrimPoint& p : column) internal::visit_fields(p, Encoder{b});
   b.put_string(message);
   append(kColumn, job, b.data);
 }
 
 void Journal::append_transition(std::uint64_t job, const outputs::TransitionCase& c) {
-  append(kTransition, job, encode_transition(c));
+  append(kTransition, job, encode(c));
 }
 
 void Journal::sync() {

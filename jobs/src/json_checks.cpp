@@ -40,4 +40,53 @@ long long integer(const Json& j, const std::string& key) {
   return j.get<long long>();
 }
 
+namespace {
+constexpr double kMaxAxisValues = 1e8;
+}  // namespace
+
+std::size_t axis_size(const Json& j, const std::string& key) {
+  if (j.is_array()) {
+    if (j.empty()) fail(key, "empty axis: give at least one value");
+    return j.size();
+  }
+  if (!j.is_object()) fail(key, "must be a list of numbers or an object {start, stop, num|step}");
+  check_keys(j, key, {"start", "stop", "num", "step"});
+  if (!j.contains("start")) fail(key + ".start", "missing (an axis object needs start, stop and num or step)");
+  if (!j.contains("stop")) fail(key + ".stop", "missing (an axis object needs start, stop and num or step)");
+  const double start = number(j["start"], key + ".start");
+  const double stop = number(j["stop"], key + ".stop");
+  if (j.contains("num") == j.contains("step")) fail(key, "give exactly one of num and step");
+  if (j.contains("num")) {
+    const long long n = integer(j["num"], key + ".num");
+    if (n <= 0) fail(key + ".num", std::to_string(n) + ": must be an integer >= 1");
+    if (static_cast<double>(n) > kMaxAxisValues) fail(key + ".num", std::to_string(n) + ": must be <= 100000000");
+    if (n == 1 && start != stop) fail(key + ".num", "1 needs start == stop");
+    return static_cast<std::size_t>(n);
+  }
+  const double step = number(j["step"], key + ".step");
+  if (!(step > 0)) fail(key + ".step", "must be > 0");
+  if (stop < start) fail(key + ".stop", "must be >= start with a step");
+  const double n = std::floor((stop - start) / step * (1 + 1e-12)) + 1;
+  if (!(n <= kMaxAxisValues)) fail(key + ".step", "gives more than 100000000 values");
+  return static_cast<std::size_t>(n);
+}
+
+std::vector<double> axis_values(const Json& j, const std::string& key) {
+  const std::size_t n = axis_size(j, key);
+  std::vector<double> v;
+  v.reserve(n);
+  if (j.is_array()) {
+    for (std::size_t i = 0; i < n; ++i) v.push_back(number(j[i], key + "[" + std::to_string(i) + "]"));
+  } else {
+    const double start = j["start"].get<double>(), stop = j["stop"].get<double>();
+    for (std::size_t i = 0; i < n; ++i)
+      v.push_back(j.contains("step") ? start + j["step"].get<double>() * static_cast<double>(i)
+                  : n == 1           ? start
+                                     : start + (stop - start) * static_cast<double>(i) / static_cast<double>(n - 1));
+  }
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (!(v[i] > v[i - 1])) fail(key, "values must be strictly increasing");
+  return v;
+}
+
 }  // namespace tailsweep::jobs::internal

@@ -28,15 +28,11 @@ double number(const Json& j, const std::string& key);
 /// An integer.
 long long integer(const Json& j, const std::string& key);
 
-}  // namespace tailsweep::jobs::internal
+/// Number of values of an axis (a non-empty list, {start, stop, num} or
+/// {start, stop, step}, at most 10^8), checked without making them.
+std::size_t axis_size(const Json& j, const std::string& key);
 
-#include "tailsweep/jobs/spec.hpp"
-
-namespace tailsweep::jobs::internal {
-
-/// `sampling`: {"method": "latin_hypercube" | "sobol", "samples": N,
-/// "ranges": {SYMBOL: [lo, hi]}}: one axis per parameter, N values each, to
-/// be zipped.
-std::vector<ParameterAxis> random_designs(const Json& j, std::uint64_t seed, const model::Vehicle& base);
+/// Axis values (axis_size() checks the axis first); strictly increasing.
+std::vector<double> axis_values(const Json& j, const std::string& key);
 
 }  // namespace tailsweep::jobs::internal

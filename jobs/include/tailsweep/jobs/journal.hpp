@@ -35,6 +35,10 @@ struct JournalContents {
   std::uint64_t discarded_bytes = 0;  ///< after the last intact record: a torn tail, dropped
 };
 
+/// The layout version of the journal's records, derived from the names
+/// and sizes of their fields; a journal of another layout is refused.
+std::uint32_t journal_layout_version();
+
 /// Append-only journal; thread-safe appends.
 class Journal {
  public:
@@ -53,7 +57,8 @@ class Journal {
   /// naming the journal if that fails.
   void sync();
 
-  /// Reads a journal. Throws std::runtime_error naming the problem.
+  /// Reads a journal. Throws std::runtime_error naming the problem (not a
+  /// journal, no intact header, written by a build of another layout).
   static JournalContents read(const std::string& path);
 
  private:
