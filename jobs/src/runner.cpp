@@ -1,5 +1,6 @@
-// The sweep runner: job list, TBB arena, per-job isolation, envelopes and
-// provenance.
+// The sweep runner: the job list on one TBB arena, each job isolated, its
+// result recorded (tally, journal, writer, progress), then envelopes,
+// comparisons and provenance.
 #include "tailsweep/jobs/runner.hpp"
 
 #include <fcntl.h>
@@ -8,12 +9,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <chrono>
-#include <ctime>
-#include <filesystem>
 #include <functional>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
 #include <iostream>
-#include <memory>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -22,11 +23,12 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
-#include "build_info.hpp"
 #include "output_lock.hpp"
+#include "run_info.hpp"
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
+#include "tailsweep/jobs/job_list.hpp"
 #include "tailsweep/jobs/build.hpp"
 #include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/progress.hpp"
@@ -34,45 +36,9 @@
 #include "tailsweep/outputs/h5.hpp"
 #include "tailsweep/outputs/schema.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
+#include "tally.hpp"
 
 namespace tailsweep::jobs {
-namespace {
-
-std::string iso_utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-std::string host_name() {
-  char buf[256] = {0};
-  return ::gethostname(buf, sizeof buf - 1) == 0 ? buf : "unknown";
-}
-
-outputs::DesignTable design_table(const Spec& s) {
-  outputs::DesignTable t;
-  t.count = s.design_count();
-  for (std::size_t k = 0; k < s.designs.parameters.size(); ++k) {
-    t.names.emplace_back(s.designs.parameters[k]->key);
-    t.units.emplace_back(s.designs.parameters[k]->unit);
-    t.values.push_back(s.designs.values[k]);
-  }
-  return t;
-}
-
-/// A column of `error` points, for a job that threw.
-std::vector<engine::TrimPoint> failed_column(std::size_t n) {
-  engine::TrimPoint p;
-  p.status = engine::TrimStatus::kError;
-  p.alpha_out = p.alpha_in = p.elevon = p.thrust = p.flight_path = p.residual =
-      std::numeric_limits<double>::quiet_NaN();
-  return std::vector<engine::TrimPoint>(n, p);
-}
-
-}  // namespace
 
 std::uint64_t estimated_output_bytes(const Spec& spec) {
   // Bytes per element of each dimension, from the schema the writer uses.
@@ -96,19 +62,11 @@ std::uint64_t estimated_output_bytes(const Spec& spec) {
   return bytes;
 }
 
-std::size_t static_job_count(const Spec& spec) {
-  return spec.has_static() ? spec.design_count() * spec.airspeed_mps.size() : 0;
-}
+std::size_t static_job_count(const Spec& spec) { return JobList(spec).columns().size(); }
 
 namespace {
 
-/// The spec with its vehicle resolved to every parameter, so that a resume
-/// needs no vehicle file.
-std::string resolved_spec(const Spec& spec) {
-  nlohmann::ordered_json j = spec.source;
-  j["vehicle"] = model::vehicle_to_json(spec.base_vehicle);
-  return j.dump();
-}
+using internal::Tally;
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -145,224 +103,6 @@ void check_output_path(const std::string& out_path, bool create) {
   fs::create_directories(parent);
 }
 
-/// Runs every job of `spec` not in `preloaded` (which a resume reloaded from
-/// the journal), journals each finished one, writes the file.
-RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptions& options,
-                   JournalContents preloaded, Journal& journal) {
-  namespace fs = std::filesystem;
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::string started = iso_utc_now();
-  const std::string part = out_path + ".part";
-  std::size_t summary_reloaded = 0;
-
-  const std::size_t n_design = spec.design_count();
-  const std::size_t n_air = spec.airspeed_mps.size();
-  const std::size_t n_pitch = spec.pitch_rad.size();
-  const std::size_t n_static = static_job_count(spec);
-  const std::size_t n_cases = spec.transition_count();
-  const std::size_t n_jobs = n_cases + n_static;  // job j < n_cases: transition j; else a static column
-
-  outputs::StaticAxes axes;
-  axes.airspeed_mps = spec.airspeed_mps;
-  for (double p : spec.pitch_rad) axes.pitch_deg.push_back(model::rad_to_deg(p));
-  outputs::SweepWriter writer(part, design_table(spec), axes, outputs::TransitionAxes{n_cases});
-
-  std::vector<model::Vehicle> vehicles(n_design);
-  for (std::size_t d = 0; d < n_design; ++d) vehicles[d] = spec.design_vehicle(d);
-  // trimmed[d][p * n_air + a], written by the job owning (d, a) only.
-  std::vector<std::vector<std::uint8_t>> trimmed(n_design, std::vector<std::uint8_t>(n_pitch * n_air, 0));
-  std::vector<std::array<std::int64_t, enum_count<engine::TrimStatus>>> counts(n_static, std::array<std::int64_t, enum_count<engine::TrimStatus>>{});
-  std::vector<engine::TransitionStatus> case_status(n_cases, engine::TransitionStatus::kNotRun);
-  // Each case's (airspeed, pitch) path, for the static-versus-dynamic comparison.
-  std::vector<std::pair<std::vector<double>, std::vector<double>>> paths(n_static ? n_cases : 0);
-
-  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
-  std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
-  std::optional<Progress> progress;
-  if (options.progress) {
-    const bool tty = options.progress_stream == nullptr && is_terminal(2);
-    // Static-only sweeps count trim points, mixed ones jobs of each kind
-    // (the ETA weights each kind by its measured cost).
-    std::vector<ProgressKind> kinds;
-    if (n_cases) kinds.push_back({"transitions", n_cases});
-    if (n_static) kinds.push_back({n_cases ? "static" : "points", n_cases ? n_static : spec.point_count()});
-    progress.emplace(err, n_cases ? "jobs" : "points", std::move(kinds), threads, tty,
-                     std::chrono::milliseconds(tty ? 200 : 5000));
-  }
-  const std::size_t static_kind = n_cases ? 1 : 0;
-
-  // Bookkeeping of a finished job (computed now or reloaded): counts, the
-  // envelope flags, the comparison path, the writer, the journal, progress.
-  const auto record_transition = [&](std::size_t c, const outputs::TransitionCase& out, bool fresh, double busy_s) {
-    case_status[c] = out.result.status;
-    if (!paths.empty()) {
-      paths[c].first = out.result.trajectory.airspeed;
-      for (const auto& s : out.result.trajectory.state) paths[c].second.push_back(s[model::kTheta]);
-    }
-    if (fresh) journal.append_transition(c, out);
-    writer.submit_transition(c, out);
-    if (progress) {
-      if (fresh) progress->add(0, 1, busy_s);
-      else progress->add_reloaded(0, 1);
-      if (out.result.status != engine::TransitionStatus::kConverged) progress->add_failed(1);
-    }
-  };
-  std::vector<std::string> column_messages(n_static);  // why a static job failed, by job
-  const auto record_column = [&](std::size_t job, std::vector<engine::TrimPoint> column, std::string message,
-                                 bool fresh, double busy_s) {
-    const std::size_t d = job / n_air;
-    const std::size_t a = job % n_air;
-    for (std::size_t p = 0; p < n_pitch; ++p) {
-      trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
-      ++counts[job][static_cast<int>(column[p].status)];
-    }
-    if (fresh) journal.append_column(n_cases + job, column, message);
-    column_messages[job] = std::move(message);
-    writer.submit_static_column(d, a, std::move(column));
-    if (progress) {
-      if (fresh) progress->add(static_kind, n_cases ? 1 : n_pitch, busy_s);
-      else progress->add_reloaded(static_kind, n_cases ? 1 : n_pitch);
-      if (const std::int64_t errors = counts[job][static_cast<int>(engine::TrimStatus::kError)]; errors > 0)
-        progress->add_failed(static_cast<std::uint64_t>(errors));
-    }
-  };
-  const auto run_transition = [&](std::size_t c) {
-    const std::size_t per_design = spec.transitions.size();
-    const std::size_t d = c / per_design;
-    const TransitionCaseSpec& cs = spec.transitions[c % per_design];
-    outputs::TransitionCase out{d, cs.options.objective, cs.options.actuator, cs.options.initial, cs.target_value, {}};
-    const auto t_job = std::chrono::steady_clock::now();
-    try {
-      out.result = engine::solve_transition(vehicles[d], cs.options);
-    } catch (const std::exception& e) {
-      out.result.status = engine::TransitionStatus::kError;
-      out.result.message = e.what();
-    }
-    record_transition(c, out, true, seconds_since(t_job));
-  };
-  const auto run_column = [&](std::size_t job) {
-    const std::size_t d = job / n_air;
-    const std::size_t a = job % n_air;
-    std::vector<engine::TrimPoint> column;
-    std::string message;
-    const std::string where = "design " + std::to_string(d) + ", airspeed " + std::to_string(spec.airspeed_mps[a]) + " m/s: ";
-    const auto t_job = std::chrono::steady_clock::now();
-    try {
-      column = engine::trim_airspeed_column(vehicles[d], spec.airspeed_mps[a], spec.pitch_rad, spec.trim,
-                                            static_cast<std::uint64_t>(job) * n_pitch);
-      const auto errors = std::count_if(column.begin(), column.end(),
-                                        [](const engine::TrimPoint& p) { return p.status == engine::TrimStatus::kError; });
-      if (errors > 0) message = where + std::to_string(errors) + " point(s) with a non-finite residual";
-    } catch (const std::exception& e) {
-      column = failed_column(n_pitch);
-      message = where + e.what();
-    }
-    record_column(job, std::move(column), std::move(message), true, seconds_since(t_job));
-  };
-
-  // Jobs a resume reloaded: recorded first, skipped below.
-  std::vector<char> finished(n_jobs, 0);
-  std::atomic<std::size_t> done{0};
-  // A record must fit the spec: its job in range, its case of that job's
-  // design, its column of the grid's pitch count; others are dropped.
-  std::size_t misfits = 0;
-  for (auto& [job, c] : preloaded.transitions)
-    if (job < n_cases && c.design == job / spec.transitions.size() && !finished[job]) {
-      record_transition(job, c, false, 0);
-      finished[job] = 1;
-      ++done;
-    } else {
-      ++misfits;
-    }
-  for (auto& [job, column] : preloaded.columns)
-    if (job >= n_cases && job < n_jobs && column.points.size() == n_pitch && !finished[job]) {
-      record_column(job - n_cases, std::move(column.points), std::move(column.message), false, 0);
-      finished[job] = 1;
-      ++done;
-    } else {
-      ++misfits;
-    }
-  summary_reloaded = done.load();
-  std::ostream& notices = options.notice_stream ? *options.notice_stream : std::cerr;
-  if (misfits > 0)
-    notices << "tailsweep: " << misfits << " journal record(s) do not fit the spec (job, design or size out of "
-            << "range): dropped, their jobs run again\n";
-
-  tbb::task_arena arena(threads);
-  // Self-scheduling in job order: every worker task takes the next job, so
-  // the long transition jobs (first in the order) start first and the short
-  // static columns fill in behind them (longest-first balancing).
-  std::atomic<std::size_t> next{0};
-  arena.execute([&] {
-    tbb::task_group workers;
-    for (int t = 0; t < threads; ++t)
-      workers.run([&] {
-        for (std::size_t job = next++; job < n_jobs; job = next++) {
-          if (options.stop && options.stop->load()) return;
-          if (finished[job]) continue;
-          if (job < n_cases)
-            run_transition(job);
-          else
-            run_column(job - n_cases);
-          done.fetch_add(1, std::memory_order_relaxed);
-        }
-      });
-    workers.wait();
-  });
-  const bool complete = done.load() == n_jobs;
-  progress.reset();
-  journal.sync();
-
-  for (std::size_t d = 0; d < n_design && n_static && complete; ++d)
-    writer.submit_envelope(d, engine::extract_envelope(trimmed[d], axes.pitch_deg, spec.airspeed_mps));
-  for (std::size_t c = 0; c < paths.size() && complete; ++c) {
-    if (paths[c].first.empty()) continue;  // the case failed before it had a trajectory
-    const std::size_t d = c / spec.transitions.size();
-    writer.submit_comparison(c, engine::compare_with_envelope(paths[c].first, paths[c].second, trimmed[d],
-                                                              spec.pitch_rad, spec.airspeed_mps));
-  }
-
-  RunSummary summary;
-  summary.jobs = n_jobs;
-  summary.jobs_done = done.load();
-  summary.jobs_reloaded = summary_reloaded;
-  summary.complete = complete;
-  std::array<std::int64_t, enum_count<engine::TrimStatus>> total{};
-  for (const auto& c : counts)
-    for (std::size_t i = 0; i < total.size(); ++i) total[i] += c[i];
-  if (n_static)
-    for (std::size_t i = 1; i < total.size(); ++i) summary.point_counts[std::string(to_string(static_cast<engine::TrimStatus>(i)))] = total[i];
-  for (engine::TransitionStatus st : case_status) ++summary.case_counts[std::string(to_string(st))];
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  outputs::RunInfo info;
-  info.title = spec.title;
-  info.source = build_id();
-  info.spec_json = spec.source.dump(2);
-  info.vehicle_json = model::vehicle_to_json(spec.base_vehicle).dump(2);
-  info.build = std::string(build::kCompiler) + "; " + build::kFlags;
-  info.host = host_name();
-  info.started = started;
-  info.finished = iso_utc_now();
-  info.seed = spec.seed;
-  info.threads = threads;
-  info.wall_s = summary.wall_s;
-  info.job_counts = summary.point_counts;
-  for (const auto& [status, n] : summary.case_counts) info.job_counts["transition_" + status] = n;
-  info.complete = complete;
-  for (std::string& m : column_messages)
-    if (!m.empty()) info.failures.push_back(std::move(m));
-  writer.finish(info);
-  summary.path = complete ? out_path : part;
-  if (complete) {
-    sync_to_disk(part, O_RDONLY);  // the data, before the name says complete
-    fs::rename(part, out_path);
-    sync_to_disk(fs::path(out_path).parent_path().empty() ? "." : fs::path(out_path).parent_path().string(),
-                 O_RDONLY | O_DIRECTORY);  // the rename itself
-  }
-  return summary;
-}
-
 /// Runs `f`, its HDF5 errors prefixed with the file they concern.
 RunSummary naming_the_file(const std::string& out_path, const std::function<RunSummary()>& f) {
   try {
@@ -370,6 +110,243 @@ RunSummary naming_the_file(const std::string& out_path, const std::function<RunS
   } catch (const outputs::Error& e) {
     throw std::runtime_error("cannot write '" + out_path + ".part': " + e.what());
   }
+}
+
+/// A column of `error` points, for a job that threw.
+std::vector<engine::TrimPoint> failed_column(std::size_t n) {
+  engine::TrimPoint p;
+  p.status = engine::TrimStatus::kError;
+  p.alpha_out = p.alpha_in = p.elevon = p.thrust = p.flight_path = p.residual =
+      std::numeric_limits<double>::quiet_NaN();
+  return std::vector<engine::TrimPoint>(n, p);
+}
+
+/// The spec with its vehicle resolved to every parameter, so that a resume
+/// needs no vehicle file.
+std::string resolved_spec(const Spec& spec) {
+  nlohmann::ordered_json j = spec.source;
+  j["vehicle"] = model::vehicle_to_json(spec.base_vehicle);
+  return j.dump();
+}
+
+outputs::StaticAxes static_axes(const Spec& spec) {
+  outputs::StaticAxes axes;
+  axes.airspeed_mps = spec.airspeed_mps;
+  for (double p : spec.pitch_rad) axes.pitch_deg.push_back(model::rad_to_deg(p));
+  return axes;
+}
+
+/// One execution of a spec's jobs into `part`: the jobs a resume reloaded
+/// are recorded first, the rest run; each finished job is tallied,
+/// journalled (when computed now), handed to the writer and counted.
+class Execution {
+ public:
+  Execution(const Spec& spec, const std::string& part, const RunOptions& options, int threads, Journal& journal)
+      : spec_(spec),
+        jobs_(spec),
+        axes_(static_axes(spec)),
+        writer_(part, internal::output_designs(spec), axes_, outputs::TransitionAxes{jobs_.cases().size()}),
+        journal_(journal),
+        tally_(spec, jobs_),
+        finished_(jobs_.size(), 0) {
+    for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles_.push_back(spec.design_vehicle(d));
+    if (options.progress) start_progress(options, threads);
+  }
+
+  /// Records the jobs of a journal; returns how many. A record must fit
+  /// the spec (its job in range and of its kind, its case of that job's
+  /// design, its column of the grid's pitch count); the others are dropped
+  /// with a notice on `notices`.
+  std::size_t reload(JournalContents& preloaded, std::ostream& notices) {
+    std::size_t n = 0, misfits = 0;
+    for (auto& [job, c] : preloaded.transitions)
+      if (job < jobs_.size() && jobs_[job].kind == JobKind::kTransition &&
+          c.design == jobs_.cases()[jobs_[job].index].design && !finished_[job]) {
+        record_case(jobs_[job].index, c, false, 0);
+        finished_[job] = 1;
+        ++n;
+      } else {
+        ++misfits;
+      }
+    for (auto& [job, column] : preloaded.columns)
+      if (job < jobs_.size() && jobs_[job].kind == JobKind::kStaticColumn &&
+          column.points.size() == spec_.pitch_rad.size() && !finished_[job]) {
+        record_column(jobs_[job].index, std::move(column.points), std::move(column.message), false, 0);
+        finished_[job] = 1;
+        ++n;
+      } else {
+        ++misfits;
+      }
+    if (misfits > 0)
+      notices << "tailsweep: " << misfits << " journal record(s) do not fit the spec (job, design or size out of "
+              << "range): dropped, their jobs run again\n";
+    done_ = n;
+    return n;
+  }
+
+  /// Runs the jobs not finished on `threads` threads, until done or
+  /// `stop`; returns whether every job finished.
+  bool run(int threads, const std::atomic<bool>* stop) {
+    tbb::task_arena arena(threads);
+    // Self-scheduling in job order: every worker task takes the next job, so
+    // the long transition jobs (first in the order) start first and the short
+    // static columns fill in behind them (longest-first balancing).
+    std::atomic<std::size_t> next{0};
+    arena.execute([&] {
+      tbb::task_group workers;
+      for (int t = 0; t < threads; ++t)
+        workers.run([&] {
+          for (std::size_t j = next++; j < jobs_.size(); j = next++) {
+            if (stop && stop->load()) return;
+            if (finished_[j]) continue;
+            const Job job = jobs_[j];
+            if (job.kind == JobKind::kTransition) run_case(job.index);
+            else run_column(job.index);
+            done_.fetch_add(1, std::memory_order_relaxed);
+          }
+        });
+      workers.wait();
+    });
+    progress_.reset();
+    journal_.sync();
+    return done_.load() == jobs_.size();
+  }
+
+  /// Envelopes and comparisons (of a complete run), provenance; closes the file.
+  RunSummary finish(bool complete, const std::string& started, double wall_s, int threads) {
+    const bool grid = !jobs_.columns().empty();
+    for (std::size_t d = 0; d < spec_.design_count() && grid && complete; ++d)
+      writer_.submit_envelope(d, engine::extract_envelope(tally_.trimmed(d), axes_.pitch_deg, spec_.airspeed_mps));
+    const std::vector<internal::Path>& paths = tally_.paths();
+    for (std::size_t c = 0; c < paths.size() && complete; ++c) {
+      if (paths[c].airspeed.empty()) continue;  // the case failed before it had a trajectory
+      writer_.submit_comparison(c, engine::compare_with_envelope(paths[c].airspeed, paths[c].pitch,
+                                                                 tally_.trimmed(jobs_.cases()[c].design),
+                                                                 spec_.pitch_rad, spec_.airspeed_mps));
+    }
+    RunSummary summary;
+    summary.jobs = jobs_.size();
+    summary.jobs_done = done_.load();
+    summary.complete = complete;
+    summary.point_counts = tally_.point_counts();
+    summary.case_counts = tally_.case_counts();
+    summary.wall_s = wall_s;
+    writer_.finish(internal::run_info(spec_, tally_, started, wall_s, threads, complete));
+    return summary;
+  }
+
+ private:
+  void start_progress(const RunOptions& options, int threads) {
+    std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
+    const bool tty = options.progress_stream == nullptr && is_terminal(2);
+    const std::size_t n_cases = jobs_.cases().size(), n_columns = jobs_.columns().size();
+    // Static-only sweeps count trim points, mixed ones jobs of each kind
+    // (the ETA weights each kind by its measured cost).
+    std::vector<ProgressKind> kinds;
+    if (n_cases) kinds.push_back({"transitions", n_cases});
+    if (n_columns) kinds.push_back({n_cases ? "static" : "points", n_cases ? n_columns : spec_.point_count()});
+    progress_.emplace(err, n_cases ? "jobs" : "points", std::move(kinds), threads, tty,
+                      std::chrono::milliseconds(tty ? 200 : 5000));
+  }
+
+  void record_case(std::size_t c, const outputs::TransitionCase& out, bool fresh, double busy_s) {
+    tally_.record_case(c, out);
+    if (fresh) journal_.append_transition(jobs_.case_job(c), out);
+    writer_.submit_transition(c, out);
+    if (progress_) {
+      if (fresh) progress_->add(0, 1, busy_s);
+      else progress_->add_reloaded(0, 1);
+      if (out.result.status != engine::TransitionStatus::kConverged) progress_->add_failed(1);
+    }
+  }
+
+  void record_column(std::size_t k, std::vector<engine::TrimPoint> column, std::string message, bool fresh,
+                     double busy_s) {
+    if (fresh) journal_.append_column(jobs_.column_job(k), column, message);
+    const std::int64_t errors = tally_.record_column(k, column, std::move(message));
+    const ColumnRow row = jobs_.columns()[k];
+    writer_.submit_static_column(row.design, row.airspeed, std::move(column));
+    if (progress_) {
+      const std::size_t kind = jobs_.cases().empty() ? 0 : 1;
+      const std::uint64_t units = jobs_.cases().empty() ? spec_.pitch_rad.size() : 1;
+      if (fresh) progress_->add(kind, units, busy_s);
+      else progress_->add_reloaded(kind, units);
+      if (errors > 0) progress_->add_failed(static_cast<std::uint64_t>(errors));
+    }
+  }
+
+  void run_case(std::size_t c) {
+    const CaseRow row = jobs_.cases()[c];
+    const TransitionCaseSpec& cs = spec_.transitions[row.transition];
+    outputs::TransitionCase out{row.design, cs.options.objective, cs.options.actuator, cs.options.initial,
+                                cs.target_value, {}};
+    const auto t_job = std::chrono::steady_clock::now();
+    try {
+      out.result = engine::solve_transition(vehicles_[row.design], cs.options);
+    } catch (const std::exception& e) {
+      out.result.status = engine::TransitionStatus::kError;
+      out.result.message = e.what();
+    }
+    record_case(c, out, true, seconds_since(t_job));
+  }
+
+  void run_column(std::size_t k) {
+    const ColumnRow row = jobs_.columns()[k];
+    const std::size_t n_pitch = spec_.pitch_rad.size();
+    std::vector<engine::TrimPoint> column;
+    std::string message;
+    const std::string where = "design " + std::to_string(row.design) + ", airspeed " +
+                              std::to_string(spec_.airspeed_mps[row.airspeed]) + " m/s: ";
+    const auto t_job = std::chrono::steady_clock::now();
+    try {
+      column = engine::trim_airspeed_column(vehicles_[row.design], spec_.airspeed_mps[row.airspeed], spec_.pitch_rad,
+                                            spec_.trim, static_cast<std::uint64_t>(k) * n_pitch);
+      const auto errors = std::count_if(column.begin(), column.end(),
+                                        [](const engine::TrimPoint& p) { return p.status == engine::TrimStatus::kError; });
+      if (errors > 0) message = where + std::to_string(errors) + " point(s) with a non-finite residual";
+    } catch (const std::exception& e) {
+      column = failed_column(n_pitch);
+      message = where + e.what();
+    }
+    record_column(k, std::move(column), std::move(message), true, seconds_since(t_job));
+  }
+
+  const Spec& spec_;
+  const JobList jobs_;
+  const outputs::StaticAxes axes_;
+  outputs::SweepWriter writer_;
+  Journal& journal_;
+  Tally tally_;
+  std::vector<model::Vehicle> vehicles_;
+  std::optional<Progress> progress_;
+  std::vector<char> finished_;  // by job: reloaded from the journal
+  std::atomic<std::size_t> done_{0};
+};
+
+/// Runs every job of `spec` not in `preloaded` (which a resume reloaded from
+/// the journal), journals each finished one, writes the file.
+RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptions& options,
+                   JournalContents preloaded, Journal& journal) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string started = internal::iso_utc_now();
+  const std::string part = out_path + ".part";
+  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  Execution execution(spec, part, options, threads, journal);
+  const std::size_t reloaded =
+      execution.reload(preloaded, options.notice_stream ? *options.notice_stream : std::cerr);
+  const bool complete = execution.run(threads, options.stop);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RunSummary summary = execution.finish(complete, started, wall_s, threads);
+  summary.jobs_reloaded = reloaded;
+  summary.path = complete ? out_path : part;
+  if (complete) {
+    namespace fs = std::filesystem;
+    sync_to_disk(part, O_RDONLY);  // the data, before the name says complete
+    fs::rename(part, out_path);
+    sync_to_disk(fs::path(out_path).parent_path().empty() ? "." : fs::path(out_path).parent_path().string(),
+                 O_RDONLY | O_DIRECTORY);  // the rename itself
+  }
+  return summary;
 }
 
 }  // namespace
@@ -398,7 +375,7 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
   }
   RunSummary s;
   {
-    Journal journal(journal_path(out_path), spec.source.dump(), resolved_spec(spec));
+    Journal journal(jpath, spec.source.dump(), resolved_spec(spec));
     s = naming_the_file(out_path, [&] { return execute(spec, out_path, options, {}, journal); });
   }
   if (s.complete) std::filesystem::remove(journal_path(out_path));
