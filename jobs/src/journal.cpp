@@ -1,9 +1,12 @@
 // Journal records: [magic u32][kind u8][job u64][length u64][payload][crc32 u32],
-// the crc over kind, job, length and payload. Reading stops at the first
-// record that is short or fails its checksum: that is where a kill -9 cut.
+// the crc over kind, job, length and payload. A record that is short, fails
+// its checksum or holds a value out of range is dropped and counted, and
+// reading resumes at the next record magic; what follows the last intact
+// record is the torn tail of a kill.
 // Payloads are encoded and decoded by one visitor over the fields of
 // journal_fields.hpp; the header record starts with the layout version
-// those fields give, and a journal of another layout is refused.
+// those fields give, then the build id; a journal of another layout is
+// refused.
 #include "tailsweep/jobs/journal.hpp"
 
 #include "journal_fields.hpp"
@@ -22,6 +25,8 @@
 #include <type_traits>
 
 #include <zlib.h>
+
+#include "tailsweep/jobs/build.hpp"
 
 namespace tailsweep::jobs {
 namespace {
@@ -91,11 +96,14 @@ std::uint32_t checksum(std::uint8_t kind, std::uint64_t job, std::uint64_t lengt
   return static_cast<std::uint32_t>(crc);
 }
 
-void write_all(int fd, const char* data, std::size_t n) {
+/// strerror, with a full disk spelt as users search for it.
+std::string reason(int e) { return e == ENOSPC ? "no space left on device" : std::strerror(e); }
+
+void write_all(int fd, const char* data, std::size_t n, const std::string& path) {
   while (n > 0) {
     const ssize_t w = ::write(fd, data, n);
     if (w < 0 && errno == EINTR) continue;
-    if (w < 0) throw std::runtime_error(std::string("journal write failed: ") + std::strerror(errno));
+    if (w < 0) throw std::runtime_error("cannot write the journal '" + path + "': " + reason(errno));
     data += w;
     n -= static_cast<std::size_t>(w);
   }
@@ -167,7 +175,61 @@ Record decode(Reader& in) {
   return r;
 }
 
-/// Parses `bytes`; returns the offset after the last valid record.
+/// Throws (the record is dropped) unless a decoded transition is consistent:
+/// trajectory arrays of one length, as many elevon as thrust commands.
+void check_transition(const outputs::TransitionCase& c) {
+  const engine::Trajectory& t = c.result.trajectory;
+  for (std::size_t n : {t.state.size(), t.thrust_cmd.size(), t.elevon_cmd.size(), t.thrust.size(), t.elevon.size(),
+                        t.thrust_limit.size(), t.alpha_in.size(), t.alpha_out.size(), t.airspeed.size()})
+    if (n != t.time.size()) throw std::runtime_error("journal record: trajectory arrays of unequal length");
+  if (c.result.commands.elevon.size() != c.result.commands.thrust.size() || c.result.iterations < 0 ||
+      c.result.evaluations < 0)
+    throw std::runtime_error("journal record: inconsistent transition");
+}
+
+/// The next record magic at or after `from` (`end` if none).
+const unsigned char* next_record(const unsigned char* from, const unsigned char* end) {
+  unsigned char magic[4];
+  std::memcpy(magic, &kRecordMagic, 4);
+  for (const unsigned char* p = from; end - p >= 4; ++p)
+    if (std::memcmp(p, magic, 4) == 0) return p;
+  return end;
+}
+
+/// Stores one intact record in `out` (`header`: whether the header was
+/// read; `foreign_layout` set by a header of another layout). Throws
+/// std::runtime_error for content out of range.
+void store_record(std::uint8_t kind, std::uint64_t job, Reader record, bool& header,
+                  std::optional<std::uint32_t>& foreign_layout, JournalContents& out) {
+  if (kind == kHeader && !header) {
+    if (const auto layout = record.get<std::uint32_t>(); layout != journal_layout_version()) {
+      foreign_layout = layout;
+      return;
+    }
+    out.build_id = record.get_string();
+    out.spec_source = record.get_string();
+    out.spec_resolved = record.get_string();
+    header = true;
+  } else if (kind == kColumn && header) {
+    JournalColumn c;
+    const auto n = record.get<std::uint64_t>();
+    if (n == 0 || n > static_cast<std::uint64_t>(record.end - record.p)) throw std::runtime_error("journal record: bad column");
+    c.points.resize(n);
+    for (engine::TrimPoint& p : c.points) internal::visit_fields(p, Decoder{record});
+    c.message = record.get_string();
+    if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
+    out.columns[job] = std::move(c);
+  } else if (kind == kTransition && header) {
+    outputs::TransitionCase c = decode<outputs::TransitionCase>(record);
+    if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
+    check_transition(c);
+    out.transitions[job] = std::move(c);
+  } else {
+    throw std::runtime_error("journal record of unknown kind " + std::to_string(kind));
+  }
+}
+
+/// Parses `bytes`; returns the offset after the last intact record.
 std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& path, JournalContents& out) {
   Reader in{bytes.data(), bytes.data() + bytes.size()};
   const std::uint32_t magic = bytes.size() < 4 ? 0 : in.get<std::uint32_t>();
@@ -178,41 +240,28 @@ std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& 
   std::uint64_t valid = 4;
   bool header = false;
   std::optional<std::uint32_t> foreign_layout;
-  while (in.p < in.end) {
+  while (in.p < in.end && !foreign_layout) {
     const unsigned char* start = in.p;
     try {
-      if (in.get<std::uint32_t>() != kRecordMagic) break;
+      if (in.get<std::uint32_t>() != kRecordMagic) throw std::runtime_error("no record magic");
       const auto kind = in.get<std::uint8_t>();
       const auto job = in.get<std::uint64_t>();
       const auto length = in.get<std::uint64_t>();
       if (length > static_cast<std::uint64_t>(in.end - in.p) || static_cast<std::uint64_t>(in.end - in.p) - length < 4)
-        break;
+        throw std::runtime_error("record runs past the end");
       const unsigned char* payload = in.p;
       in.p += length;
-      if (in.get<std::uint32_t>() != checksum(kind, job, length, payload)) break;
-      Reader record{payload, payload + length};
-      if (kind == kHeader) {
-        if (const auto layout = record.get<std::uint32_t>(); layout != journal_layout_version()) {
-          foreign_layout = layout;
-          break;
-        }
-        out.spec_source = record.get_string();
-        out.spec_resolved = record.get_string();
-        header = true;
-      } else if (kind == kColumn) {
-        JournalColumn& c = out.columns[job];
-        c.points.resize(record.get<std::uint64_t>());
-        for (engine::TrimPoint& p : c.points) internal::visit_fields(p, Decoder{record});
-        c.message = record.get_string();
-      } else if (kind == kTransition) {
-        out.transitions[job] = decode<outputs::TransitionCase>(record);
-      } else {
-        break;
+      if (in.get<std::uint32_t>() != checksum(kind, job, length, payload)) throw std::runtime_error("checksum");
+      valid = static_cast<std::uint64_t>(in.p - bytes.data());  // intact, if perhaps not meaningful
+      try {
+        store_record(kind, job, Reader{payload, payload + length}, header, foreign_layout, out);
+      } catch (const std::runtime_error&) {
+        ++out.dropped_records;  // checksum right, content wrong
       }
-      valid = static_cast<std::uint64_t>(in.p - bytes.data());
     } catch (const std::runtime_error&) {
-      in.p = start;
-      break;
+      // Damaged: skip to the next record; none after it means a torn tail.
+      in.p = next_record(start + 1, in.end);
+      if (in.p != in.end) ++out.dropped_records;
     }
   }
   if (foreign_layout) {
@@ -241,26 +290,29 @@ std::uint32_t journal_layout_version() {
     const outputs::TransitionCase transition{};
     internal::visit_fields(point, Describer{text});
     internal::visit_fields(transition, Describer{text});
+    text += "header:layout;build_id:s;spec_source:s;spec_resolved:s;";
     return static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(text.data()),
                                             static_cast<uInt>(text.size())));
   }();
   return version;
 }
 
-Journal::Journal(const std::string& path, const std::string& spec_source, const std::string& spec_resolved) {
+Journal::Journal(const std::string& path, const std::string& spec_source, const std::string& spec_resolved)
+    : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot create journal '" + path + "': " + std::strerror(errno));
   const std::uint32_t magic = kFileMagic;
-  write_all(fd_, reinterpret_cast<const char*>(&magic), sizeof magic);
+  write_all(fd_, reinterpret_cast<const char*>(&magic), sizeof magic, path_);
   Bytes header;
   header.put(journal_layout_version());
+  header.put_string(build_id());
   header.put_string(spec_source);
   header.put_string(spec_resolved);
   append(kHeader, 0, header.data);
   sync();
 }
 
-Journal::Journal(const std::string& path) {
+Journal::Journal(const std::string& path) : path_(path) {
   JournalContents ignored;
   const std::uint64_t valid = parse(slurp(path), path, ignored);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
@@ -282,7 +334,7 @@ void Journal::append(std::uint8_t kind, std::uint64_t job, const std::string& pa
   r.put_raw(payload.data(), payload.size());
   r.put(checksum(kind, job, payload.size(), reinterpret_cast<const unsigned char*>(payload.data())));
   const std::lock_guard lock(mutex_);
-  write_all(fd_, r.data.data(), r.data.size());  // one write: the record is whole or torn at the end
+  write_all(fd_, r.data.data(), r.data.size(), path_);  // one write: the record is whole or torn at the end
 }
 
 void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column, const std::string& message) {
@@ -299,7 +351,7 @@ void Journal::append_transition(std::uint64_t job, const outputs::TransitionCase
 
 void Journal::sync() {
   const std::lock_guard lock(mutex_);
-  ::fdatasync(fd_);
+  if (::fdatasync(fd_) != 0) throw std::runtime_error("cannot sync the journal '" + path_ + "' to disk: " + reason(errno));
 }
 
 JournalContents Journal::read(const std::string& path) {

@@ -11,6 +11,9 @@ namespace tailsweep::jobs::internal {
 
 using Json = nlohmann::ordered_json;
 
+/// Most transition cases of a spec (designs x cases per design).
+inline constexpr double kMaxTransitionCases = 1e6;
+
 [[noreturn]] void fail(const std::string& key, const std::string& what);
 
 /// Rejects keys of `j` outside `allowed`, suggesting the nearest one.
@@ -25,8 +28,11 @@ double number(const Json& j, const std::string& key);
 /// An integer.
 long long integer(const Json& j, const std::string& key);
 
-/// Axis values: a non-empty list, {start, stop, num} or {start, stop,
-/// step}; strictly increasing, at most 10^8 of them.
+/// Number of values of an axis (a non-empty list, {start, stop, num} or
+/// {start, stop, step}, at most 10^8), checked without making them.
+std::size_t axis_size(const Json& j, const std::string& key);
+
+/// Axis values (axis_size() checks the axis first); strictly increasing.
 std::vector<double> axis_values(const Json& j, const std::string& key);
 
 }  // namespace tailsweep::jobs::internal

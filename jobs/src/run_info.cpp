@@ -6,6 +6,7 @@
 #include <ctime>
 
 #include "build_info.hpp"
+#include "tailsweep/jobs/build.hpp"
 
 namespace tailsweep::jobs::internal {
 namespace {
@@ -41,7 +42,7 @@ outputs::RunInfo run_info(const Spec& spec, const Tally& tally, const std::strin
                           int threads, bool complete) {
   outputs::RunInfo info;
   info.title = spec.title;
-  info.source = std::string("tailsweep ") + build::kVersion + " (" + build::kGitSha + ")";
+  info.source = build_id();
   info.spec_json = spec.source.dump(2);
   info.vehicle_json = model::vehicle_to_json(spec.base_vehicle).dump(2);
   info.build = std::string(build::kCompiler) + "; " + build::kFlags;

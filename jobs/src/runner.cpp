@@ -3,7 +3,13 @@
 // comparisons and provenance.
 #include "tailsweep/jobs/runner.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <functional>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -17,14 +23,17 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include "output_lock.hpp"
 #include "run_info.hpp"
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/jobs/job_list.hpp"
+#include "tailsweep/jobs/build.hpp"
 #include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/progress.hpp"
 #include "tailsweep/model/units.hpp"
+#include "tailsweep/outputs/h5.hpp"
 #include "tailsweep/outputs/schema.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
 #include "tally.hpp"
@@ -59,6 +68,50 @@ namespace {
 
 using internal::Tally;
 
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// fsync(2) of a file or folder; throws naming it.
+void sync_to_disk(const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot open '" + path + "' to sync it: " + std::strerror(errno));
+  const int rc = ::fsync(fd);
+  const int e = errno;
+  ::close(fd);
+  if (rc != 0) throw std::runtime_error("cannot sync '" + path + "' to disk: " + std::strerror(e));
+}
+
+/// Refuses an output path that cannot be a file: a folder, a name ending in
+/// '/', a file in a missing folder (created instead when `create`).
+void check_output_path(const std::string& out_path, bool create) {
+  namespace fs = std::filesystem;
+  if (out_path.empty()) throw std::invalid_argument("output: empty path: give a file name such as out/sweep.h5");
+  if (out_path.back() == '/')
+    throw std::invalid_argument("output '" + out_path + "' ends in '/': give a file name, such as " + out_path +
+                                "sweep.h5");
+  if (fs::is_directory(out_path))
+    throw std::invalid_argument("output '" + out_path + "' is a folder: give a file name, such as " + out_path +
+                                "/sweep.h5");
+  const fs::path parent = fs::path(out_path).parent_path();
+  if (parent.empty() || fs::is_directory(parent)) return;
+  if (fs::exists(parent))
+    throw std::invalid_argument("output '" + out_path + "': '" + parent.string() + "' is not a folder");
+  if (!create)
+    throw std::invalid_argument("output '" + out_path + "': the folder '" + parent.string() +
+                                "' does not exist; create it first");
+  fs::create_directories(parent);
+}
+
+/// Runs `f`, its HDF5 errors prefixed with the file they concern.
+RunSummary naming_the_file(const std::string& out_path, const std::function<RunSummary()>& f) {
+  try {
+    return f();
+  } catch (const outputs::Error& e) {
+    throw std::runtime_error("cannot write '" + out_path + ".part': " + e.what());
+  }
+}
+
 /// A column of `error` points, for a job that threw.
 std::vector<engine::TrimPoint> failed_column(std::size_t n) {
   engine::TrimPoint p;
@@ -88,7 +141,7 @@ outputs::StaticAxes static_axes(const Spec& spec) {
 /// journalled (when computed now), handed to the writer and counted.
 class Execution {
  public:
-  Execution(const Spec& spec, const std::string& part, const RunOptions& options, Journal& journal)
+  Execution(const Spec& spec, const std::string& part, const RunOptions& options, int threads, Journal& journal)
       : spec_(spec),
         jobs_(spec),
         axes_(static_axes(spec)),
@@ -97,25 +150,36 @@ class Execution {
         tally_(spec, jobs_),
         finished_(jobs_.size(), 0) {
     for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles_.push_back(spec.design_vehicle(d));
-    if (options.progress) start_progress(options);
+    if (options.progress) start_progress(options, threads);
   }
 
-  /// Records the jobs of a journal; returns how many.
-  std::size_t reload(JournalContents& preloaded) {
-    std::size_t n = 0;
+  /// Records the jobs of a journal; returns how many. A record must fit
+  /// the spec (its job in range and of its kind, its case of that job's
+  /// design, its column of the grid's pitch count); the others are dropped
+  /// with a notice on `notices`.
+  std::size_t reload(JournalContents& preloaded, std::ostream& notices) {
+    std::size_t n = 0, misfits = 0;
     for (auto& [job, c] : preloaded.transitions)
-      if (job < jobs_.size() && jobs_[job].kind == JobKind::kTransition && !finished_[job]) {
-        record_case(jobs_[job].index, c, false);
+      if (job < jobs_.size() && jobs_[job].kind == JobKind::kTransition &&
+          c.design == jobs_.cases()[jobs_[job].index].design && !finished_[job]) {
+        record_case(jobs_[job].index, c, false, 0);
         finished_[job] = 1;
         ++n;
+      } else {
+        ++misfits;
       }
     for (auto& [job, column] : preloaded.columns)
       if (job < jobs_.size() && jobs_[job].kind == JobKind::kStaticColumn &&
           column.points.size() == spec_.pitch_rad.size() && !finished_[job]) {
-        record_column(jobs_[job].index, std::move(column.points), std::move(column.message), false);
+        record_column(jobs_[job].index, std::move(column.points), std::move(column.message), false, 0);
         finished_[job] = 1;
         ++n;
+      } else {
+        ++misfits;
       }
+    if (misfits > 0)
+      notices << "tailsweep: " << misfits << " journal record(s) do not fit the spec (job, design or size out of "
+              << "range): dropped, their jobs run again\n";
     done_ = n;
     return n;
   }
@@ -172,37 +236,41 @@ class Execution {
   }
 
  private:
-  void start_progress(const RunOptions& options) {
+  void start_progress(const RunOptions& options, int threads) {
     std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
     const bool tty = options.progress_stream == nullptr && is_terminal(2);
     const std::size_t n_cases = jobs_.cases().size(), n_columns = jobs_.columns().size();
-    // Static-only sweeps count trim points, mixed ones count jobs.
-    progress_.emplace(err, n_cases ? "jobs" : "points", n_cases ? jobs_.size() : spec_.point_count(), tty,
+    // Static-only sweeps count trim points, mixed ones jobs of each kind
+    // (the ETA weights each kind by its measured cost).
+    std::vector<ProgressKind> kinds;
+    if (n_cases) kinds.push_back({"transitions", n_cases});
+    if (n_columns) kinds.push_back({n_cases ? "static" : "points", n_cases ? n_columns : spec_.point_count()});
+    progress_.emplace(err, n_cases ? "jobs" : "points", std::move(kinds), threads, tty,
                       std::chrono::milliseconds(tty ? 200 : 5000));
-    if (n_cases && n_columns)
-      progress_->set_detail([this, n_cases, n_columns] {
-        return "transitions " + std::to_string(tally_.cases_done()) + "/" + std::to_string(n_cases) + ", static " +
-               std::to_string(tally_.columns_done()) + "/" + std::to_string(n_columns);
-      });
   }
 
-  void record_case(std::size_t c, const outputs::TransitionCase& out, bool fresh) {
+  void record_case(std::size_t c, const outputs::TransitionCase& out, bool fresh, double busy_s) {
     tally_.record_case(c, out);
     if (fresh) journal_.append_transition(jobs_.case_job(c), out);
     writer_.submit_transition(c, out);
     if (progress_) {
-      progress_->add(1);
+      if (fresh) progress_->add(0, 1, busy_s);
+      else progress_->add_reloaded(0, 1);
       if (out.result.status != engine::TransitionStatus::kConverged) progress_->add_failed(1);
     }
   }
 
-  void record_column(std::size_t k, std::vector<engine::TrimPoint> column, std::string message, bool fresh) {
+  void record_column(std::size_t k, std::vector<engine::TrimPoint> column, std::string message, bool fresh,
+                     double busy_s) {
     if (fresh) journal_.append_column(jobs_.column_job(k), column, message);
     const std::int64_t errors = tally_.record_column(k, column, std::move(message));
     const ColumnRow row = jobs_.columns()[k];
     writer_.submit_static_column(row.design, row.airspeed, std::move(column));
     if (progress_) {
-      progress_->add(jobs_.cases().empty() ? spec_.pitch_rad.size() : 1);
+      const std::size_t kind = jobs_.cases().empty() ? 0 : 1;
+      const std::uint64_t units = jobs_.cases().empty() ? spec_.pitch_rad.size() : 1;
+      if (fresh) progress_->add(kind, units, busy_s);
+      else progress_->add_reloaded(kind, units);
       if (errors > 0) progress_->add_failed(static_cast<std::uint64_t>(errors));
     }
   }
@@ -212,13 +280,14 @@ class Execution {
     const TransitionCaseSpec& cs = spec_.transitions[row.transition];
     outputs::TransitionCase out{row.design, cs.options.objective, cs.options.actuator, cs.options.initial,
                                 cs.target_value, {}};
+    const auto t_job = std::chrono::steady_clock::now();
     try {
       out.result = engine::solve_transition(vehicles_[row.design], cs.options);
     } catch (const std::exception& e) {
       out.result.status = engine::TransitionStatus::kError;
       out.result.message = e.what();
     }
-    record_case(c, out, true);
+    record_case(c, out, true, seconds_since(t_job));
   }
 
   void run_column(std::size_t k) {
@@ -228,6 +297,7 @@ class Execution {
     std::string message;
     const std::string where = "design " + std::to_string(row.design) + ", airspeed " +
                               std::to_string(spec_.airspeed_mps[row.airspeed]) + " m/s: ";
+    const auto t_job = std::chrono::steady_clock::now();
     try {
       column = engine::trim_airspeed_column(vehicles_[row.design], spec_.airspeed_mps[row.airspeed], spec_.pitch_rad,
                                             spec_.trim, static_cast<std::uint64_t>(k) * n_pitch);
@@ -238,7 +308,7 @@ class Execution {
       column = failed_column(n_pitch);
       message = where + e.what();
     }
-    record_column(k, std::move(column), std::move(message), true);
+    record_column(k, std::move(column), std::move(message), true, seconds_since(t_job));
   }
 
   const Spec& spec_;
@@ -260,15 +330,22 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   const auto t0 = std::chrono::steady_clock::now();
   const std::string started = internal::iso_utc_now();
   const std::string part = out_path + ".part";
-  Execution execution(spec, part, options, journal);
-  const std::size_t reloaded = execution.reload(preloaded);
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  Execution execution(spec, part, options, threads, journal);
+  const std::size_t reloaded =
+      execution.reload(preloaded, options.notice_stream ? *options.notice_stream : std::cerr);
   const bool complete = execution.run(threads, options.stop);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RunSummary summary = execution.finish(complete, started, wall_s, threads);
   summary.jobs_reloaded = reloaded;
   summary.path = complete ? out_path : part;
-  if (complete) std::filesystem::rename(part, out_path);
+  if (complete) {
+    namespace fs = std::filesystem;
+    sync_to_disk(part, O_RDONLY);  // the data, before the name says complete
+    fs::rename(part, out_path);
+    sync_to_disk(fs::path(out_path).parent_path().empty() ? "." : fs::path(out_path).parent_path().string(),
+                 O_RDONLY | O_DIRECTORY);  // the rename itself
+  }
   return summary;
 }
 
@@ -277,20 +354,37 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
 std::string journal_path(const std::string& out_path) { return out_path + ".journal"; }
 
 RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options) {
+  check_output_path(out_path, options.create_directory);
+  const internal::OutputLock lock(out_path);
   if (std::filesystem::exists(out_path) && !options.overwrite)
     throw std::invalid_argument("output '" + out_path + "' exists; pass --overwrite to replace it");
-  if (std::filesystem::path(out_path).has_parent_path())
-    std::filesystem::create_directories(std::filesystem::path(out_path).parent_path());
+  const std::string jpath = journal_path(out_path);
+  if (std::filesystem::exists(jpath)) {
+    std::string held;
+    try {
+      const JournalContents old = Journal::read(jpath);
+      held = std::to_string(old.columns.size() + old.transitions.size()) + " finished job(s)";
+    } catch (const std::runtime_error&) {
+      held = "no readable job";
+    }
+    if (!options.overwrite)
+      throw std::invalid_argument("'" + jpath + "' holds " + held + " of an interrupted run; continue it with: " +
+                                  "tailsweep resume " + out_path + " (or pass --overwrite to discard them)");
+    (options.notice_stream ? *options.notice_stream : std::cerr)
+        << "tailsweep: --overwrite: discarding '" << jpath << "' (" << held << " of an interrupted run)\n";
+  }
   RunSummary s;
   {
-    Journal journal(journal_path(out_path), spec.source.dump(), resolved_spec(spec));
-    s = execute(spec, out_path, options, {}, journal);
+    Journal journal(jpath, spec.source.dump(), resolved_spec(spec));
+    s = naming_the_file(out_path, [&] { return execute(spec, out_path, options, {}, journal); });
   }
   if (s.complete) std::filesystem::remove(journal_path(out_path));
   return s;
 }
 
 RunSummary resume_sweep(const std::string& out_path, const RunOptions& options) {
+  check_output_path(out_path, false);
+  const internal::OutputLock lock(out_path);
   const std::string jpath = journal_path(out_path);
   if (!std::filesystem::exists(jpath)) {
     if (std::filesystem::exists(out_path))
@@ -298,12 +392,22 @@ RunSummary resume_sweep(const std::string& out_path, const RunOptions& options) 
     throw std::invalid_argument("no run to resume at '" + out_path + "': neither it nor '" + jpath + "' exists");
   }
   JournalContents contents = Journal::read(jpath);
+  std::ostream& notices = options.notice_stream ? *options.notice_stream : std::cerr;
+  if (contents.dropped_records > 0)
+    notices << "tailsweep: '" << jpath << "': " << contents.dropped_records
+            << " damaged record(s) (checksum or values out of range) dropped; their jobs run again\n";
+  if (contents.discarded_bytes > 0)
+    notices << "tailsweep: '" << jpath << "': a torn last record (" << contents.discarded_bytes
+            << " bytes, the job being written when the run died) dropped; it runs again\n";
+  if (contents.build_id != build_id())
+    notices << "tailsweep: '" << jpath << "' was written by " << contents.build_id << "; resuming with "
+            << build_id() << "\n";
   Spec spec = parse_spec(nlohmann::ordered_json::parse(contents.spec_resolved), SpecOptions{.allow_large = true});
   spec.source = nlohmann::ordered_json::parse(contents.spec_source);
   RunSummary s;
   {
     Journal journal(jpath);  // appends after the last intact record
-    s = execute(spec, out_path, options, std::move(contents), journal);
+    s = naming_the_file(out_path, [&] { return execute(spec, out_path, options, std::move(contents), journal); });
   }
   if (s.complete) std::filesystem::remove(jpath);
   return s;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 
 #include "design_spec.hpp"
 #include "json_checks.hpp"
+#include "tailsweep/model/json_file.hpp"
 #include "tailsweep/model/units.hpp"
 #include "transition_spec.hpp"
 
@@ -27,6 +29,43 @@ using internal::integer;
 using internal::number;
 using internal::path;
 using Json = nlohmann::ordered_json;
+
+/// Most designs, and most transition cases (designs x cases per design).
+constexpr double kMaxDesigns = 1e8, kMaxCases = internal::kMaxTransitionCases;
+
+/// Refuses, before any axis or design is made, a design count, a grid or a
+/// number of transition cases beyond the limits (counted in double: no
+/// overflow). `combine` is read as written; parse_designs checks it.
+void check_sizes(const Json& j, const Json& axes, bool has_static, std::size_t cases_per_design,
+                 const SpecOptions& o) {
+  const std::string combine = j.contains("combine") && j["combine"].is_string() ? j["combine"].get<std::string>() : "";
+  double designs = combine == "zip" ? 0 : 1;
+  for (const auto& [key, value] : axes.items()) {
+    if (key == "airspeed" || key == "pitch") continue;
+    const auto n = static_cast<double>(internal::axis_size(value, "axes." + key));
+    designs = combine == "zip" ? n : combine == "one_at_a_time" ? designs + n : designs * n;
+  }
+  if (designs == 0 || j.contains("sampling")) designs = 1;  // sampling bounds its own count
+  std::ostringstream m;
+  m << std::fixed << std::setprecision(0);
+  if (designs > kMaxDesigns) {
+    m << "the design axes give " << designs << " designs, more than " << kMaxDesigns;
+    fail("axes", m.str());
+  }
+  if (designs * static_cast<double>(cases_per_design) > kMaxCases) {
+    m << designs * static_cast<double>(cases_per_design) << " transition cases (" << designs << " design(s) x "
+      << cases_per_design << "), more than " << kMaxCases;
+    fail("transitions", m.str());
+  }
+  if (!has_static) return;
+  const double points = designs * static_cast<double>(internal::axis_size(axes["airspeed"], "axes.airspeed")) *
+                        static_cast<double>(internal::axis_size(axes["pitch"], "axes.pitch"));
+  if (!o.allow_large && points > static_cast<double>(o.max_points)) {
+    m << "the grid has " << points << " points, more than " << o.max_points
+      << "; pass --allow-large to run it anyway";
+    fail("axes", m.str());
+  }
+}
 
 model::Vehicle parse_vehicle(const Json& j, const SpecOptions& o) {
   if (!j.is_object()) fail("vehicle", "must be an object: {\"file\": PATH, SYMBOL: VALUE, ...}");
@@ -128,9 +167,11 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   for (const auto& p : model::parameter_table()) allowed.emplace_back(p.key);
   check_keys(axes, "axes", allowed);
   const bool has_static = axes.contains("airspeed") || axes.contains("pitch") || !has_transitions;
-  if (has_static) {
+  if (has_static)
     for (const char* k : {"airspeed", "pitch"})
       if (!axes.contains(k)) fail(std::string("axes.") + k, "missing (the static grid needs airspeed and pitch)");
+  check_sizes(j, axes, has_static, s.transitions.size(), o);
+  if (has_static) {
     s.airspeed_mps = axis_values(axes["airspeed"], "axes.airspeed");
     if (s.airspeed_mps.front() < 0) fail("axes.airspeed", "airspeeds must be >= 0 m/s");
     for (double p : axis_values(axes["pitch"], "axes.pitch")) {
@@ -149,18 +190,14 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
     fail("axes", m.str());
   }
   s.designs = std::visit([&](const auto& g) { return g.generate(s.base_vehicle); }, generator);
+  if (static_cast<double>(s.transition_count()) > kMaxCases)  // random designs times the cases
+    fail("transitions", std::to_string(s.transition_count()) + " transition cases (designs x cases), more than " +
+                            std::to_string(static_cast<long long>(kMaxCases)));
   return s;
 }
 
 Spec load_spec(const std::filesystem::path& file, SpecOptions options) {
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument("spec: cannot open '" + file.string() + "'");
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument("spec: '" + file.string() + "' is not valid JSON: " + e.what());
-  }
+  const Json j = model::read_json_file(file.string(), "spec");
   options.base_dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
   return parse_spec(j, options);
 }

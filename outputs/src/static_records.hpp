@@ -39,7 +39,10 @@ inline constexpr GridVariable<std::uint8_t> kTrimmed{
     [](const TrimPoint& p) -> std::uint8_t { return p.status == engine::TrimStatus::kTrimmed ? 1 : 0; }};
 
 inline constexpr GridVariable<std::int8_t> kStatus{
-    {"status", {"1", "outcome of the trim"}, 0, kGridDims, enum_names<engine::TrimStatus>()},
+    // No _FillValue: unwritten elements read as HDF5's fill 0, the flag
+    // not_run, and a _FillValue would collide with that flag (and make
+    // xarray decode the int8 flags to float).
+    {"status", {"1", "outcome of the trim"}, std::nullopt, kGridDims, enum_names<engine::TrimStatus>()},
     [](const TrimPoint& p) { return static_cast<std::int8_t>(p.status); }};
 
 /// The floating-point grid variables; angles converted from rad to degree.
@@ -71,11 +74,16 @@ inline constexpr Field<double> kVMax{
 inline constexpr Field<std::int32_t> kIntervals{
     "intervals", {"1", "number of trimmable airspeed intervals of the pitch row"}, std::nullopt, kRowDims};
 
-/// The corridor polylines, a CF contiguous ragged array: the boundary of
-/// design d is the boundary_row_size[d] points after those of designs 0..d-1.
+/// The corridor polylines, a contiguous ragged layout: the boundary of
+/// design d is the boundary_row_size[d] points after those of designs
+/// 0..d-1. Not declared a CF ragged array (sample_dimension): that is a
+/// discrete sampling geometry, which needs a featureType of its own, and a
+/// file has one (its trajectories).
 inline constexpr Field<std::int32_t> kBoundaryRowSize{
-    "boundary_row_size", {"1", "number of boundary points of the design"}, std::nullopt, kDesignDim, {},
-    "boundary_point"};
+    "boundary_row_size",
+    {"1", "number of boundary points of the design; design d's follow those of designs 0..d-1"},
+    std::nullopt,
+    kDesignDim};
 inline constexpr Field<std::int32_t> kBoundaryPoint =
     coordinate<std::int32_t>("boundary_point", kBoundaryPointDim, {"1", "index of a boundary point"});
 inline constexpr Field<double> kBoundaryPitch{

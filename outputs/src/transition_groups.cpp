@@ -51,6 +51,7 @@ void write_transition_rows(hid_t file, hid_t group,
   write_row_variable(group, c, r::kObjective, rows);
   write_row_variable(group, c, r::kActuator, rows);
   for (const auto& variable : r::kInitial) write_row_variable(group, c, variable, rows);
+  for (const auto& variable : r::kTarget) write_row_variable(group, c, variable, rows);
   for (const auto& variable : r::kSummary) write_row_variable(group, c, variable, rows);
   write_row_variable(group, c, r::kFeasible, rows);
   write_row_variable(group, c, r::kTailFirst, rows);

@@ -40,8 +40,8 @@ inline constexpr CaseVariable<std::int8_t> kActuator{
      enum_names<model::ActuatorMode>()},
     [](const TransitionCase& c) { return static_cast<std::int8_t>(c.actuator); }};
 
-/// Initial state and target; angles converted from rad to degree.
-inline constexpr std::array<CaseVariable<double>, 7> kInitial{{
+/// Initial state; angles converted from rad to degree.
+inline constexpr std::array<CaseVariable<double>, 6> kInitial{{
     {{"u0", {"m s-1", "initial body-axis velocity u"}, kNaN, kCaseDim},
      [](const TransitionCase& c) { return c.initial[model::kU]; }},
     {{"w0", {"m s-1", "initial body-axis velocity w"}, kNaN, kCaseDim},
@@ -54,13 +54,19 @@ inline constexpr std::array<CaseVariable<double>, 7> kInitial{{
      [](const TransitionCase& c) { return c.initial[model::kZ]; }},
     {{"theta0", {"degree", "initial pitch angle theta (0: hover, -90 degree: level flight)"}, kNaN, kCaseDim},
      [](const TransitionCase& c) { return model::rad_to_deg(c.initial[model::kTheta]); }},
-    {{"target",
-      {"1",
-       "target of the objective: final airspeed in m s-1 (forward_J1, forward_J2, "
-       "forward_flight), climb speed w_f in m s-1, < 0 climbs (hover_climb), altitude gain in m "
-       "(forward_J3); not used by backward_J1..J3"},
+}};
+
+/// The objective's target, split by its unit: a speed or an altitude gain.
+inline constexpr std::array<CaseVariable<double>, 2> kTarget{{
+    {{"target_speed",
+      {"m s-1",
+       "target speed of the objective: final airspeed (forward_J1, forward_J2, forward_flight) or climb "
+       "speed w_f, < 0 climbs (hover_climb); NaN for the other objectives"},
       kNaN, kCaseDim},
-     [](const TransitionCase& c) { return c.target_value; }},
+     [](const TransitionCase& c) { return c.objective == engine::Objective::kForwardJ3 ? kNaN : c.target_value; }},
+    {{"target_altitude_gain", {"m", "target altitude gain of forward_J3; NaN for the other objectives"}, kNaN,
+      kCaseDim},
+     [](const TransitionCase& c) { return c.objective == engine::Objective::kForwardJ3 ? c.target_value : kNaN; }},
 }};
 
 /// Summary of the optimised transition; angles converted from rad to degree.
@@ -92,7 +98,9 @@ inline constexpr CaseVariable<std::uint8_t> kTailFirst{
     [](const TransitionCase& c) -> std::uint8_t { return c.result.tail_first ? 1 : 0; }};
 
 inline constexpr CaseVariable<std::int8_t> kStatus{
-    {"status", {"1", "outcome of the transition optimisation"}, 0, kCaseDim, enum_names<engine::TransitionStatus>()},
+    // No _FillValue: unwritten rows read 0, the flag not_run.
+    {"status", {"1", "outcome of the transition optimisation"}, std::nullopt, kCaseDim,
+     enum_names<engine::TransitionStatus>()},
     [](const TransitionCase& c) { return static_cast<std::int8_t>(c.result.status); }};
 
 /// -1 (no message) is written for every case without one; no _FillValue.
@@ -122,7 +130,7 @@ inline constexpr Field<double> kThrustCommands{
     "thrust_cmd_k", {"N", "total thrust command of each interval"}, kNaN, kCommandDims};
 
 /// Every variable of /transitions, in the order written.
-inline constexpr std::tuple kAll{&kCase,     &kDesign, &kObjective, &kActuator, &kInitial,
+inline constexpr std::tuple kAll{&kCase,     &kDesign, &kObjective, &kActuator, &kInitial, &kTarget,
                                  &kSummary,  &kFeasible, &kTailFirst, &kStatus, &kMessageId,
                                  &kCounts,   &kCost,   &kInterval,  &kElevonCommands, &kThrustCommands};
 

@@ -43,6 +43,7 @@ set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPER
 
 # The conceptual study end to end: one-at-a-time designs, transitions, figure.
 set(_examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
+file(MAKE_DIRECTORY ${_examples})  # an explicit -o never creates its folder
 set(_concept ${_examples}/conceptual-study.h5)
 add_test(NAME tools.conceptual_study_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/conceptual-study.json -o ${_concept} --overwrite -q)
@@ -75,7 +76,7 @@ set_tests_properties(tools.info_summarises_a_file PROPERTIES FIXTURES_REQUIRED t
                      PASS_REGULAR_EXPRESSION "small.h5: complete.*static: 2 design\\(s\\) x 23 pitch x 27 airspeed; .*trimmed")
 add_test(NAME tools.info_explains_a_file_that_is_not_hdf5 COMMAND tailsweep info ${_data}/bad-spec.json)
 set_tests_properties(tools.info_explains_a_file_that_is_not_hdf5 PROPERTIES
-                     PASS_REGULAR_EXPRESSION "tailsweep: error: H5Fopen .* Not an HDF5 file")
+                     PASS_REGULAR_EXPRESSION "tailsweep: error: .*bad-spec.json. is not an HDF5 file\n$")
 
 # Crash safety: kill -9 at random moments, resume, identical datasets.
 add_test(NAME tools.kill_9_then_resume_gives_identical_datasets
@@ -85,6 +86,13 @@ set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIE
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")
+
+# Safety of the command line: usage errors, output paths, bad input, two
+# writers, SIGHUP, the journal of an interrupted run.
+add_test(NAME tools.cli_refuses_careless_use_safely
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_safety_test.sh $<TARGET_FILE:tailsweep>
+                 ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/cli-safety)
+set_tests_properties(tools.cli_refuses_careless_use_safely PROPERTIES TIMEOUT 300)
 
 # No result changes: every example's datasets against the digests written by
 # `example_digests.py write` (README, "Tests"). The conceptual study and
@@ -103,6 +111,12 @@ add_test(NAME tools.examples_match_their_digests
                  ${_examples}/paper-backward.h5 ${_examples}/paper-hover.h5 ${_concept} ${_svd})
 set_tests_properties(tools.examples_match_their_digests PROPERTIES FIXTURES_REQUIRED "${_example_fixtures}"
                      PASS_REGULAR_EXPRESSION "6 examples identical")
+
+# A full disk: one line, exit 1, no crash, resumable.
+add_test(NAME tools.disk_full_is_one_line_and_resumable
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:tailsweep>
+                 ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/disk-full)
+set_tests_properties(tools.disk_full_is_one_line_and_resumable PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # The record schema is what the docs' tables say.
 add_test(NAME tools.layout_docs_match_the_schema

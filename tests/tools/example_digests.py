@@ -23,7 +23,7 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 RUN_ONLY = {"/provenance/started", "/provenance/finished", "/provenance/wall_s", "/provenance/host",
             "/provenance/threads", "/provenance/build", "/transitions/wall_s"}
-RUN_ONLY_ROOT_ATTRIBUTES = {"created", "source"}
+RUN_ONLY_ROOT_ATTRIBUTES = {"created", "source", "history"}
 REFERENCE_ATTRIBUTES = {"DIMENSION_LIST", "REFERENCE_LIST"}
 
 
