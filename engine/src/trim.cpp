@@ -36,7 +36,10 @@ std::string TrimOptions::validate() const {
   else if (!(alpha_limit_rad > 0 && alpha_limit_rad <= 1.5707963267948966))
     e << "trim.alpha_limit = " << alpha_limit_rad << " rad: must be in (0, 90] deg";
   else if (curve_alpha_samples < 8) e << "trim.curve_alpha_samples = " << curve_alpha_samples << ": must be >= 8";
-  else if (curve_thrust_samples < 3) e << "trim.curve_thrust_samples = " << curve_thrust_samples << ": must be >= 3";
+  else if (curve_thrust_samples < 3 || curve_thrust_samples > 129)
+    e << "trim.curve_thrust_samples = " << curve_thrust_samples << ": must be in [3, 129]";
+  else if (!(curve_tolerance > 0 && curve_tolerance <= 0.1))
+    e << "trim.curve_tolerance = " << curve_tolerance << ": must be in (0, 0.1]";
   else if (paper_max_evaluations < 100) e << "trim.paper_max_evaluations = " << paper_max_evaluations << ": must be >= 100";
   else if (paper_population < 0) e << "trim.paper_population = " << paper_population << ": must be >= 0";
   return e.str();
@@ -46,7 +49,7 @@ std::vector<TrimPoint> trim_airspeed_column(const model::Vehicle& v, double airs
                                             std::span<const double> pitch_rad,
                                             const TrimOptions& options, std::uint64_t point_index0) {
   if (options.method == TrimMethod::kFast)
-    return internal::trim_column_fast(v, airspeed_mps, pitch_rad, options, point_index0);
+    return internal::trim_column_fast(v, airspeed_mps, pitch_rad, options);
   std::vector<TrimPoint> out;
   out.reserve(pitch_rad.size());
   for (std::size_t j = 0; j < pitch_rad.size(); ++j)

@@ -10,7 +10,6 @@ namespace tailsweep::engine::internal {
 
 /// See trim_airspeed_column; method `fast`.
 std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed,
-                                        std::span<const double> pitch, const TrimOptions& o,
-                                        std::uint64_t point_index0);
+                                        std::span<const double> pitch, const TrimOptions& o);
 
 }  // namespace tailsweep::engine::internal

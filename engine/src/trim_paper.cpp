@@ -143,7 +143,9 @@ TrimPoint trim_point_paper(const model::Vehicle& v, double airspeed, double pitc
       }
     }
   }
-  return make_point(v, airspeed, pitch, best, status, iterations);
+  TrimPoint point = make_point(v, airspeed, pitch, best, status, iterations);
+  point.roots = status == TrimStatus::kTrimmed ? 1 : 0;  // the search does not enumerate roots
+  return point;
 }
 
 }  // namespace tailsweep::engine::internal

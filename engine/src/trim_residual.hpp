@@ -14,13 +14,14 @@ namespace tailsweep::engine::internal {
 /// R = [m u_dot, m w_dot, Iyy q_dot] (N, N, N m) at q = 0 for airspeed V
 /// (m/s), pitch (rad), alpha_out (rad), elevon (rad) and throttle s in [0, 1]
 /// of the thrust limit at axial inflow V cos(alpha_out) (docs/model.md 5).
-template <class S>
-std::array<S, 3> trim_residual_t(const model::Vehicle& v, double airspeed, double pitch,
+/// The airspeed is a double or the scalar S (derivatives in V).
+template <class S, class A>
+std::array<S, 3> trim_residual_t(const model::Vehicle& v, const A& airspeed, double pitch,
                                  const S& alpha, const S& elevon, const S& throttle) {
   using std::cos;
   using std::sin;
-  const S u = airspeed * sin(alpha);
-  const S w = -airspeed * cos(alpha);
+  const S u = S(airspeed * sin(alpha));
+  const S w = S(-airspeed * cos(alpha));
   const S thrust = throttle * model::thrust_limit(v, S(-w));
   const model::AeroLoads<S> a = model::aero_loads(v, u, w, S(0.0), thrust, elevon);
   const double weight = v.m * model::kGravity;

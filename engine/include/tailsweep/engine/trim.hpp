@@ -17,8 +17,9 @@ namespace tailsweep::engine {
 enum class TrimStatus : std::int8_t {
   kNotRun = 0,
   kTrimmed = 1,    ///< a root with J < trim.polish_tolerance was found
-  kNoTrim = 2,     ///< the best residual found exceeds no_trim_threshold
-  kUndecided = 3,  ///< every retry ended between the two thresholds
+  kNoTrim = 2,     ///< fast: the feasible trim curve does not reach the pitch;
+                   ///< paper: the best residual found exceeds no_trim_threshold
+  kUndecided = 3,  ///< paper only: every retry ended between the two thresholds
   kError = 4,      ///< numerical failure (NaN) or exception
 };
 
@@ -26,7 +27,8 @@ const char* to_string(TrimStatus s);
 
 /// Global search used by a trim.
 enum class TrimMethod : std::uint8_t {
-  kFast = 0,   ///< per-airspeed trace of the trim curve + damped Newton (default)
+  kFast = 0,   ///< per-airspeed adaptive trace of the trim curve + damped Newton (default);
+               ///< decides every point exactly
   kPaper = 1,  ///< evolutionary global search (NLopt) + damped Newton, as the paper
 };
 
@@ -45,8 +47,10 @@ struct TrimOptions {
   double elevon_limit_rad = 0.4363323129985824;  ///< |de| bound, 25 deg
   double alpha_limit_rad = 1.5707963267948966;   ///< |alpha_out| bound, 90 deg
   // fast method
-  int curve_alpha_samples = 121;     ///< alpha_out samples of the trim curve, >= 8
-  int curve_thrust_samples = 17;     ///< throttle samples bracketing its roots, >= 3
+  int curve_alpha_samples = 41;      ///< initial alpha_out samples of the trim curve, >= 8
+  int curve_thrust_samples = 9;      ///< throttle samples bracketing its roots, in [3, 129]
+  double curve_tolerance = 1e-2;     ///< alpha cells are halved until pitch (rad), elevon (rad)
+                                     ///< and throttle are linear within this
   // paper method
   int paper_max_evaluations = 4000;  ///< residual evaluations per global search
   int paper_population = 200;        ///< evolution-strategy population, 0: NLopt's default
@@ -63,7 +67,10 @@ struct TrimPoint {
   double elevon = 0;       ///< elevon deflection, rad
   double thrust = 0;       ///< total thrust, N
   double flight_path = 0;  ///< gamma = theta + pi/2 - alpha_out, rad
-  double residual = 0;     ///< J = |R|^2 at the stored values, N^2
+  double residual = 0;     ///< J = |R|^2 at the stored values, N^2; for a point that does
+                           ///< not trim, the smallest J found (how far it is from trimming)
+  std::int32_t roots = 0;  ///< distinct trims found (fast: every root on the curve;
+                           ///< paper: 1 where it trims)
   std::int32_t iterations = 0;  ///< damped-Newton iterations, summed over all starts
   TrimStatus status = TrimStatus::kNotRun;
 };
@@ -89,7 +96,8 @@ void trim_residual_jacobian(const model::Vehicle& v, double airspeed_mps, double
 /// per pitch, in order. `point_index0` is the global index of the first
 /// point, used only to derive per-point random seeds. Never throws for an
 /// expected outcome; each point carries its status. The stored root is the
-/// one with the smallest |alpha_out| that the method finds (attached flow).
+/// one with the smallest |alpha_out| that the method finds (attached flow);
+/// `fast` finds every root.
 std::vector<TrimPoint> trim_airspeed_column(const model::Vehicle& v, double airspeed_mps,
                                             std::span<const double> pitch_rad,
                                             const TrimOptions& options,

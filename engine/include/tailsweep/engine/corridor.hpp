@@ -1,0 +1,47 @@
+// The static transition corridor as exact curves: for a pitch row, the
+// trimmable airspeed intervals, each end solved on the trim equations with
+// the limiting constraint active (thrust, elevon or alpha_out bound) or,
+// at a fold of the trim curve, located by bisection on the trim of the
+// neighbouring root.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tailsweep/engine/trim.hpp"
+
+namespace tailsweep::engine {
+
+/// Ends are found to this airspeed tolerance, m/s.
+inline constexpr double kCorridorTolerance = 1e-6;
+
+/// A trimmable airspeed interval of one pitch row, m/s.
+struct AirspeedInterval {
+  double lo = 0;
+  double hi = 0;
+};
+
+/// The airspeed (m/s) where the trims of `pitch_rad` end between
+/// `inside` (trims) and `outside` (does not), within kCorridorTolerance.
+/// Uses the `fast` method's decision whatever `options.method` says.
+double interval_end(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
+                    double outside);
+
+/// The trimmable intervals of one pitch row from its classification
+/// `trimmed` at the ascending airspeeds `airspeed_mps`: each run of trimmed
+/// airspeeds, its ends refined by interval_end towards the neighbouring
+/// untrimmed airspeeds; a run that reaches the first or last airspeed ends
+/// there (the corridor is clipped to the airspeed axis).
+std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimOptions& options, double pitch_rad,
+                                            std::span<const double> airspeed_mps,
+                                            std::span<const std::uint8_t> trimmed);
+
+/// Classification of `pitch_rad` (every row) at one airspeed from the
+/// feasible part of its trim curve alone, without a trim per point:
+/// out[p] = 1 if the curve reaches pitch_rad[p]. The scan of a
+/// corridor-only run; its ends are then refined by row_intervals.
+std::vector<std::uint8_t> reachable_pitches(const model::Vehicle& v, const TrimOptions& options,
+                                            double airspeed_mps, std::span<const double> pitch_rad);
+
+}  // namespace tailsweep::engine
