@@ -28,13 +28,15 @@ def main():
     trimmed = st.trimmed.values[d].astype(float)
     names = t.objective.attrs["flag_meanings"].split()
     start = np.concatenate([[0], np.cumsum(tr.row_size.values)])
-    row = np.concatenate([[0], np.cumsum(st.boundary_row_size.values)])
+    ring = np.concatenate([[0], np.cumsum(st.boundary_ring_size.values)])
 
     fig, ax = plt.subplots(figsize=(11, 8))
     V, P = st.airspeed.values, st.pitch.values
     ax.pcolormesh(V, P, np.where(trimmed > 0, 1.0, np.nan), cmap="Greys", vmin=0, vmax=2.5, shading="nearest")
-    ax.plot(st.boundary_airspeed.values[row[d]:row[d + 1]], st.boundary_pitch.values[row[d]:row[d + 1]],
-            color="tab:orange", lw=2.5, label="static envelope boundary")
+    rings = np.flatnonzero(st.boundary_ring_design.values == d)
+    for r in rings:
+        ax.plot(st.boundary_airspeed.values[ring[r]:ring[r + 1]], st.boundary_pitch.values[ring[r]:ring[r + 1]],
+                color="tab:orange", lw=2.5, label="static envelope boundary" if r == rings[0] else None)
     colors = dict(zip(sorted(set(names)), plt.cm.tab10.colors))
     seen = set()
     for c in range(t.sizes["case"]):
@@ -63,7 +65,7 @@ def main():
     for name in sorted(set(names[int(o)] for o in t.objective.values[mine])):
         sel = mine & (np.array([names[int(o)] for o in t.objective.values]) == name)
         print(f"{name:12s} cases {sel.sum():3d}  outside fraction median {np.nanmedian(cmp.outside_fraction.values[sel]):.2f}"
-              f"  max excursion median {np.nanmedian(cmp.max_excursion.values[sel]):6.1f} deg"
+              f"  end distance median {np.nanmedian(cmp.end_distance.values[sel]):6.3f} m/s"
               f"  start inside {int(cmp.start_inside.values[sel].sum())}  end inside {int(cmp.end_inside.values[sel].sum())}")
     return 0
 

@@ -61,6 +61,7 @@ def read_design(path, design):
             "trimmed": static["trimmed"][design] == 1,
             "boundary_pitch": static["boundary_pitch"][start:stop],
             "boundary_airspeed": static["boundary_airspeed"][start:stop],
+            "ring_size": static["boundary_ring_size"][()][static["boundary_ring_design"][()] == design],
             "units": {name: text(static[name].attrs["units"]) for name in ("pitch", "airspeed")},
         }
         for name, *_ in MAPPED:
@@ -79,10 +80,14 @@ def _unit_suffix(units):
 
 
 def draw_boundary(ax, data, label=None):
+    """Each closed ring of the design's boundary (outer rings and holes)."""
     n_points = len(data["boundary_pitch"])
-    if n_points:
-        ax.plot(data["boundary_airspeed"], data["boundary_pitch"], color=BOUNDARY_COLOUR, lw=2.2,
-                marker="o" if n_points <= 60 else None, ms=3, label=label, zorder=3)
+    start = 0
+    for size in data["ring_size"].astype(int):
+        ring = slice(start, start + size)
+        ax.plot(data["boundary_airspeed"][ring], data["boundary_pitch"][ring], color=BOUNDARY_COLOUR, lw=2.2,
+                marker="o" if n_points <= 60 else None, ms=3, label=label if start == 0 else None, zorder=3)
+        start += size
 
 
 def label_axes(ax, data):

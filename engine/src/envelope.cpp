@@ -95,20 +95,28 @@ Envelope make_envelope(std::span<const double> pitch, const std::vector<std::vec
       Side s{r, k, false};
       if (visited(s)) continue;
       const std::size_t first = e.boundary_pitch.size();
-      double area2 = 0;  // twice the signed area, airspeed east, pitch north
+      double area = 0;  // of the strips' orthogonal ring in row units: sum of x dy over the sides
       while (!visited(s)) {
         visited(s) = 1;
-        const AirspeedInterval& i = (*ordered[s.row])[s.k];
+        const std::vector<AirspeedInterval>& row = *ordered[s.row];
+        const double x = s.high ? row[s.k].hi : row[s.k].lo;
+        area += s.high ? x : -x;
         e.boundary_pitch.push_back(ordered_pitch[s.row]);
-        e.boundary_airspeed.push_back(s.high ? i.hi : i.lo);
-        s = tracer.next(s);
+        e.boundary_airspeed.push_back(x);
+        const Side t = tracer.next(s);
+        if (t.row == s.row && t.k != s.k) {
+          // Across a gap of the row, half-way to the row that bridges it:
+          // a vertex there keeps the gap (a notch or a hole) outside.
+          const std::size_t bridge = s.high ? s.row + 1 : s.row - 1;
+          e.boundary_pitch.push_back(0.5 * (ordered_pitch[s.row] + ordered_pitch[bridge]));
+          e.boundary_airspeed.push_back(0.5 * (x + (t.high ? row[t.k].hi : row[t.k].lo)));
+        }
+        s = t;
       }
       e.boundary_pitch.push_back(e.boundary_pitch[first]);
       e.boundary_airspeed.push_back(e.boundary_airspeed[first]);
-      for (std::size_t q = first; q + 1 < e.boundary_pitch.size(); ++q)
-        area2 += e.boundary_airspeed[q] * e.boundary_pitch[q + 1] - e.boundary_airspeed[q + 1] * e.boundary_pitch[q];
       e.ring_size.push_back(static_cast<std::int32_t>(e.boundary_pitch.size() - first));
-      e.ring_hole.push_back(area2 < 0 ? 1 : 0);
+      e.ring_hole.push_back(area < 0 ? 1 : 0);
     }
   return e;
 }

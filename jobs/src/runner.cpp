@@ -15,11 +15,13 @@
 #include <utility>
 #include <vector>
 
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "build_info.hpp"
 #include "tailsweep/engine/comparison.hpp"
+#include "tailsweep/engine/corridor.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/jobs/journal.hpp"
@@ -94,6 +96,30 @@ std::string resolved_spec(const Spec& spec) {
   nlohmann::ordered_json j = spec.source;
   j["vehicle"] = model::vehicle_to_json(spec.base_vehicle);
   return j.dump();
+}
+
+/// The trimmable intervals of every design's pitch rows ([design][pitch]),
+/// from the classified grid `trimmed[d][p * n_air + a]`, refined to exact
+/// ends in parallel on `arena`. Airspeeds in increasing order.
+std::vector<std::vector<std::vector<engine::AirspeedInterval>>> corridor_rows(
+    const Spec& spec, const std::vector<model::Vehicle>& vehicles,
+    const std::vector<std::vector<std::uint8_t>>& trimmed, tbb::task_arena& arena) {
+  const std::size_t n_air = spec.airspeed_mps.size();
+  const std::size_t n_pitch = spec.pitch_rad.size();
+  const bool ascending = n_air < 2 || spec.airspeed_mps[1] > spec.airspeed_mps[0];
+  std::vector<double> airspeed(spec.airspeed_mps);
+  if (!ascending) std::reverse(airspeed.begin(), airspeed.end());
+  std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows(
+      vehicles.size(), std::vector<std::vector<engine::AirspeedInterval>>(n_pitch));
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, vehicles.size() * n_pitch, [&](std::size_t job) {
+      const std::size_t d = job / n_pitch, p = job % n_pitch;
+      std::vector<std::uint8_t> row(trimmed[d].begin() + p * n_air, trimmed[d].begin() + (p + 1) * n_air);
+      if (!ascending) std::reverse(row.begin(), row.end());
+      rows[d][p] = engine::row_intervals(vehicles[d], spec.trim, spec.pitch_rad[p], airspeed, row);
+    });
+  });
+  return rows;
 }
 
 /// Runs every job of `spec` not in `preloaded` (which a resume reloaded from
@@ -252,13 +278,17 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   progress.reset();
   journal.sync();
 
-  for (std::size_t d = 0; d < n_design && n_static && complete; ++d)
-    writer.submit_envelope(d, engine::extract_envelope(trimmed[d], axes.pitch_deg, spec.airspeed_mps));
+  // The corridor: every pitch row's trimmable intervals, ends solved exactly (rows in parallel).
+  std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows;
+  if (n_static && complete) {
+    rows = corridor_rows(spec, vehicles, trimmed, arena);
+    for (std::size_t d = 0; d < n_design; ++d) writer.submit_envelope(d, engine::make_envelope(axes.pitch_deg, rows[d]));
+  }
   for (std::size_t c = 0; c < paths.size() && complete; ++c) {
     if (paths[c].first.empty()) continue;  // the case failed before it had a trajectory
     const std::size_t d = c / spec.transitions.size();
-    writer.submit_comparison(c, engine::compare_with_envelope(paths[c].first, paths[c].second, trimmed[d],
-                                                              spec.pitch_rad, spec.airspeed_mps));
+    writer.submit_comparison(c, engine::compare_with_envelope(vehicles[d], spec.trim, paths[c].first, paths[c].second,
+                                                              spec.pitch_rad, rows[d]));
   }
 
   RunSummary summary;

@@ -5,7 +5,6 @@
 #include <array>
 #include <string_view>
 
-#include "tailsweep/model/units.hpp"
 #include "variables.hpp"
 
 namespace tailsweep::outputs::internal {
@@ -24,11 +23,13 @@ constexpr std::array<ComparisonVariable<std::uint8_t>, 2> kInside{{
 constexpr std::array<std::uint8_t, 2> kInsideFlagValues{0, 1};
 constexpr std::string_view kInsideFlagMeanings = "outside inside";
 
-constexpr std::array<ComparisonVariable<double>, 2> kMeasures{{
+constexpr std::array<ComparisonVariable<double>, 3> kMeasures{{
     {"outside_fraction", {"1", "share of trajectory samples outside the static envelope of the design"}, kNaN,
      [](const Comparison& c) { return c.outside_fraction; }},
-    {"max_excursion", {"degree", "largest pitch distance from a sample outside to the nearest trimmable pitch at its airspeed"},
-     kNaN, [](const Comparison& c) { return model::rad_to_deg(c.max_excursion); }},
+    {"end_distance", {"m s-1", "airspeed distance from the last sample to the static envelope at its pitch (0: inside)"},
+     kNaN, [](const Comparison& c) { return c.end_distance; }},
+    {"max_distance", {"m s-1", "largest airspeed distance of a sample to the static envelope at its pitch"},
+     kNaN, [](const Comparison& c) { return c.max_distance; }},
 }};
 
 }  // namespace

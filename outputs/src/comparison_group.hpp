@@ -12,8 +12,8 @@
 namespace tailsweep::outputs::internal {
 
 /// Creates /comparison under `file` with dimension `case` and, per case,
-/// start_inside, end_inside (flags), outside_fraction and max_excursion
-/// (degree). Cases without a comparison get the fill values.
+/// start_inside, end_inside (flags), outside_fraction, end_distance and
+/// max_distance (m/s). Cases without a comparison get the fill values.
 void write_comparison(hid_t file, const std::vector<std::optional<engine::Comparison>>& rows);
 
 }  // namespace tailsweep::outputs::internal

@@ -66,7 +66,7 @@ constexpr std::array<GridVariable<double>, 6> kFloatGrid{{
      [](const TrimPoint& p) { return p.thrust; }},
     {"flight_path", {"degree", "flight-path angle gamma = theta + 90 degree - alpha_out"}, kNaN,
      [](const TrimPoint& p) { return model::rad_to_deg(p.flight_path); }},
-    {"residual", {"N2", "trim residual J = |R|^2 at the stored point"}, kNaN,
+    {"residual", {"N2", "trim residual J = |R|^2 at the stored trim; where none, the smallest J found"}, kNaN,
      [](const TrimPoint& p) { return p.residual; }},
 }};
 
@@ -74,7 +74,11 @@ constexpr GridVariable<std::int32_t> kIterations{
     "iterations", {"1", "damped-Newton iterations, summed over all starts"}, std::nullopt,
     [](const TrimPoint& p) { return p.iterations; }};
 
-static_assert(kGridVariables == 3 + kFloatGrid.size());
+constexpr GridVariable<std::int32_t> kRoots{
+    "roots", {"1", "number of distinct trims of the point (the stored one: smallest |alpha_out|)"}, std::nullopt,
+    [](const TrimPoint& p) { return p.roots; }};
+
+static_assert(kGridVariables == 4 + kFloatGrid.size());
 
 void validate_axis(std::span<const double> axis, const char* field) {
   if (axis.empty()) throw std::invalid_argument(std::string(field) + " is empty");
@@ -134,6 +138,7 @@ void StaticGroup::for_each_grid_variable(Fn&& fn) {
   fn(1, status_.id(), kStatus);
   for (std::size_t i = 0; i < kFloatGrid.size(); ++i) fn(2 + i, float_grid_[i].id(), kFloatGrid[i]);
   fn(2 + kFloatGrid.size(), iterations_.id(), kIterations);
+  fn(3 + kFloatGrid.size(), roots_.id(), kRoots);
 }
 
 StaticGroup::StaticGroup(hid_t file, std::size_t n_designs, const StaticAxes& axes)
@@ -163,6 +168,7 @@ StaticGroup::StaticGroup(hid_t file, std::size_t n_designs, const StaticAxes& ax
   set_flags<std::int8_t>(status_.id(), kStatusFlagValues, kStatusFlagMeanings);
   for (std::size_t i = 0; i < kFloatGrid.size(); ++i) float_grid_[i] = grid_variable(kFloatGrid[i]);
   iterations_ = grid_variable(kIterations);
+  roots_ = grid_variable(kRoots);
 
   v_min_ = create_variable<double>(group_.id(), "v_min", {design_.id(), pitch.id()},
                                    {"m s-1", "lowest trimmable airspeed of the pitch row"}, kNaN);
@@ -225,11 +231,15 @@ void StaticGroup::flush_incomplete_blocks() {
 
 void StaticGroup::write_envelopes(
     const std::vector<std::optional<engine::Envelope>>& envelopes) {
-  // Envelopes come from engine::extract_envelope over the StaticAxes grid, so
-  // their pitch is already in degree (the grid's unit): no conversion here.
+  // Envelopes are made over the StaticAxes pitch rows, so their pitch is
+  // already in degree (the grid's unit): no conversion here.
   std::vector<std::int32_t> row_size(n_designs_, 0);
-  std::vector<double> boundary_pitch;
-  std::vector<double> boundary_airspeed;
+  std::vector<double> interval_lo, interval_hi;
+  std::vector<double> boundary_pitch, boundary_airspeed;
+  std::vector<std::int32_t> ring_size, ring_design;
+  std::vector<std::uint8_t> ring_hole;
+  std::vector<std::int32_t> intervals(n_designs_ * n_pitch_, 0);  // designs never submitted: 0
+  const auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
   for (std::size_t d = 0; d < n_designs_; ++d) {
     if (!envelopes[d]) continue;  // v_min, v_max stay NaN, intervals 0
     const engine::Envelope& envelope = *envelopes[d];
@@ -237,16 +247,33 @@ void StaticGroup::write_envelopes(
     const std::array<hsize_t, 2> extent{1, n_pitch_};
     write_hyperslab<double>(v_min_.id(), start, extent, envelope.v_min);
     write_hyperslab<double>(v_max_.id(), start, extent, envelope.v_max);
-    write_hyperslab<std::int32_t>(intervals_.id(), start, extent, envelope.intervals);
+    std::copy(envelope.intervals.begin(), envelope.intervals.end(), intervals.begin() + d * n_pitch_);
+    append(interval_lo, envelope.interval_lo);
+    append(interval_hi, envelope.interval_hi);
     row_size[d] = static_cast<std::int32_t>(envelope.boundary_pitch.size());
-    boundary_pitch.insert(boundary_pitch.end(), envelope.boundary_pitch.begin(),
-                          envelope.boundary_pitch.end());
-    boundary_airspeed.insert(boundary_airspeed.end(), envelope.boundary_airspeed.begin(),
-                             envelope.boundary_airspeed.end());
+    append(boundary_pitch, envelope.boundary_pitch);
+    append(boundary_airspeed, envelope.boundary_airspeed);
+    append(ring_size, envelope.ring_size);
+    append(ring_hole, envelope.ring_hole);
+    ring_design.insert(ring_design.end(), envelope.ring_size.size(), static_cast<std::int32_t>(d));
   }
+  write_dataset<std::int32_t>(intervals_.id(), intervals);
 
-  // CF contiguous ragged array: the boundary of design d is the row_size[d]
-  // points after those of designs 0..d-1.
+  // CF contiguous ragged array: the intervals of (design d, pitch row p)
+  // are the intervals[d, p] after those of the rows before it, row-major.
+  set_attribute(intervals_.id(), "sample_dimension", "interval");
+  Handle interval = create_coordinate<std::int32_t>(group_.id(), "interval", indices(interval_lo.size()),
+                                                    {"1", "index of a trimmable airspeed interval"});
+  Handle lo = create_variable<double>(group_.id(), "interval_lo", {interval.id()},
+                                      {"m s-1", "lowest airspeed of a trimmable interval of a pitch row"}, kNaN);
+  write_dataset<double>(lo.id(), interval_lo);
+  Handle hi = create_variable<double>(group_.id(), "interval_hi", {interval.id()},
+                                      {"m s-1", "highest airspeed of a trimmable interval of a pitch row"}, kNaN);
+  write_dataset<double>(hi.id(), interval_hi);
+
+  // CF contiguous ragged arrays: the boundary of design d is the
+  // row_size[d] points after those of designs 0..d-1, made of its rings
+  // (ring_size points each, in order).
   Handle rows = create_variable<std::int32_t>(group_.id(), "boundary_row_size",
                                               {design_.id()},
                                               {"1", "number of boundary points of the design"},
@@ -258,12 +285,27 @@ void StaticGroup::write_envelopes(
                                                  {"1", "index of a boundary point"});
   Handle pitch = create_variable<double>(
       group_.id(), "boundary_pitch", {point.id()},
-      {"degree", "pitch of the envelope boundary, a closed polyline per design"}, kNaN);
+      {"degree", "pitch of the envelope boundary, closed rings per design"}, kNaN);
   write_dataset<double>(pitch.id(), boundary_pitch);
   Handle airspeed = create_variable<double>(
       group_.id(), "boundary_airspeed", {point.id()},
-      {"m s-1", "airspeed of the envelope boundary, a closed polyline per design"}, kNaN);
+      {"m s-1", "airspeed of the envelope boundary, closed rings per design"}, kNaN);
   write_dataset<double>(airspeed.id(), boundary_airspeed);
+  Handle ring = create_coordinate<std::int32_t>(group_.id(), "boundary_ring", indices(ring_size.size()),
+                                                {"1", "index of a closed boundary ring"});
+  Handle sizes = create_variable<std::int32_t>(group_.id(), "boundary_ring_size", {ring.id()},
+                                               {"1", "points of the ring, the closing point included"},
+                                               std::nullopt);
+  set_attribute(sizes.id(), "sample_dimension", "boundary_point");
+  write_dataset<std::int32_t>(sizes.id(), ring_size);
+  Handle owner = create_variable<std::int32_t>(group_.id(), "boundary_ring_design", {ring.id()},
+                                               {"1", "design whose boundary the ring belongs to"}, std::nullopt);
+  write_dataset<std::int32_t>(owner.id(), ring_design);
+  Handle hole = create_variable<std::uint8_t>(group_.id(), "boundary_ring_hole", {ring.id()},
+                                              {"1", "the ring bounds an untrimmable hole of its region (1)"},
+                                              std::nullopt);
+  set_flags<std::uint8_t>(hole.id(), kTrimmedFlagValues, "outer hole");
+  write_dataset<std::uint8_t>(hole.id(), ring_hole);
 }
 
 }  // namespace tailsweep::outputs::internal

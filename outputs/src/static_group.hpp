@@ -22,7 +22,7 @@
 namespace tailsweep::outputs::internal {
 
 /// Number of [design, pitch, airspeed] variables.
-constexpr std::size_t kGridVariables = 9;
+constexpr std::size_t kGridVariables = 10;
 
 /// One column of the static grid: every pitch at one design and airspeed.
 struct Column {
@@ -59,8 +59,10 @@ class StaticGroup {
   /// completed (an interrupted or partial run), column by column.
   void flush_incomplete_blocks();
   /// At finish(): writes v_min, v_max, intervals of every submitted design
-  /// (`envelopes[d]`, pitch in degree, airspeed m/s) and the boundaries as
-  /// the CF contiguous ragged arrays boundary_pitch, boundary_airspeed.
+  /// (`envelopes[d]`, pitch in degree, airspeed m/s), the intervals as the
+  /// CF contiguous ragged arrays interval_lo, interval_hi, and the
+  /// boundaries as boundary_pitch, boundary_airspeed, made of closed rings
+  /// (boundary_ring_size, boundary_ring_design, boundary_ring_hole).
   void write_envelopes(const std::vector<std::optional<engine::Envelope>>& envelopes);
 
  private:
@@ -88,8 +90,9 @@ class StaticGroup {
   Handle design_;  // the design coordinate of /static
   Handle trimmed_;
   Handle status_;
-  std::array<Handle, kGridVariables - 3> float_grid_;
+  std::array<Handle, kGridVariables - 4> float_grid_;
   Handle iterations_;
+  Handle roots_;
   Handle v_min_;
   Handle v_max_;
   Handle intervals_;

@@ -17,6 +17,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -232,13 +233,21 @@ void SweepWriter::submit_static_column(std::size_t design, std::size_t airspeed_
 
 void SweepWriter::submit_envelope(std::size_t design, engine::Envelope envelope) {
   const std::size_t n_pitch = impl_->n_pitch_;
+  const auto total = [](const std::vector<std::int32_t>& counts) {
+    return static_cast<std::size_t>(std::accumulate(counts.begin(), counts.end(), std::int64_t{0}));
+  };
   if (design >= impl_->n_designs_ || envelope.v_min.size() != n_pitch ||
       envelope.v_max.size() != n_pitch || envelope.intervals.size() != n_pitch ||
-      envelope.boundary_pitch.size() != envelope.boundary_airspeed.size()) {
+      envelope.interval_lo.size() != total(envelope.intervals) ||
+      envelope.interval_hi.size() != envelope.interval_lo.size() ||
+      envelope.boundary_pitch.size() != envelope.boundary_airspeed.size() ||
+      envelope.boundary_pitch.size() != total(envelope.ring_size) ||
+      envelope.ring_hole.size() != envelope.ring_size.size()) {
     throw std::invalid_argument("submit_envelope(design " + std::to_string(design) +
                                 "): needs design < " + std::to_string(impl_->n_designs_) +
                                 ", v_min, v_max, intervals of " + std::to_string(n_pitch) +
-                                " rows and boundary_pitch, boundary_airspeed of equal length");
+                                " rows, interval_lo, interval_hi of sum(intervals) values, and boundary_pitch,"
+                                " boundary_airspeed of sum(ring_size) points with one ring_hole flag per ring");
   }
   impl_->check_accepting("submit_envelope");
   const std::lock_guard lock(impl_->mutex_);

@@ -1,4 +1,6 @@
-// Static-versus-dynamic comparison on a hand-made envelope.
+// Static-versus-dynamic comparison of paths with the reference vehicle's
+// exact envelope: the end points trimmed directly (hover included), the
+// samples between against the intervals, distances in airspeed.
 #include "tailsweep/engine/comparison.hpp"
 
 #include <cmath>
@@ -6,41 +8,68 @@
 
 #include <gtest/gtest.h>
 
+#include "tailsweep/model/units.hpp"
+
 namespace tailsweep::engine {
 namespace {
 
-// Pitch rows 0, 1, 2 (rad) x airspeed columns 0, 5, 10 (m/s); the middle
-// row trims at 5 and 10 m/s, the top row at 10 m/s.
-const std::vector<double> kPitch{0, 1, 2};
-const std::vector<double> kSpeed{0, 5, 10};
-const std::vector<std::uint8_t> kTrimmed{0, 0, 0,   //
-                                         0, 1, 1,   //
-                                         0, 0, 1};
+using model::deg_to_rad;
 
-TEST(Comparison, CountsSamplesOutsideAndTheirPitchDistance) {
-  const std::vector<double> V{5, 5.4, 9.8, 10, 5};
-  const std::vector<double> th{1, 0.9, 2.1, 0.2, 0.0};
-  const Comparison c = compare_with_envelope(V, th, kTrimmed, kPitch, kSpeed);
+/// The envelope rows of a 40 x 40 grid (pitch -100..10 deg, no row at 0).
+struct Envelope40 {
+  std::vector<double> pitch, airspeed;
+  std::vector<std::vector<AirspeedInterval>> rows;
+  Envelope40() {
+    const int n = 40;
+    for (int i = 0; i < n; ++i) pitch.push_back(deg_to_rad(-100 + 110.0 * i / (n - 1)));
+    for (int i = 0; i < n; ++i) airspeed.push_back(26.0 * i / (n - 1));
+    std::vector<std::vector<std::uint8_t>> trimmed(n, std::vector<std::uint8_t>(n));
+    for (int a = 0; a < n; ++a) {
+      const auto column = trim_airspeed_column(model::Vehicle{}, airspeed[a], pitch, TrimOptions{});
+      for (int p = 0; p < n; ++p) trimmed[p][a] = column[p].status == TrimStatus::kTrimmed;
+    }
+    for (int p = 0; p < n; ++p) rows.push_back(row_intervals(model::Vehicle{}, TrimOptions{}, pitch[p], airspeed, trimmed[p]));
+  }
+};
+
+const Envelope40& envelope() {
+  static const Envelope40 e;
+  return e;
+}
+
+Comparison compare(const std::vector<double>& V, const std::vector<double>& th) {
+  return compare_with_envelope(model::Vehicle{}, TrimOptions{}, V, th, envelope().pitch, envelope().rows);
+}
+
+TEST(Comparison, AHoverEndStateIsInsideThoughNoRowPassesThroughHover) {
+  // A backward transition: level flight at 15 m/s, theta -85 deg, to hover.
+  const std::vector<double> V{15.0, 8.0, 0.0};
+  const std::vector<double> th{deg_to_rad(-85), deg_to_rad(-40), 0.0};
+  const Comparison c = compare(V, th);
   EXPECT_TRUE(c.start_inside);
+  EXPECT_TRUE(c.end_inside);
+  EXPECT_EQ(c.end_distance, 0.0);
+}
+
+TEST(Comparison, DistanceIsTheAirspeedGapToTheNearestRowsInterval) {
+  // Level flight at 5 m/s is below the level-flight minimum speed.
+  const double th = envelope().pitch[4];  // about -88.7 deg
+  const Comparison c = compare({5.0}, {th});
   EXPECT_FALSE(c.end_inside);
-  EXPECT_DOUBLE_EQ(c.outside_fraction, 2.0 / 5.0);
-  // (10, 0.2) is nearest row 0, outside; the nearest trimmable pitch at
-  // 10 m/s is 1: 0.8 rad. (5, 0) is 1 rad from row 1.
-  EXPECT_DOUBLE_EQ(c.max_excursion, 1.0);
-}
-
-TEST(Comparison, ASpeedWithoutAnyTrimHasNoExcursion) {
-  const std::vector<double> V{0, 0};
-  const std::vector<double> th{0, 1};
-  const Comparison c = compare_with_envelope(V, th, kTrimmed, kPitch, kSpeed);
+  ASSERT_FALSE(envelope().rows[4].empty());
+  EXPECT_NEAR(c.end_distance, envelope().rows[4].front().lo - 5.0, 1e-12);
+  EXPECT_EQ(c.max_distance, c.end_distance);
   EXPECT_DOUBLE_EQ(c.outside_fraction, 1.0);
-  EXPECT_TRUE(std::isnan(c.max_excursion));
 }
 
-TEST(Comparison, SamplesBeyondTheGridAreOutside) {
-  const std::vector<double> V{30};
-  const std::vector<double> th{1};
-  EXPECT_DOUBLE_EQ(compare_with_envelope(V, th, kTrimmed, kPitch, kSpeed).outside_fraction, 1.0);
+TEST(Comparison, SamplesBeyondThePitchRowsAreOutsideWithoutADistance) {
+  // Level flight at 15 m/s at both ends; between, a pitch above the rows.
+  const Comparison c = compare({15.0, 15.0, 15.0}, {deg_to_rad(-90), deg_to_rad(40), deg_to_rad(-90)});
+  EXPECT_TRUE(c.start_inside);
+  EXPECT_TRUE(c.end_inside);
+  EXPECT_EQ(c.end_distance, 0.0);
+  EXPECT_TRUE(std::isnan(c.max_distance));
+  EXPECT_DOUBLE_EQ(c.outside_fraction, 1.0 / 3.0);
 }
 
 }  // namespace

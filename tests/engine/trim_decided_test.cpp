@@ -70,9 +70,9 @@ TEST(TrimDecided, StoresTheSmallestAlphaRootWhereSeveralExist) {
   struct Case {
     double V, pitch_deg;
   };
-  // Near the stall edge (a deep-stall root beside two attached ones) and
-  // level flight at 13 m/s (three trims).
-  for (const Case c : {Case{11.217, -71.304}, Case{13.0, -90.0}, Case{12.0, -80.0}}) {
+  // Near the stall edge (a deep-stall root beside two attached ones) and in
+  // the shallow dive (two attached roots).
+  for (const Case c : {Case{11.217, -71.304}, Case{20.609, -99.632}}) {
     SCOPED_TRACE("V " + std::to_string(c.V) + ", pitch " + std::to_string(c.pitch_deg));
     const double th = deg_to_rad(c.pitch_deg);
     const TrimPoint p = trim_point(model::Vehicle{}, c.V, th, TrimOptions{});
@@ -83,7 +83,10 @@ TEST(TrimDecided, StoresTheSmallestAlphaRootWhereSeveralExist) {
     EXPECT_GE(p.roots, static_cast<int>(reference.size()));
     EXPECT_GE(p.roots, 2);
   }
-  EXPECT_EQ(trim_point(model::Vehicle{}, 13.0, deg_to_rad(-90), TrimOptions{}).roots, 3);
+  // The deep-stall root at 39.3 deg is not the one stored.
+  const TrimPoint p = trim_point(model::Vehicle{}, 11.217, deg_to_rad(-71.304), TrimOptions{});
+  EXPECT_EQ(p.roots, 3);
+  EXPECT_LT(rad_to_deg(p.alpha_out), 15.0);
 }
 
 TEST(TrimDecided, FindsTheTrimInTheShallowDive) {

@@ -116,10 +116,11 @@ TEST(Trim, ReproducesIndependentTrimVectors) {
   }
 }
 
-TEST(Trim, ClassificationFollowsThePaperThresholds) {
+TEST(Trim, PaperMethodClassifiesByThePaperThresholds) {
   const model::Vehicle v;
   // V = 15, pitch = -30: best J is about 0.238.
   TrimOptions o;
+  o.method = TrimMethod::kPaper;
   const TrimPoint none = trim_point(v, 15.0, deg_to_rad(-30), o);
   EXPECT_EQ(none.status, TrimStatus::kNoTrim);
   EXPECT_GT(none.residual, o.no_trim_threshold);
@@ -130,6 +131,17 @@ TEST(Trim, ClassificationFollowsThePaperThresholds) {
   EXPECT_EQ(between.status, TrimStatus::kUndecided);
   EXPECT_GT(between.residual, o.trim_threshold);
   EXPECT_LT(between.residual, o.no_trim_threshold);
+}
+
+TEST(Trim, FastMethodDecidesWhateverTheThresholds) {
+  // The same point: the trim curve does not reach it, so it is no trim
+  // even where its J lies between the paper's thresholds.
+  TrimOptions o;
+  o.no_trim_threshold = 1.0;
+  const TrimPoint p = trim_point(model::Vehicle{}, 15.0, deg_to_rad(-30), o);
+  EXPECT_EQ(p.status, TrimStatus::kNoTrim);
+  EXPECT_LT(p.residual, o.no_trim_threshold);
+  EXPECT_EQ(p.roots, 0);
 }
 
 TEST(Trim, EveryReturnedTrimIsPolishedAndInsideItsBounds) {

@@ -200,6 +200,9 @@ TEST(SweepWriter, AttachesADimensionScaleToEveryAxisOfEveryVariable) {
       {"v_min", {"design", "pitch"}},                {"v_max", {"design", "pitch"}},
       {"intervals", {"design", "pitch"}},            {"boundary_row_size", {"design"}},
       {"boundary_pitch", {"boundary_point"}},        {"boundary_airspeed", {"boundary_point"}},
+      {"interval_lo", {"interval"}},                 {"interval_hi", {"interval"}},
+      {"boundary_ring_size", {"boundary_ring"}},     {"boundary_ring_design", {"boundary_ring"}},
+      {"boundary_ring_hole", {"boundary_ring"}},     {"roots", {"design", "pitch", "airspeed"}},
       {"design_id", {"design"}},                     {"m", {"design"}},
       {"T_cap", {"design"}},                         {"CDa", {"design"}},
   };
@@ -278,10 +281,15 @@ TEST(SweepWriter, WritesEnvelopesAsRaggedArraysInDesignOrder) {
     // Design 2 first, design 1 never: the file orders boundaries by design.
     // Pitch in degree, the unit of the StaticAxes grid the envelope was found on.
     writer.submit_envelope(2, Envelope{{nan, 5, 10, nan}, {nan, 15, 20, nan}, {0, 1, 1, 0},
-                                       {-60, -30, -60}, {5, 20, 5}});
+                                       {5, 10}, {15, 20},
+                                       {-60, -30, -60}, {5, 20, 5}, {3}, {0}});
     writer.submit_envelope(0, Envelope{{0, 0, 0, 0}, {25, 25, 25, 25}, {1, 1, 2, 1},
-                                       {-90, 0, -90}, {0, 25, 0}});
-    EXPECT_THROW(writer.submit_envelope(0, Envelope{{0, 0, 0, 0}, {1, 1, 1, 1}, {1, 1, 1, 1}, {}, {}}),
+                                       {0, 0, 0, 12, 0}, {25, 25, 8, 25, 25},
+                                       {-90, 0, -90, -45, -50, -45}, {0, 25, 0, 9, 10, 9}, {3, 3}, {0, 1}});
+    // Intervals not matching their counts, rings not matching the boundary: refused.
+    EXPECT_THROW(writer.submit_envelope(0, Envelope{{0, 0, 0, 0}, {1, 1, 1, 1}, {1, 1, 1, 1}, {0}, {1}, {}, {}, {}, {}}),
+                 std::invalid_argument);
+    EXPECT_THROW(writer.submit_envelope(1, Envelope{{0, 0, 0, 0}, {1, 1, 1, 1}, {0, 0, 0, 0}, {}, {}, {0, 1}, {0, 1}, {3}, {0}}),
                  std::invalid_argument);
     writer.finish(run_info());
   }
@@ -291,10 +299,17 @@ TEST(SweepWriter, WritesEnvelopesAsRaggedArraysInDesignOrder) {
     Handle dataset = open_dataset(group.id(), name);
     return read_dataset<double>(dataset.id());
   };
-  EXPECT_EQ(read("boundary_row_size"), (std::vector<double>{3, 0, 3}));
-  EXPECT_EQ(read("boundary_point"), (std::vector<double>{0, 1, 2, 3, 4, 5}));
-  EXPECT_EQ(read("boundary_pitch"), (std::vector<double>{-90, 0, -90, -60, -30, -60}));
-  EXPECT_EQ(read("boundary_airspeed"), (std::vector<double>{0, 25, 0, 5, 20, 5}));
+  EXPECT_EQ(read("boundary_row_size"), (std::vector<double>{6, 0, 3}));
+  EXPECT_EQ(read("boundary_point"), (std::vector<double>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+  EXPECT_EQ(read("boundary_pitch"), (std::vector<double>{-90, 0, -90, -45, -50, -45, -60, -30, -60}));
+  EXPECT_EQ(read("boundary_airspeed"), (std::vector<double>{0, 25, 0, 9, 10, 9, 5, 20, 5}));
+  EXPECT_EQ(read("boundary_ring_size"), (std::vector<double>{3, 3, 3}));
+  EXPECT_EQ(read("boundary_ring_design"), (std::vector<double>{0, 0, 2}));
+  EXPECT_EQ(read("boundary_ring_hole"), (std::vector<double>{0, 1, 0}));
+  EXPECT_EQ(read("interval_lo"), (std::vector<double>{0, 0, 0, 12, 0, 5, 10}));
+  EXPECT_EQ(read("interval_hi"), (std::vector<double>{25, 25, 8, 25, 25, 15, 20}));
+  Handle counts = open_dataset(group.id(), "intervals");
+  EXPECT_EQ(read_string_attribute(counts.id(), "sample_dimension"), "interval");
 
   const std::vector<double> v_min = read("v_min");
   const std::vector<double> intervals = read("intervals");

@@ -65,41 +65,19 @@ TrimPoint synthetic_trim(double pitch_deg, double airspeed_mps, double mass_kg, 
   return point;
 }
 
-/// Envelope of a [pitch][airspeed] trimmed grid as engine::extract_envelope
-/// defines it: per-row extremes and run counts, and a closed boundary up the
-/// v_min side and back down the v_max side. Pitch in degree, the grid's unit.
+/// Envelope of a [pitch][airspeed] trimmed grid whose runs end at grid
+/// airspeeds (a synthetic grid has no trim equations to refine them on).
+/// Pitch in degree, the grid's unit.
 Envelope envelope_of(const std::vector<std::vector<bool>>& trimmed, const std::vector<double>& pitch_deg,
                      const std::vector<double>& airspeed) {
-  Envelope e;
-  std::vector<std::size_t> rows;
-  for (std::size_t p = 0; p < pitch_deg.size(); ++p) {
-    double low = kNaN;
-    double high = kNaN;
-    std::int32_t runs = 0;
+  std::vector<std::vector<tailsweep::engine::AirspeedInterval>> rows(pitch_deg.size());
+  for (std::size_t p = 0; p < pitch_deg.size(); ++p)
     for (std::size_t a = 0; a < airspeed.size(); ++a) {
       if (!trimmed[p][a]) continue;
-      if (std::isnan(low)) low = airspeed[a];
-      high = airspeed[a];
-      if (a == 0 || !trimmed[p][a - 1]) ++runs;
+      if (a == 0 || !trimmed[p][a - 1]) rows[p].push_back({airspeed[a], airspeed[a]});
+      rows[p].back().hi = airspeed[a];
     }
-    e.v_min.push_back(low);
-    e.v_max.push_back(high);
-    e.intervals.push_back(runs);
-    if (runs > 0) rows.push_back(p);
-  }
-  for (std::size_t p : rows) {
-    e.boundary_pitch.push_back(pitch_deg[p]);
-    e.boundary_airspeed.push_back(e.v_min[p]);
-  }
-  for (auto p = rows.rbegin(); p != rows.rend(); ++p) {
-    e.boundary_pitch.push_back(pitch_deg[*p]);
-    e.boundary_airspeed.push_back(e.v_max[*p]);
-  }
-  if (!rows.empty()) {
-    e.boundary_pitch.push_back(e.boundary_pitch.front());
-    e.boundary_airspeed.push_back(e.boundary_airspeed.front());
-  }
-  return e;
+  return tailsweep::engine::make_envelope(pitch_deg, rows);
 }
 
 /// 0 at s <= 0 rising smoothly to 1 at s >= 1.

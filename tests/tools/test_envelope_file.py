@@ -33,14 +33,22 @@ STATIC_VARIABLES = {
     "flight_path": (GRID, "degree", "f"),
     "residual": (GRID, "N2", "f"),
     "iterations": (GRID, "1", "i"),
+    "roots": (GRID, "1", "i"),
     "v_min": (ROW, "m s-1", "f"),
     "v_max": (ROW, "m s-1", "f"),
     "intervals": (ROW, "1", "i"),
     "boundary_row_size": (("design",), "1", "i"),
     "boundary_pitch": (("boundary_point",), "degree", "f"),
     "boundary_airspeed": (("boundary_point",), "m s-1", "f"),
+    "interval_lo": (("interval",), "m s-1", "f"),
+    "interval_hi": (("interval",), "m s-1", "f"),
+    "boundary_ring_size": (("boundary_ring",), "1", "i"),
+    "boundary_ring_design": (("boundary_ring",), "1", "i"),
+    "boundary_ring_hole": (("boundary_ring",), "1", "u"),
 }
-STATIC_COORDINATES = {"design": "1", "pitch": "degree", "airspeed": "m s-1", "boundary_point": "1"}
+RAGGED = ("interval", "boundary_point", "boundary_ring")
+STATIC_COORDINATES = {"design": "1", "pitch": "degree", "airspeed": "m s-1", "boundary_point": "1",
+                      "interval": "1", "boundary_ring": "1"}
 STATUS_MEANINGS = ["not_run", "trimmed", "no_trim", "undecided", "error"]
 ORDER_FLAGS = h5py.h5p.CRT_ORDER_TRACKED | h5py.h5p.CRT_ORDER_INDEXED
 GROUPS = ("/", "provenance", "designs", "static")
@@ -223,11 +231,16 @@ class ComparisonGroup(unittest.TestCase):
     def test_comparison_rows_match_the_cases_with_units(self):
         with open_group("comparison") as cmp, open_group("transitions") as t:
             self.assertEqual(cmp.dims["case"], t.dims["case"])
-            units = {"start_inside": "1", "end_inside": "1", "outside_fraction": "1", "max_excursion": "degree"}
+            units = {"start_inside": "1", "end_inside": "1", "outside_fraction": "1", "end_distance": "m s-1",
+                     "max_distance": "m s-1"}
             for name, unit in units.items():
                 self.assertEqual(cmp[name].attrs["units"], unit)
             frac = cmp.outside_fraction.values
             self.assertTrue(np.all((frac >= 0) & (frac <= 1)))
+            # Inside at the end means no distance to the envelope there.
+            inside = cmp.end_inside.values == 1
+            np.testing.assert_array_equal(cmp.end_distance.values[inside], 0.0)
+            self.assertTrue(np.all(~(cmp.end_distance.values[~inside] <= 0)))
 
 
 class TransitionGroups(unittest.TestCase):
@@ -312,7 +325,7 @@ class XarrayAccess(unittest.TestCase):
 
     def test_static_group_has_its_dimensions_coordinates_and_units(self):
         with open_group("static") as ds, h5py.File(PATH, "r") as f:
-            self.assertEqual(set(ds.dims), set(GRID) | {"boundary_point"})
+            self.assertEqual(set(ds.dims), set(GRID) | set(RAGGED))
             for name, units in STATIC_COORDINATES.items():
                 with self.subTest(coordinate=name):
                     self.assertIn(name, ds.coords)
@@ -353,7 +366,7 @@ class XarrayAccess(unittest.TestCase):
 
     def test_static_grid_converts_to_a_dataframe(self):
         with open_group("static") as ds:
-            grid = ds.drop_dims("boundary_point").to_dataframe()
+            grid = ds.drop_dims(list(RAGGED)).to_dataframe()
             self.assertEqual(list(grid.index.names), list(GRID))
             self.assertEqual(len(grid), ds.dims["design"] * ds.dims["pitch"] * ds.dims["airspeed"])
             for name in ("thrust", "alpha_out", "status", "v_min"):
@@ -361,21 +374,39 @@ class XarrayAccess(unittest.TestCase):
             boundary = ds[["boundary_pitch", "boundary_airspeed"]].to_dataframe()
             self.assertEqual(len(boundary), ds.dims["boundary_point"])
 
-    def test_boundary_is_a_contiguous_ragged_array_of_closed_polylines(self):
+    def test_boundary_is_a_contiguous_ragged_array_of_closed_rings(self):
         with open_group("static") as ds:
             rows = ds["boundary_row_size"]
             self.assertEqual(rows.attrs["sample_dimension"], "boundary_point")
             sizes = rows.values.astype(int)
             self.assertEqual(sizes.sum(), ds.dims["boundary_point"])
-            starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
             pitch = ds["boundary_pitch"].values
             airspeed = ds["boundary_airspeed"].values
-            for design, (start, size) in enumerate(zip(starts, sizes)):
-                if size == 0:
-                    continue
-                with self.subTest(design=design):
-                    self.assertEqual(pitch[start], pitch[start + size - 1])
-                    self.assertEqual(airspeed[start], airspeed[start + size - 1])
+            # The rings of the designs, in design order, each closed.
+            ring_sizes = ds["boundary_ring_size"].values.astype(int)
+            owners = ds["boundary_ring_design"].values
+            self.assertEqual(ring_sizes.sum(), ds.dims["boundary_point"])
+            self.assertTrue(np.all(np.diff(owners) >= 0))
+            for design, size in enumerate(sizes):
+                self.assertEqual(ring_sizes[owners == design].sum(), size)
+            for start, size in zip(np.concatenate([[0], np.cumsum(ring_sizes)[:-1]]), ring_sizes):
+                self.assertEqual((pitch[start], airspeed[start]), (pitch[start + size - 1], airspeed[start + size - 1]))
+
+    def test_intervals_are_a_ragged_array_by_pitch_row(self):
+        with open_group("static") as ds:
+            counts = ds["intervals"]
+            self.assertEqual(counts.attrs["sample_dimension"], "interval")
+            n = counts.values.astype(int)
+            self.assertEqual(n.sum(), ds.dims["interval"])
+            lo, hi = ds["interval_lo"].values, ds["interval_hi"].values
+            self.assertTrue(np.all(lo <= hi))
+            ends = np.concatenate([[0], np.cumsum(n.reshape(-1))])
+            v_min, v_max = ds["v_min"].values.reshape(-1), ds["v_max"].values.reshape(-1)
+            for row in np.flatnonzero(n.reshape(-1)):
+                a, b = ends[row], ends[row + 1]
+                self.assertEqual(lo[a], v_min[row])
+                self.assertEqual(hi[b - 1], v_max[row])
+                self.assertTrue(np.all(lo[a + 1:b] > hi[a:b - 1]))
 
     def test_designs_group_describes_every_design(self):
         with open_group("designs") as designs, open_group("static") as static:

@@ -27,10 +27,12 @@ struct Envelope {
 /// The envelope of the pitch rows `pitch` (monotonic, any unit) with their
 /// trimmable intervals `rows[p]` (ascending, disjoint). The boundary is
 /// traced around the union of the rows, each row's intervals taken as
-/// strips reaching half-way to the neighbouring rows, one vertex per
-/// interval end: one ring for the outer boundary of each connected region
-/// (counterclockwise in the airspeed-pitch plane) and one for each hole
-/// (clockwise), so that no ring encloses an untrimmable gap.
+/// strips reaching half-way to the neighbouring rows: one vertex per
+/// interval end, and where the boundary crosses a gap of a row, one
+/// half-way to the row that bridges it. One ring for the outer boundary
+/// of each connected region (counterclockwise in the airspeed-pitch plane)
+/// and one for each hole (clockwise), so that no ring encloses an
+/// untrimmable gap between two rows that trim around it.
 Envelope make_envelope(std::span<const double> pitch, const std::vector<std::vector<AirspeedInterval>>& rows);
 
 }  // namespace tailsweep::engine
