@@ -1,7 +1,10 @@
 // Trim entry points: option checks, names, and dispatch to the methods.
 #include "tailsweep/engine/trim.hpp"
 
+#include <cmath>
 #include <sstream>
+
+#include "tailsweep/model/propulsion.hpp"
 
 #include "trim_fast.hpp"
 #include "trim_paper.hpp"
@@ -17,6 +20,11 @@ const char* to_string(TrimStatus s) {
     case TrimStatus::kError: return "error";
   }
   return "unknown";
+}
+
+TrimVariables trim_variables(const model::Vehicle& v, double airspeed_mps, const TrimPoint& p) {
+  const double limit = model::thrust_limit(v, airspeed_mps * std::cos(p.alpha_out));
+  return {p.alpha_out, p.elevon, limit > 0 ? p.thrust / limit : 0.0};
 }
 
 const char* to_string(TrimMethod m) { return m == TrimMethod::kPaper ? "paper" : "fast"; }

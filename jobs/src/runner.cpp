@@ -99,11 +99,13 @@ std::string resolved_spec(const Spec& spec) {
 }
 
 /// The trimmable intervals of every design's pitch rows ([design][pitch]),
-/// from the classified grid `trimmed[d][p * n_air + a]`, refined to exact
-/// ends in parallel on `arena`. Airspeeds in increasing order.
+/// from the classified grid `trimmed[d][p * n_air + a]` and its trims
+/// `roots`, refined to exact ends in parallel on `arena`. Airspeeds in
+/// increasing order.
 std::vector<std::vector<std::vector<engine::AirspeedInterval>>> corridor_rows(
     const Spec& spec, const std::vector<model::Vehicle>& vehicles,
-    const std::vector<std::vector<std::uint8_t>>& trimmed, tbb::task_arena& arena) {
+    const std::vector<std::vector<std::uint8_t>>& trimmed,
+    const std::vector<std::vector<engine::TrimVariables>>& roots, tbb::task_arena& arena) {
   const std::size_t n_air = spec.airspeed_mps.size();
   const std::size_t n_pitch = spec.pitch_rad.size();
   const bool ascending = n_air < 2 || spec.airspeed_mps[1] > spec.airspeed_mps[0];
@@ -115,8 +117,12 @@ std::vector<std::vector<std::vector<engine::AirspeedInterval>>> corridor_rows(
     tbb::parallel_for(std::size_t{0}, vehicles.size() * n_pitch, [&](std::size_t job) {
       const std::size_t d = job / n_pitch, p = job % n_pitch;
       std::vector<std::uint8_t> row(trimmed[d].begin() + p * n_air, trimmed[d].begin() + (p + 1) * n_air);
-      if (!ascending) std::reverse(row.begin(), row.end());
-      rows[d][p] = engine::row_intervals(vehicles[d], spec.trim, spec.pitch_rad[p], airspeed, row);
+      std::vector<engine::TrimVariables> row_roots(roots[d].begin() + p * n_air, roots[d].begin() + (p + 1) * n_air);
+      if (!ascending) {
+        std::reverse(row.begin(), row.end());
+        std::reverse(row_roots.begin(), row_roots.end());
+      }
+      rows[d][p] = engine::row_intervals(vehicles[d], spec.trim, spec.pitch_rad[p], airspeed, row, row_roots);
     });
   });
   return rows;
@@ -148,6 +154,8 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   for (std::size_t d = 0; d < n_design; ++d) vehicles[d] = spec.design_vehicle(d);
   // trimmed[d][p * n_air + a], written by the job owning (d, a) only.
   std::vector<std::vector<std::uint8_t>> trimmed(n_design, std::vector<std::uint8_t>(n_pitch * n_air, 0));
+  // roots[d][p * n_air + a]: the stored trim where trimmed, where the corridor's ends start from.
+  std::vector<std::vector<engine::TrimVariables>> roots(n_design, std::vector<engine::TrimVariables>(n_pitch * n_air));
   std::vector<std::array<std::int64_t, 5>> counts(n_static, std::array<std::int64_t, 5>{});
   std::vector<engine::TransitionStatus> case_status(n_cases, engine::TransitionStatus::kNotRun);
   // Each case's (airspeed, pitch) path, for the static-versus-dynamic comparison.
@@ -192,6 +200,7 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     const std::size_t a = job % n_air;
     for (std::size_t p = 0; p < n_pitch; ++p) {
       trimmed[d][p * n_air + a] = column[p].status == engine::TrimStatus::kTrimmed;
+      if (trimmed[d][p * n_air + a]) roots[d][p * n_air + a] = engine::trim_variables(vehicles[d], spec.airspeed_mps[a], column[p]);
       ++counts[job][static_cast<int>(column[p].status)];
     }
     if (fresh) journal.append_column(n_cases + job, column, message);
@@ -281,7 +290,7 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   // The corridor: every pitch row's trimmable intervals, ends solved exactly (rows in parallel).
   std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows;
   if (n_static && complete) {
-    rows = corridor_rows(spec, vehicles, trimmed, arena);
+    rows = corridor_rows(spec, vehicles, trimmed, roots, arena);
     for (std::size_t d = 0; d < n_design; ++d) writer.submit_envelope(d, engine::make_envelope(axes.pitch_deg, rows[d]));
   }
   for (std::size_t c = 0; c < paths.size() && complete; ++c) {

@@ -24,11 +24,16 @@ struct Envelope40 {
     for (int i = 0; i < n; ++i) pitch.push_back(deg_to_rad(-100 + 110.0 * i / (n - 1)));
     for (int i = 0; i < n; ++i) airspeed.push_back(26.0 * i / (n - 1));
     std::vector<std::vector<std::uint8_t>> trimmed(n, std::vector<std::uint8_t>(n));
+    std::vector<std::vector<TrimVariables>> roots(n, std::vector<TrimVariables>(n));
     for (int a = 0; a < n; ++a) {
       const auto column = trim_airspeed_column(model::Vehicle{}, airspeed[a], pitch, TrimOptions{});
-      for (int p = 0; p < n; ++p) trimmed[p][a] = column[p].status == TrimStatus::kTrimmed;
+      for (int p = 0; p < n; ++p) {
+        trimmed[p][a] = column[p].status == TrimStatus::kTrimmed;
+        if (trimmed[p][a]) roots[p][a] = trim_variables(model::Vehicle{}, airspeed[a], column[p]);
+      }
     }
-    for (int p = 0; p < n; ++p) rows.push_back(row_intervals(model::Vehicle{}, TrimOptions{}, pitch[p], airspeed, trimmed[p]));
+    for (int p = 0; p < n; ++p)
+      rows.push_back(row_intervals(model::Vehicle{}, TrimOptions{}, pitch[p], airspeed, trimmed[p], roots[p]));
   }
 };
 

@@ -59,7 +59,8 @@ TEST(Runner, OneAndTwoThreadsWriteIdenticalDatasets) {
        {"/static/trimmed", "/static/status", "/static/alpha_out", "/static/alpha_in", "/static/elevon",
         "/static/thrust", "/static/flight_path", "/static/residual", "/static/iterations", "/static/v_min",
         "/static/v_max", "/static/intervals", "/static/boundary_row_size", "/static/boundary_pitch",
-        "/static/boundary_airspeed", "/designs/m"}) {
+        "/static/boundary_airspeed", "/static/roots", "/static/interval_lo", "/static/interval_hi",
+        "/static/boundary_ring_size", "/static/boundary_ring_design", "/designs/m"}) {
     SCOPED_TRACE(name);
     const auto x = read(one, name);
     EXPECT_FALSE(x.empty());

@@ -23,25 +23,23 @@ struct AirspeedInterval {
 };
 
 /// The airspeed (m/s) where the trims of `pitch_rad` end between
-/// `inside` (trims) and `outside` (does not), within kCorridorTolerance.
-/// Uses the `fast` method's decision whatever `options.method` says.
+/// `inside` (trims, with the trim `root`) and `outside` (does not), within
+/// kCorridorTolerance: the root's branch is followed by bisection to where
+/// it stops polishing, the end is solved exactly if a bound is active
+/// there, and a trim just beyond (the `fast` decision, whatever
+/// `options.method` says) continues on the root found there.
 double interval_end(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
-                    double outside);
+                    const TrimVariables& root, double outside);
 
 /// The trimmable intervals of one pitch row from its classification
-/// `trimmed` at the ascending airspeeds `airspeed_mps`: each run of trimmed
+/// `trimmed` and trims `roots` (read where trimmed) at the ascending
+/// airspeeds `airspeed_mps`: each run of trimmed
 /// airspeeds, its ends refined by interval_end towards the neighbouring
 /// untrimmed airspeeds; a run that reaches the first or last airspeed ends
 /// there (the corridor is clipped to the airspeed axis).
 std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimOptions& options, double pitch_rad,
                                             std::span<const double> airspeed_mps,
-                                            std::span<const std::uint8_t> trimmed);
-
-/// Classification of `pitch_rad` (every row) at one airspeed from the
-/// feasible part of its trim curve alone, without a trim per point:
-/// out[p] = 1 if the curve reaches pitch_rad[p]. The scan of a
-/// corridor-only run; its ends are then refined by row_intervals.
-std::vector<std::uint8_t> reachable_pitches(const model::Vehicle& v, const TrimOptions& options,
-                                            double airspeed_mps, std::span<const double> pitch_rad);
+                                            std::span<const std::uint8_t> trimmed,
+                                            std::span<const TrimVariables> roots);
 
 }  // namespace tailsweep::engine

@@ -83,6 +83,10 @@ struct TrimVariables {
   double throttle = 0;
 };
 
+/// The decision variables of a trimmed point at airspeed V (m/s): its
+/// alpha_out, elevon and the throttle of its thrust.
+TrimVariables trim_variables(const model::Vehicle& v, double airspeed_mps, const TrimPoint& p);
+
 /// Residual R = [m u_dot, m w_dot, Iyy q_dot] (N, N, N m) at q = 0.
 std::array<double, 3> trim_residual(const model::Vehicle& v, double airspeed_mps, double pitch_rad,
                                     const TrimVariables& x);
