@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -293,11 +294,18 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
     rows = corridor_rows(spec, vehicles, trimmed, roots, arena);
     for (std::size_t d = 0; d < n_design; ++d) writer.submit_envelope(d, engine::make_envelope(axes.pitch_deg, rows[d]));
   }
+  // Samples within half an airspeed step of an interval of their nearest
+  // pitch row count as inside: the grid resolves the envelope no finer.
+  double half_step = 0.0;
+  for (std::size_t a = 0; a + 1 < n_air; ++a) {
+    const double step = 0.5 * std::abs(spec.airspeed_mps[a + 1] - spec.airspeed_mps[a]);
+    half_step = a == 0 ? step : std::min(half_step, step);
+  }
   for (std::size_t c = 0; c < paths.size() && complete; ++c) {
     if (paths[c].first.empty()) continue;  // the case failed before it had a trajectory
     const std::size_t d = c / spec.transitions.size();
     writer.submit_comparison(c, engine::compare_with_envelope(vehicles[d], spec.trim, paths[c].first, paths[c].second,
-                                                              spec.pitch_rad, rows[d]));
+                                                              spec.pitch_rad, rows[d], half_step));
   }
 
   RunSummary summary;
