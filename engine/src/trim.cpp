@@ -11,23 +11,10 @@
 
 namespace tailsweep::engine {
 
-const char* to_string(TrimStatus s) {
-  switch (s) {
-    case TrimStatus::kNotRun: return "not_run";
-    case TrimStatus::kTrimmed: return "trimmed";
-    case TrimStatus::kNoTrim: return "no_trim";
-    case TrimStatus::kUndecided: return "undecided";
-    case TrimStatus::kError: return "error";
-  }
-  return "unknown";
-}
-
 TrimVariables trim_variables(const model::Vehicle& v, double airspeed_mps, const TrimPoint& p) {
   const double limit = model::thrust_limit(v, airspeed_mps * std::cos(p.alpha_out));
   return {p.alpha_out, p.elevon, limit > 0 ? p.thrust / limit : 0.0};
 }
-
-const char* to_string(TrimMethod m) { return m == TrimMethod::kPaper ? "paper" : "fast"; }
 
 std::string TrimOptions::validate() const {
   std::ostringstream e;
