@@ -54,9 +54,7 @@ outputs::DesignTable design_table(const Spec& s) {
   for (std::size_t k = 0; k < s.designs.parameters.size(); ++k) {
     t.names.emplace_back(s.designs.parameters[k]->key);
     t.units.emplace_back(s.designs.parameters[k]->unit);
-    std::vector<double> column(t.count);
-    for (std::size_t d = 0; d < t.count; ++d) column[d] = s.design_value(k, d);
-    t.values.push_back(std::move(column));
+    t.values.push_back(s.designs.values[k]);
   }
   return t;
 }
