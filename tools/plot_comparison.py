@@ -20,7 +20,7 @@ import sweep_reader  # noqa: E402
 READS = {"static": ("trimmed", "airspeed", "pitch", "boundary_row_size", "boundary_airspeed", "boundary_pitch"),
          "transitions": ("objective", "design"),
          "trajectories": ("row_size", "V", "theta"),
-         "comparison": ("outside_fraction", "max_excursion", "start_inside", "end_inside")}
+         "comparison": ("outside_fraction", "end_distance", "start_inside", "end_inside")}
 
 
 def main():
