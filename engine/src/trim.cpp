@@ -1,12 +1,20 @@
 // Trim entry points: option checks, names, and dispatch to the methods.
 #include "tailsweep/engine/trim.hpp"
 
+#include <cmath>
 #include <sstream>
+
+#include "tailsweep/model/propulsion.hpp"
 
 #include "trim_fast.hpp"
 #include "trim_paper.hpp"
 
 namespace tailsweep::engine {
+
+TrimVariables trim_variables(const model::Vehicle& v, double airspeed_mps, const TrimPoint& p) {
+  const double limit = model::thrust_limit(v, airspeed_mps * std::cos(p.alpha_out));
+  return {p.alpha_out, p.elevon, limit > 0 ? p.thrust / limit : 0.0};
+}
 
 std::string TrimOptions::validate() const {
   std::ostringstream e;
@@ -25,8 +33,10 @@ std::string TrimOptions::validate() const {
     e << "trim.alpha_limit = " << alpha_limit_rad << " rad: must be in (0, 90] deg";
   else if (curve_alpha_samples < 8 || curve_alpha_samples > 100000)
     e << "trim.curve_alpha_samples = " << curve_alpha_samples << ": must be in [8, 100000]";
-  else if (curve_thrust_samples < 3 || curve_thrust_samples > 100000)
-    e << "trim.curve_thrust_samples = " << curve_thrust_samples << ": must be in [3, 100000]";
+  else if (curve_thrust_samples < 3 || curve_thrust_samples > 129)
+    e << "trim.curve_thrust_samples = " << curve_thrust_samples << ": must be in [3, 129]";
+  else if (!(curve_tolerance > 0 && curve_tolerance <= 0.1))
+    e << "trim.curve_tolerance = " << curve_tolerance << ": must be in (0, 0.1]";
   else if (paper_max_evaluations < 100 || paper_max_evaluations > 10000000)
     e << "trim.paper_max_evaluations = " << paper_max_evaluations << ": must be in [100, 10000000]";
   else if (paper_population < 0 || paper_population > 100000)
@@ -38,7 +48,7 @@ std::vector<TrimPoint> trim_airspeed_column(const model::Vehicle& v, double airs
                                             std::span<const double> pitch_rad,
                                             const TrimOptions& options, std::uint64_t point_index0) {
   if (options.method == TrimMethod::kFast)
-    return internal::trim_column_fast(v, airspeed_mps, pitch_rad, options, point_index0);
+    return internal::trim_column_fast(v, airspeed_mps, pitch_rad, options);
   std::vector<TrimPoint> out;
   out.reserve(pitch_rad.size());
   for (std::size_t j = 0; j < pitch_rad.size(); ++j)

@@ -20,6 +20,7 @@ void visit_fields(Point& p, Visitor&& v) {
   v("flight_path", p.flight_path);
   v("residual", p.residual);
   v("iterations", p.iterations);
+  v("roots", p.roots);
   v("status", p.status);
 }
 

@@ -12,6 +12,7 @@
 #include <functional>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -20,12 +21,14 @@
 #include <utility>
 #include <vector>
 
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "output_lock.hpp"
 #include "run_info.hpp"
 #include "tailsweep/engine/comparison.hpp"
+#include "tailsweep/engine/corridor.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/jobs/job_list.hpp"
@@ -215,14 +218,25 @@ class Execution {
   /// Envelopes and comparisons (of a complete run), provenance; closes the file.
   RunSummary finish(bool complete, const std::string& started, double wall_s, int threads) {
     const bool grid = !jobs_.columns().empty();
-    for (std::size_t d = 0; d < spec_.design_count() && grid && complete; ++d)
-      writer_.submit_envelope(d, engine::extract_envelope(tally_.trimmed(d), axes_.pitch_deg, spec_.airspeed_mps));
+    // The corridor: every pitch row's trimmable intervals, ends solved exactly (rows in parallel).
+    std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows;
+    if (grid && complete) {
+      rows = corridor_rows(threads);
+      for (std::size_t d = 0; d < spec_.design_count(); ++d)
+        writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
+    }
+    // Samples within half an airspeed step of an interval of their nearest
+    // pitch row count as inside: the grid resolves the envelope no finer.
+    double half_step = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a + 1 < spec_.airspeed_mps.size(); ++a)
+      half_step = std::min(half_step, 0.5 * std::abs(spec_.airspeed_mps[a + 1] - spec_.airspeed_mps[a]));
+    if (!std::isfinite(half_step)) half_step = 0.0;
     const std::vector<internal::Path>& paths = tally_.paths();
     for (std::size_t c = 0; c < paths.size() && complete; ++c) {
       if (paths[c].airspeed.empty()) continue;  // the case failed before it had a trajectory
-      writer_.submit_comparison(c, engine::compare_with_envelope(paths[c].airspeed, paths[c].pitch,
-                                                                 tally_.trimmed(jobs_.cases()[c].design),
-                                                                 spec_.pitch_rad, spec_.airspeed_mps));
+      const std::size_t d = jobs_.cases()[c].design;
+      writer_.submit_comparison(c, engine::compare_with_envelope(vehicles_[d], spec_.trim, paths[c].airspeed,
+                                                                 paths[c].pitch, spec_.pitch_rad, rows[d], half_step));
     }
     RunSummary summary;
     summary.jobs = jobs_.size();
@@ -236,6 +250,36 @@ class Execution {
   }
 
  private:
+  /// The trimmable intervals of every design's pitch rows ([design][pitch])
+  /// from the tally's classified grid and trims, refined to exact ends in
+  /// parallel on `threads` workers. Airspeeds in increasing order.
+  std::vector<std::vector<std::vector<engine::AirspeedInterval>>> corridor_rows(int threads) const {
+    const std::size_t n_air = spec_.airspeed_mps.size();
+    const std::size_t n_pitch = spec_.pitch_rad.size();
+    const std::size_t n_design = spec_.design_count();
+    const bool ascending = n_air < 2 || spec_.airspeed_mps[1] > spec_.airspeed_mps[0];
+    std::vector<double> airspeed(spec_.airspeed_mps);
+    if (!ascending) std::reverse(airspeed.begin(), airspeed.end());
+    std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows(
+        n_design, std::vector<std::vector<engine::AirspeedInterval>>(n_pitch));
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, n_design * n_pitch, [&](std::size_t job) {
+        const std::size_t d = job / n_pitch, p = job % n_pitch;
+        const auto& trimmed = tally_.trimmed(d);
+        const auto& roots = tally_.roots(d);
+        std::vector<std::uint8_t> row(trimmed.begin() + p * n_air, trimmed.begin() + (p + 1) * n_air);
+        std::vector<engine::TrimVariables> row_roots(roots.begin() + p * n_air, roots.begin() + (p + 1) * n_air);
+        if (!ascending) {
+          std::reverse(row.begin(), row.end());
+          std::reverse(row_roots.begin(), row_roots.end());
+        }
+        rows[d][p] = engine::row_intervals(vehicles_[d], spec_.trim, spec_.pitch_rad[p], airspeed, row, row_roots);
+      });
+    });
+    return rows;
+  }
+
   void start_progress(const RunOptions& options, int threads) {
     std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
     const bool tty = options.progress_stream == nullptr && is_terminal(2);

@@ -7,11 +7,15 @@ Tally::Tally(const Spec& spec, const JobList& jobs)
     : jobs_(jobs),
       n_pitch_(spec.pitch_rad.size()),
       n_airspeed_(spec.airspeed_mps.size()),
+      spec_(spec),
       trimmed_(spec.design_count(), std::vector<std::uint8_t>(n_pitch_ * n_airspeed_, 0)),
+      roots_(spec.design_count(), std::vector<engine::TrimVariables>(n_pitch_ * n_airspeed_)),
       column_counts_(jobs.columns().size()),
       column_messages_(jobs.columns().size()),
       case_status_(jobs.cases().size(), engine::TransitionStatus::kNotRun),
-      paths_(spec.has_static() ? jobs.cases().size() : 0) {}
+      paths_(spec.has_static() ? jobs.cases().size() : 0) {
+  for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles_.push_back(spec.design_vehicle(d));
+}
 
 void Tally::record_case(std::size_t c, const outputs::TransitionCase& out) {
   case_status_[c] = out.result.status;
@@ -26,7 +30,10 @@ std::int64_t Tally::record_column(std::size_t k, const std::vector<engine::TrimP
   const ColumnRow& row = jobs_.columns()[k];
   auto& counts = column_counts_[k];
   for (std::size_t p = 0; p < n_pitch_; ++p) {
-    trimmed_[row.design][p * n_airspeed_ + row.airspeed] = column[p].status == engine::TrimStatus::kTrimmed;
+    const std::size_t i = p * n_airspeed_ + row.airspeed;
+    trimmed_[row.design][i] = column[p].status == engine::TrimStatus::kTrimmed;
+    if (trimmed_[row.design][i])
+      roots_[row.design][i] = engine::trim_variables(vehicles_[row.design], spec_.airspeed_mps[row.airspeed], column[p]);
     ++counts[static_cast<std::size_t>(column[p].status)];
   }
   column_messages_[k] = std::move(message);

@@ -36,6 +36,9 @@ class Tally {
   std::size_t columns_done() const { return columns_done_.load(); }
   /// trimmed[p * n_airspeed + a] of design d: 1 where the point trims.
   const std::vector<std::uint8_t>& trimmed(std::size_t design) const { return trimmed_[design]; }
+  /// roots[p * n_airspeed + a] of design d: the stored trim where trimmed,
+  /// where the corridor's interval ends start from.
+  const std::vector<engine::TrimVariables>& roots(std::size_t design) const { return roots_[design]; }
   /// The path of each case (none without a static grid to compare with).
   const std::vector<Path>& paths() const { return paths_; }
   /// Trim points by status name (not_run left out), empty without a grid.
@@ -48,7 +51,10 @@ class Tally {
  private:
   const JobList& jobs_;
   std::size_t n_pitch_, n_airspeed_;
+  const Spec& spec_;
+  std::vector<model::Vehicle> vehicles_;            // by design
   std::vector<std::vector<std::uint8_t>> trimmed_;  // by design, written by the job owning (d, a) only
+  std::vector<std::vector<engine::TrimVariables>> roots_;  // likewise
   std::vector<std::array<std::int64_t, enum_count<engine::TrimStatus>>> column_counts_;
   std::vector<std::string> column_messages_;
   std::vector<engine::TransitionStatus> case_status_;

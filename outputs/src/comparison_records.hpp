@@ -10,7 +10,6 @@
 #include <tuple>
 
 #include "tailsweep/engine/comparison.hpp"
-#include "tailsweep/model/units.hpp"
 #include "variables.hpp"
 
 namespace tailsweep::outputs::internal::comparison_records {
@@ -33,14 +32,17 @@ inline constexpr std::array<ComparisonVariable<std::uint8_t>, 2> kInside{{
      [](const Comparison& c) -> std::uint8_t { return c.end_inside ? 1 : 0; }},
 }};
 
-inline constexpr std::array<ComparisonVariable<double>, 2> kMeasures{{
+inline constexpr std::array<ComparisonVariable<double>, 3> kMeasures{{
     {{"outside_fraction", {"1", "share of trajectory samples outside the static envelope of the design"}, kNaN,
       kCaseDim},
      [](const Comparison& c) { return c.outside_fraction; }},
-    {{"max_excursion",
-      {"degree", "largest pitch distance from a sample outside to the nearest trimmable pitch at its airspeed"},
+    {{"end_distance",
+      {"m s-1", "airspeed distance from the last sample to the static envelope at its pitch (0: inside)"}, kNaN,
+      kCaseDim},
+     [](const Comparison& c) { return c.end_distance; }},
+    {{"max_distance", {"m s-1", "largest airspeed distance of a sample to the static envelope at its pitch"},
       kNaN, kCaseDim},
-     [](const Comparison& c) { return model::rad_to_deg(c.max_excursion); }},
+     [](const Comparison& c) { return c.max_distance; }},
 }};
 
 /// Every variable of /comparison, in the order written.

@@ -40,7 +40,9 @@ using static_records::kIterations;
 using static_records::kStatus;
 using static_records::kTrimmed;
 
-static_assert(kGridVariables == 3 + kFloatGrid.size());
+using static_records::kRoots;
+
+static_assert(kGridVariables == 4 + kFloatGrid.size());
 
 void validate_axis(std::span<const double> axis, const char* field) {
   if (axis.empty()) throw std::invalid_argument(std::string(field) + " is empty");
@@ -100,6 +102,7 @@ void StaticGroup::for_each_grid_variable(Fn&& fn) {
   fn(1, status_.id(), kStatus);
   for (std::size_t i = 0; i < kFloatGrid.size(); ++i) fn(2 + i, float_grid_[i].id(), kFloatGrid[i]);
   fn(2 + kFloatGrid.size(), iterations_.id(), kIterations);
+  fn(3 + kFloatGrid.size(), roots_.id(), kRoots);
 }
 
 StaticGroup::StaticGroup(hid_t file, std::size_t n_designs, const StaticAxes& axes)
@@ -123,6 +126,7 @@ StaticGroup::StaticGroup(hid_t file, std::size_t n_designs, const StaticAxes& ax
   status_ = grid_variable(kStatus);
   for (std::size_t i = 0; i < kFloatGrid.size(); ++i) float_grid_[i] = grid_variable(kFloatGrid[i]);
   iterations_ = grid_variable(kIterations);
+  roots_ = grid_variable(kRoots);
 
   v_min_ = create_variable<double>(group_.id(), r::kVMin, {design_.id(), pitch.id()});
   v_max_ = create_variable<double>(group_.id(), r::kVMax, {design_.id(), pitch.id()});
@@ -180,11 +184,15 @@ void StaticGroup::flush_incomplete_blocks() {
 
 void StaticGroup::write_envelopes(
     const std::vector<std::optional<engine::Envelope>>& envelopes) {
-  // Envelopes come from engine::extract_envelope over the StaticAxes grid, so
-  // their pitch is already in degree (the grid's unit): no conversion here.
+  // Envelopes are made over the StaticAxes pitch rows, so their pitch is
+  // already in degree (the grid's unit): no conversion here.
   std::vector<std::int32_t> row_size(n_designs_, 0);
-  std::vector<double> boundary_pitch;
-  std::vector<double> boundary_airspeed;
+  std::vector<double> interval_lo, interval_hi;
+  std::vector<double> boundary_pitch, boundary_airspeed;
+  std::vector<std::int32_t> ring_size, ring_design;
+  std::vector<std::uint8_t> ring_hole;
+  std::vector<std::int32_t> intervals(n_designs_ * n_pitch_, 0);  // designs never submitted: 0
+  const auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
   for (std::size_t d = 0; d < n_designs_; ++d) {
     if (!envelopes[d]) continue;  // v_min, v_max stay NaN, intervals 0
     const engine::Envelope& envelope = *envelopes[d];
@@ -192,15 +200,28 @@ void StaticGroup::write_envelopes(
     const std::array<hsize_t, 2> extent{1, n_pitch_};
     write_hyperslab<double>(v_min_.id(), start, extent, envelope.v_min);
     write_hyperslab<double>(v_max_.id(), start, extent, envelope.v_max);
-    write_hyperslab<std::int32_t>(intervals_.id(), start, extent, envelope.intervals);
+    std::copy(envelope.intervals.begin(), envelope.intervals.end(), intervals.begin() + d * n_pitch_);
+    append(interval_lo, envelope.interval_lo);
+    append(interval_hi, envelope.interval_hi);
     row_size[d] = static_cast<std::int32_t>(envelope.boundary_pitch.size());
-    boundary_pitch.insert(boundary_pitch.end(), envelope.boundary_pitch.begin(),
-                          envelope.boundary_pitch.end());
-    boundary_airspeed.insert(boundary_airspeed.end(), envelope.boundary_airspeed.begin(),
-                             envelope.boundary_airspeed.end());
+    append(boundary_pitch, envelope.boundary_pitch);
+    append(boundary_airspeed, envelope.boundary_airspeed);
+    append(ring_size, envelope.ring_size);
+    append(ring_hole, envelope.ring_hole);
+    ring_design.insert(ring_design.end(), envelope.ring_size.size(), static_cast<std::int32_t>(d));
   }
+  write_dataset<std::int32_t>(intervals_.id(), intervals);
 
   namespace r = static_records;
+  // CF contiguous ragged array: the intervals of (design d, pitch row p)
+  // are the intervals[d, p] after those of the rows before it, row-major.
+  Handle interval = create_coordinate<std::int32_t>(group_.id(), r::kInterval, indices(interval_lo.size()));
+  Handle lo = create_variable<double>(group_.id(), r::kIntervalLo, {interval.id()});
+  write_dataset<double>(lo.id(), interval_lo);
+  Handle hi = create_variable<double>(group_.id(), r::kIntervalHi, {interval.id()});
+  write_dataset<double>(hi.id(), interval_hi);
+  // The boundary of design d: the row_size[d] points after those of designs
+  // 0..d-1, made of its rings (boundary_ring_size points each, in order).
   Handle rows = create_variable<std::int32_t>(group_.id(), r::kBoundaryRowSize, {design_.id()});
   write_dataset<std::int32_t>(rows.id(), row_size);
   Handle point = create_coordinate<std::int32_t>(group_.id(), r::kBoundaryPoint, indices(boundary_pitch.size()));
@@ -208,6 +229,13 @@ void StaticGroup::write_envelopes(
   write_dataset<double>(pitch.id(), boundary_pitch);
   Handle airspeed = create_variable<double>(group_.id(), r::kBoundaryAirspeed, {point.id()});
   write_dataset<double>(airspeed.id(), boundary_airspeed);
+  Handle ring = create_coordinate<std::int32_t>(group_.id(), r::kBoundaryRing, indices(ring_size.size()));
+  Handle sizes = create_variable<std::int32_t>(group_.id(), r::kBoundaryRingSize, {ring.id()});
+  write_dataset<std::int32_t>(sizes.id(), ring_size);
+  Handle owner = create_variable<std::int32_t>(group_.id(), r::kBoundaryRingDesign, {ring.id()});
+  write_dataset<std::int32_t>(owner.id(), ring_design);
+  Handle hole = create_variable<std::uint8_t>(group_.id(), r::kBoundaryRingHole, {ring.id()});
+  write_dataset<std::uint8_t>(hole.id(), ring_hole);
 }
 
 }  // namespace tailsweep::outputs::internal

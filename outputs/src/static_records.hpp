@@ -25,6 +25,9 @@ inline constexpr std::array<std::string_view, 1> kDesignDim{"design"};
 inline constexpr std::array<std::string_view, 1> kPitchDim{"pitch"};
 inline constexpr std::array<std::string_view, 1> kAirspeedDim{"airspeed"};
 inline constexpr std::array<std::string_view, 1> kBoundaryPointDim{"boundary_point"};
+inline constexpr std::array<std::string_view, 1> kIntervalDim{"interval"};
+inline constexpr std::array<std::string_view, 1> kBoundaryRingDim{"boundary_ring"};
+inline constexpr std::array<std::string_view, 2> kRingFlags{"outer", "hole"};
 inline constexpr std::array<std::string_view, 3> kGridDims{"design", "pitch", "airspeed"};
 inline constexpr std::array<std::string_view, 2> kRowDims{"design", "pitch"};
 inline constexpr std::array<std::string_view, 2> kTrimmedFlags{"not_trimmed", "trimmed"};
@@ -57,7 +60,8 @@ inline constexpr std::array<GridVariable<double>, 6> kFloatGrid{{
      [](const TrimPoint& p) { return p.thrust; }},
     {{"flight_path", {"degree", "flight-path angle gamma = theta + 90 degree - alpha_out"}, kNaN, kGridDims},
      [](const TrimPoint& p) { return model::rad_to_deg(p.flight_path); }},
-    {{"residual", {"N2", "trim residual J = |R|^2 at the stored point"}, kNaN, kGridDims},
+    {{"residual", {"N2", "trim residual J = |R|^2 at the stored trim; where none, the smallest J found"}, kNaN,
+      kGridDims},
      [](const TrimPoint& p) { return p.residual; }},
 }};
 
@@ -65,20 +69,34 @@ inline constexpr GridVariable<std::int32_t> kIterations{
     {"iterations", {"1", "damped-Newton iterations, summed over all starts"}, std::nullopt, kGridDims},
     [](const TrimPoint& p) { return p.iterations; }};
 
+inline constexpr GridVariable<std::int32_t> kRoots{
+    {"roots", {"1", "number of distinct trims of the point (the stored one: smallest |alpha_out|)"}, std::nullopt,
+     kGridDims},
+    [](const TrimPoint& p) { return p.roots; }};
+
 /// The envelope of each pitch row (engine::Envelope, file units).
 inline constexpr Field<double> kVMin{
     "v_min", {"m s-1", "lowest trimmable airspeed of the pitch row"}, kNaN, kRowDims};
 inline constexpr Field<double> kVMax{
     "v_max", {"m s-1", "highest trimmable airspeed of the pitch row"}, kNaN, kRowDims};
-/// A count: 0 is a value, not missing, so no _FillValue.
+/// A count: 0 is a value, not missing, so no _FillValue. It counts the
+/// intervals of the contiguous ragged interval_lo, interval_hi: those of
+/// (design d, pitch row p) follow those of the rows before it, row-major.
 inline constexpr Field<std::int32_t> kIntervals{
     "intervals", {"1", "number of trimmable airspeed intervals of the pitch row"}, std::nullopt, kRowDims};
+inline constexpr Field<std::int32_t> kInterval =
+    coordinate<std::int32_t>("interval", kIntervalDim, {"1", "index of a trimmable airspeed interval"});
+inline constexpr Field<double> kIntervalLo{
+    "interval_lo", {"m s-1", "lowest airspeed of a trimmable interval of a pitch row"}, kNaN, kIntervalDim};
+inline constexpr Field<double> kIntervalHi{
+    "interval_hi", {"m s-1", "highest airspeed of a trimmable interval of a pitch row"}, kNaN, kIntervalDim};
 
-/// The corridor polylines, a contiguous ragged layout: the boundary of
+/// The corridor boundary, a contiguous ragged layout: the boundary of
 /// design d is the boundary_row_size[d] points after those of designs
-/// 0..d-1. Not declared a CF ragged array (sample_dimension): that is a
-/// discrete sampling geometry, which needs a featureType of its own, and a
-/// file has one (its trajectories).
+/// 0..d-1, made of closed rings (boundary_ring_size points each). Neither
+/// this nor the intervals are declared CF ragged arrays (sample_dimension):
+/// that is a discrete sampling geometry, which needs a featureType of its
+/// own, and a file has one (its trajectories).
 inline constexpr Field<std::int32_t> kBoundaryRowSize{
     "boundary_row_size",
     {"1", "number of boundary points of the design; design d's follow those of designs 0..d-1"},
@@ -87,15 +105,27 @@ inline constexpr Field<std::int32_t> kBoundaryRowSize{
 inline constexpr Field<std::int32_t> kBoundaryPoint =
     coordinate<std::int32_t>("boundary_point", kBoundaryPointDim, {"1", "index of a boundary point"});
 inline constexpr Field<double> kBoundaryPitch{
-    "boundary_pitch", {"degree", "pitch of the envelope boundary, a closed polyline per design"}, kNaN,
+    "boundary_pitch", {"degree", "pitch of the envelope boundary, closed rings per design"}, kNaN,
     kBoundaryPointDim};
 inline constexpr Field<double> kBoundaryAirspeed{
-    "boundary_airspeed", {"m s-1", "airspeed of the envelope boundary, a closed polyline per design"}, kNaN,
+    "boundary_airspeed", {"m s-1", "airspeed of the envelope boundary, closed rings per design"}, kNaN,
     kBoundaryPointDim};
+inline constexpr Field<std::int32_t> kBoundaryRing =
+    coordinate<std::int32_t>("boundary_ring", kBoundaryRingDim, {"1", "index of a closed boundary ring"});
+inline constexpr Field<std::int32_t> kBoundaryRingSize{
+    "boundary_ring_size", {"1", "points of the ring, the closing point included"}, std::nullopt, kBoundaryRingDim};
+inline constexpr Field<std::int32_t> kBoundaryRingDesign{
+    "boundary_ring_design", {"1", "design whose boundary the ring belongs to"}, std::nullopt, kBoundaryRingDim};
+inline constexpr Field<std::uint8_t> kBoundaryRingHole{
+    "boundary_ring_hole", {"1", "the ring bounds an untrimmable hole of its region (1)"}, std::nullopt,
+    kBoundaryRingDim, kRingFlags};
 
 /// Every variable of /static, in the order written.
-inline constexpr std::tuple kAll{&kDesign,    &kPitch, &kAirspeed,  &kTrimmed, &kStatus,
-                                 &kFloatGrid, &kIterations, &kVMin, &kVMax,    &kIntervals,
-                                 &kBoundaryRowSize, &kBoundaryPoint, &kBoundaryPitch, &kBoundaryAirspeed};
+inline constexpr std::tuple kAll{&kDesign,         &kPitch,          &kAirspeed,      &kTrimmed,
+                                 &kStatus,         &kFloatGrid,      &kIterations,    &kRoots,
+                                 &kVMin,           &kVMax,           &kIntervals,     &kInterval,
+                                 &kIntervalLo,     &kIntervalHi,     &kBoundaryRowSize, &kBoundaryPoint,
+                                 &kBoundaryPitch,  &kBoundaryAirspeed, &kBoundaryRing, &kBoundaryRingSize,
+                                 &kBoundaryRingDesign, &kBoundaryRingHole};
 
 }  // namespace tailsweep::outputs::internal::static_records

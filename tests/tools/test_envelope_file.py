@@ -29,6 +29,7 @@ PATH = None  # set from argv in main
 
 SCHEMA = None  # {group: [variable]} from `tailsweep schema --json`, set in main
 GRID = ("design", "pitch", "airspeed")
+RAGGED = ("interval", "boundary_point", "boundary_ring")
 ORDER_FLAGS = h5py.h5p.CRT_ORDER_TRACKED | h5py.h5p.CRT_ORDER_INDEXED
 GROUPS = ("/", "provenance", "designs", "static")
 # Groups of the transition work, in creation order: present only in sweeps
@@ -261,6 +262,10 @@ class ComparisonGroup(unittest.TestCase):
                 self.assertEqual(cmp[name].attrs["units"], v["units"])
             frac = cmp.outside_fraction.values
             self.assertTrue(np.all((frac >= 0) & (frac <= 1)))
+            # Inside at the end means no distance to the envelope there.
+            inside = cmp.end_inside.values == 1
+            np.testing.assert_array_equal(cmp.end_distance.values[inside], 0.0)
+            self.assertTrue(np.all(~(cmp.end_distance.values[~inside] <= 0)))
 
 
 class TransitionGroups(unittest.TestCase):
@@ -353,7 +358,7 @@ class XarrayAccess(unittest.TestCase):
 
     def test_static_group_has_its_dimensions_coordinates_and_units(self):
         with open_group("static") as ds, h5py.File(PATH, "r") as f:
-            self.assertEqual(set(ds.dims), set(GRID) | {"boundary_point"})
+            self.assertEqual(set(ds.dims), set(GRID) | set(RAGGED))
             for name, v in schema_variables("static", coordinate=True).items():
                 with self.subTest(coordinate=name):
                     self.assertIn(name, ds.coords)
@@ -394,7 +399,7 @@ class XarrayAccess(unittest.TestCase):
 
     def test_static_grid_converts_to_a_dataframe(self):
         with open_group("static") as ds:
-            grid = ds.drop_dims("boundary_point").to_dataframe()
+            grid = ds.drop_dims(list(RAGGED)).to_dataframe()
             self.assertEqual(list(grid.index.names), list(GRID))
             self.assertEqual(len(grid), ds.dims["design"] * ds.dims["pitch"] * ds.dims["airspeed"])
             for name in ("thrust", "alpha_out", "status", "v_min"):
@@ -402,22 +407,41 @@ class XarrayAccess(unittest.TestCase):
             boundary = ds[["boundary_pitch", "boundary_airspeed"]].to_dataframe()
             self.assertEqual(len(boundary), ds.dims["boundary_point"])
 
-    def test_boundary_is_a_contiguous_ragged_array_of_closed_polylines(self):
+    def test_boundary_is_a_contiguous_ragged_array_of_closed_rings(self):
         with open_group("static") as ds:
             rows = ds["boundary_row_size"]
             # Not a CF ragged array declaration: that needs a featureType of its own.
             self.assertNotIn("sample_dimension", rows.attrs)
             sizes = rows.values.astype(int)
             self.assertEqual(sizes.sum(), ds.dims["boundary_point"])
-            starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
             pitch = ds["boundary_pitch"].values
             airspeed = ds["boundary_airspeed"].values
-            for design, (start, size) in enumerate(zip(starts, sizes)):
-                if size == 0:
-                    continue
-                with self.subTest(design=design):
-                    self.assertEqual(pitch[start], pitch[start + size - 1])
-                    self.assertEqual(airspeed[start], airspeed[start + size - 1])
+            # The rings of the designs, in design order, each closed.
+            ring_sizes = ds["boundary_ring_size"].values.astype(int)
+            owners = ds["boundary_ring_design"].values
+            self.assertEqual(ring_sizes.sum(), ds.dims["boundary_point"])
+            self.assertTrue(np.all(np.diff(owners) >= 0))
+            for design, size in enumerate(sizes):
+                self.assertEqual(ring_sizes[owners == design].sum(), size)
+            for start, size in zip(np.concatenate([[0], np.cumsum(ring_sizes)[:-1]]), ring_sizes):
+                self.assertEqual((pitch[start], airspeed[start]), (pitch[start + size - 1], airspeed[start + size - 1]))
+
+    def test_intervals_are_a_ragged_array_by_pitch_row(self):
+        with open_group("static") as ds:
+            counts = ds["intervals"]
+            # A contiguous ragged layout, not declared: a second featureType.
+            self.assertNotIn("sample_dimension", counts.attrs)
+            n = counts.values.astype(int)
+            self.assertEqual(n.sum(), ds.dims["interval"])
+            lo, hi = ds["interval_lo"].values, ds["interval_hi"].values
+            self.assertTrue(np.all(lo <= hi))
+            ends = np.concatenate([[0], np.cumsum(n.reshape(-1))])
+            v_min, v_max = ds["v_min"].values.reshape(-1), ds["v_max"].values.reshape(-1)
+            for row in np.flatnonzero(n.reshape(-1)):
+                a, b = ends[row], ends[row + 1]
+                self.assertEqual(lo[a], v_min[row])
+                self.assertEqual(hi[b - 1], v_max[row])
+                self.assertTrue(np.all(lo[a + 1:b] > hi[a:b - 1]))
 
     def test_designs_group_describes_every_design(self):
         with open_group("designs") as designs, open_group("static") as static:
