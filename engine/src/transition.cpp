@@ -1,6 +1,8 @@
 // The transition driver: NLopt SLSQP on the discretised problem, with one
 // simulation shared by the objective and constraint callbacks of an
-// iterate, then the result summary. Exceptions stop at the NLopt boundary.
+// iterate, stopped on first-order optimality (restarted while it is not
+// met), a multi-start search over guesses, then the result summary.
+// Exceptions stop at the NLopt boundary.
 #include "tailsweep/engine/transition.hpp"
 
 #include <algorithm>
@@ -11,9 +13,13 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <nlopt.hpp>
 
+#include "tailsweep/model/dynamics.hpp"
+#include "tailsweep/model/units.hpp"
 #include "transition_problem.hpp"
+#include "trim_search.hpp"
 
 namespace tailsweep::engine {
 namespace {
@@ -31,6 +37,8 @@ struct Context {
   int evaluations = 0;
   int gradient_evaluations = 0;
   double scale = 1.0;  ///< objective multiplier given to the optimiser
+  /// First-order optimality reached at an iterate: its x, to stop there.
+  std::optional<std::vector<double>> stationary;
 
   const Evaluation& at(const double* xs, bool need_gradients) {
     const int n = problem->layout.size();
@@ -47,6 +55,69 @@ struct Context {
     return eval;
   }
 };
+
+/// First-order optimality of x (docs/model.md section 6): the Lagrangian
+/// gradient g + sum lambda_i grad c_i with least-squares multipliers of the
+/// active path constraints (lambda >= 0) and of the hard terminal
+/// equalities, projected on the bounds (a variable at a bound keeps only the
+/// component pointing into the box), infinity norm over the scaled
+/// variables, relative to max(1, |J|). `grad`: the cost gradient handed to
+/// the optimiser, unscaled. +inf if a constraint is violated.
+double optimality_measure(const Problem& p, const std::vector<double>& x, const Evaluation& e,
+                          const std::vector<double>& grad, double cost) {
+  constexpr double kActive = 1e-4;      // rad^2: a path constraint counts as active above -kActive
+  constexpr double kViolation = 1e-8;   // rad^2, SI: largest accepted violation
+  constexpr double kAtBound = 1e-9;     // scaled units
+  const int nv = p.layout.size();
+  const std::vector<double> lb = p.lower_bounds(), ub = p.upper_bounds();
+  std::vector<int> rows;  // active constraint rows: path (>= 0) and terminal (encoded -1 - t)
+  if (!p.options.barrier)
+    for (std::size_t i = 0; i < e.constraints.size(); ++i) {
+      if (e.constraints[i] > kViolation) return std::numeric_limits<double>::infinity();
+      if (e.constraints[i] > -kActive) rows.push_back(static_cast<int>(i));
+    }
+  if (p.options.hard_terminal)
+    for (std::size_t t = 0; t < e.terminal.size(); ++t) {
+      if (std::abs(e.terminal[t]) > 1e-6) return std::numeric_limits<double>::infinity();
+      rows.push_back(-1 - static_cast<int>(t));
+    }
+  const auto jac = [&](int row, int c) {
+    return row >= 0 ? e.constraint_jac[static_cast<std::size_t>(row) * nv + c]
+                    : e.terminal_jac[static_cast<std::size_t>(-1 - row) * nv + c];
+  };
+  std::vector<int> free;
+  for (int c = 0; c < nv; ++c)
+    if (x[c] - lb[c] > kAtBound && ub[c] - x[c] > kAtBound) free.push_back(c);
+  Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(grad.data(), nv);
+  // Multipliers by least squares on the free variables; inequality
+  // multipliers that come out negative leave the active set, and it is solved again.
+  for (int pass = 0; pass < 8 && !rows.empty() && !free.empty(); ++pass) {
+    Eigen::MatrixXd G(free.size(), rows.size());
+    Eigen::VectorXd g(free.size());
+    for (std::size_t i = 0; i < free.size(); ++i) {
+      g(i) = grad[free[i]];
+      for (std::size_t k = 0; k < rows.size(); ++k) G(i, k) = jac(rows[k], free[i]);
+    }
+    const Eigen::VectorXd lambda = G.completeOrthogonalDecomposition().solve(-g);
+    std::vector<int> keep;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (rows[k] < 0 || lambda(k) >= 0) keep.push_back(rows[k]);
+    if (keep.size() == rows.size()) {
+      for (std::size_t k = 0; k < rows.size(); ++k)
+        for (int c = 0; c < nv; ++c) r(c) += lambda(k) * jac(rows[k], c);
+      break;
+    }
+    rows = std::move(keep);
+  }
+  double worst = 0;
+  for (int c = 0; c < nv; ++c) {
+    double v = r(c);
+    if (x[c] - lb[c] <= kAtBound) v = std::min(v, 0.0);       // may push into the lower bound
+    else if (ub[c] - x[c] <= kAtBound) v = std::max(v, 0.0);  // may push into the upper bound
+    worst = std::max(worst, std::abs(v));
+  }
+  return worst / std::max(1.0, std::abs(cost));
+}
 
 void terminal_constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
@@ -89,8 +160,16 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   const Evaluation& e = c->at(x, grad != nullptr);
   const TransitionOptions& o = c->problem->options;
   const Barrier b = o.barrier ? barrier(e, o.barrier_weight, n, grad != nullptr) : Barrier{};
-  if (grad)
-    for (unsigned i = 0; i < n; ++i) grad[i] = c->scale * (e.cost_grad[i] + (o.barrier ? b.gradient[i] : 0.0));
+  if (grad) {
+    std::vector<double> g(n);
+    for (unsigned i = 0; i < n; ++i) g[i] = e.cost_grad[i] + (o.barrier ? b.gradient[i] : 0.0);
+    for (unsigned i = 0; i < n; ++i) grad[i] = c->scale * g[i];
+    // Stop where first-order optimality holds, not on a small step.
+    if (optimality_measure(*c->problem, c->x, e, g, e.cost + b.value) <= o.optimality_tolerance) {
+      c->stationary = c->x;
+      throw nlopt::forced_stop();
+    }
+  }
   return c->scale * (e.cost + b.value);
 }
 
@@ -122,13 +201,36 @@ void summarise(const Problem& p, const std::vector<double>& x, TransitionResult&
     r.q_max = std::max(r.q_max, std::abs(t.state[i][model::kQ]));
     r.tail_first = r.tail_first || t.state[i][model::kW] > 0;
   }
+  // Equilibrium on arrival: the model's accelerations in the final state
+  // with the realised actuators, which are held after t_f.
+  const model::State<double> rates = model::state_rates(*p.vehicle, last, t.thrust.back(), t.elevon.back());
+  r.final_accel = std::hypot(rates[model::kU], rates[model::kW]);
+  r.final_pitch_accel = std::abs(rates[model::kQ]);
   Evaluation e;
   internal::evaluate(p, x, false, e);
   constexpr double kFeasibility = 1e-6;  // rad
   r.feasible = e.finite && std::all_of(r.trajectory.state.begin(), r.trajectory.state.end(), [&](const auto& s) {
     return s[model::kTheta] >= p.pitch_lo - kFeasibility && s[model::kTheta] <= p.pitch_hi + kFeasibility;
   });
+  // Thrust commands within the limit (rows steps.. of the constraints, scaled).
+  r.feasible = r.feasible && std::all_of(e.constraints.begin() + p.layout.steps, e.constraints.end(),
+                                         [](double g) { return g <= 1e-6; });
   r.objective_value = e.cost;
+}
+
+/// The optimiser's objective at x (cost plus barrier) and its first-order
+/// optimality measure.
+std::pair<double, double> objective_and_optimality(const Problem& p, const std::vector<double>& x) {
+  Evaluation e;
+  internal::evaluate(p, x, true, e);
+  if (!e.finite) return {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  const unsigned n = static_cast<unsigned>(x.size());
+  const Barrier b = p.options.barrier ? barrier(e, p.options.barrier_weight, n, true) : Barrier{};
+  std::vector<double> g = e.cost_grad;
+  if (p.options.barrier)
+    for (unsigned i = 0; i < n; ++i) g[i] += b.gradient[i];
+  const double f = e.cost + b.value;
+  return {f, optimality_measure(p, x, e, g, f)};
 }
 
 /// Commands of `c` resampled onto n equal intervals (by interval midpoint).
@@ -144,8 +246,14 @@ Commands resample(const Commands& c, int n) {
   return out;
 }
 
-/// One SLSQP solve of the discretised problem from `guess`; `elapsed`
-/// counts the job's time so far (for the wall-time limit).
+/// At most this many fresh SLSQP runs from the last answer while
+/// first-order optimality is not met (each resets its quasi-Newton Hessian).
+constexpr int kMaxRestarts = 10;
+constexpr double kSettled = 1e-6;
+
+/// SLSQP solves of the discretised problem from `guess`, restarted from
+/// its answer until first-order optimality holds; `elapsed` counts the
+/// job's time so far (for the wall-time limit).
 template <class Elapsed>
 TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
                           const Commands& guess, const Elapsed& elapsed) {
@@ -156,57 +264,100 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
       throw std::invalid_argument("warm start has " + std::to_string(guess.elevon.size()) + " intervals, the job " +
                                   std::to_string(o.intervals));
     std::vector<double> x = p.pack(guess);
-    Context ctx{&p, {}, {}, false, false, 0, 0, 1.0};
+    Context ctx{&p, {}, {}, false, false, 0, 0, 1.0, std::nullopt};
     // SLSQP's line search fails on objectives of order 1e4 (a far guess):
     // hand it the objective relative to its value at the guess.
     ctx.scale = 1.0 / std::max(1.0, ctx.at(x.data(), false).cost);
-    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(x.size()));
-    opt.set_lower_bounds(p.lower_bounds());
-    opt.set_upper_bounds(p.upper_bounds());
-    opt.set_min_objective(objective, &ctx);
-    if (!o.barrier)
-      opt.add_inequality_mconstraint(constraints, &ctx, std::vector<double>(p.constraint_count(), 1e-9));
-    if (o.hard_terminal)
-      opt.add_equality_mconstraint(terminal_constraints, &ctx, std::vector<double>(p.terminal_index.size(), 1e-8));
-    opt.set_ftol_rel(o.tolerance);
-    opt.set_xtol_rel(1e-10);
-    opt.set_maxeval(o.max_iterations);
-    opt.set_maxtime(std::max(o.time_limit_s - elapsed(), 1e-3));
-    double cost = 0;
     nlopt::result nr = nlopt::FAILURE;
     std::string stop_message;
-    try {
-      nr = opt.optimize(x, cost);
-    } catch (const nlopt::roundoff_limited&) {
-      nr = nlopt::ROUNDOFF_LIMITED;
-      stop_message = "optimiser stopped on round-off";
-    } catch (const std::runtime_error& e) {  // includes the callbacks' own, rethrown by NLopt
-      nr = nlopt::FAILURE;
-      const std::string what = e.what();
-      stop_message = what == "nlopt failure" ? "SLSQP found no descent step" : what;
+    double measure = std::numeric_limits<double>::infinity();
+    double previous = std::numeric_limits<double>::infinity();
+    bool settled = false;  // a restart gained less than kSettled of the objective
+    for (int run = 0; run <= kMaxRestarts; ++run) {
+      nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(x.size()));
+      opt.set_lower_bounds(p.lower_bounds());
+      opt.set_upper_bounds(p.upper_bounds());
+      opt.set_min_objective(objective, &ctx);
+      if (!o.barrier)
+        opt.add_inequality_mconstraint(constraints, &ctx, std::vector<double>(p.constraint_count(), 1e-9));
+      if (o.hard_terminal)
+        opt.add_equality_mconstraint(terminal_constraints, &ctx, std::vector<double>(p.terminal_index.size() + 3, 1e-8));
+      opt.set_ftol_rel(o.tolerance);
+      opt.set_xtol_rel(1e-12);
+      opt.set_maxeval(std::max(1, o.max_iterations - ctx.evaluations));
+      opt.set_maxtime(std::max(o.time_limit_s - elapsed(), 1e-3));
+      double cost = 0;
+      stop_message.clear();
+      ctx.stationary.reset();
+      try {
+        nr = opt.optimize(x, cost);
+      } catch (const nlopt::forced_stop&) {
+        nr = nlopt::FORCED_STOP;
+      } catch (const nlopt::roundoff_limited&) {
+        nr = nlopt::ROUNDOFF_LIMITED;
+        stop_message = "optimiser stopped on round-off";
+      } catch (const std::runtime_error& e) {  // includes the callbacks' own, rethrown by NLopt
+        nr = nlopt::FAILURE;
+        const std::string what = e.what();
+        stop_message = what == "nlopt failure" ? "SLSQP found no descent step" : what;
+      }
+      if (ctx.stationary) {
+        x = *ctx.stationary;
+        measure = 0;  // below the tolerance by construction; recomputed below
+        break;
+      }
+      if (nr == nlopt::MAXTIME_REACHED || nr == nlopt::MAXEVAL_REACHED || ctx.evaluations >= o.max_iterations) break;
+      const auto [f, m] = objective_and_optimality(p, x);
+      measure = m;
+      if (measure <= o.optimality_tolerance) break;
+      if (run > 0 && !(f < previous - kSettled * std::abs(previous))) {
+        settled = true;
+        break;
+      }
+      previous = f;
     }
     summarise(p, x, r);
+    r.optimality = objective_and_optimality(p, x).second;
     r.iterations = ctx.gradient_evaluations;
     r.evaluations = ctx.evaluations;
     const bool reached = r.final_error <= o.target_tolerance;
-    const bool optimiser_ok = nr == nlopt::SUCCESS || nr == nlopt::FTOL_REACHED || nr == nlopt::XTOL_REACHED ||
-                              nr == nlopt::STOPVAL_REACHED || nr == nlopt::ROUNDOFF_LIMITED;
-    // Status by precedence: time limit, a violated path bound, an optimiser
-    // that did not finish, a missed target. The message lists every reason.
+    // Converged: first-order optimality met, or a fresh SLSQP run from the
+    // answer gained less than 1e-6 of the objective (the measure stays
+    // above its tolerance at the kinks of the thrust limit and the clipping).
+    const bool stationary = r.optimality <= o.optimality_tolerance || settled;
+    const bool equilibrium =
+        r.final_accel <= o.equilibrium_accel && r.final_pitch_accel <= o.equilibrium_pitch_accel;
+    // Status by precedence: time limit, a violated path bound, then not
+    // converged (target missed, not in equilibrium, not stationary). The
+    // message lists every reason.
     std::vector<std::string> why;
     if (nr == nlopt::MAXTIME_REACHED) why.push_back("wall-time limit of " + std::to_string(o.time_limit_s) + " s reached");
-    if (!r.feasible) why.push_back("a pitch path bound is violated at the answer");
+    if (!r.feasible) why.push_back("a pitch path bound or the thrust limit is violated at the answer");
     if (!reached) {
       std::ostringstream t;
       t << "target not reached: final error " << r.final_error << " above " << o.target_tolerance;
       why.push_back(t.str());
     }
-    if (nr == nlopt::MAXEVAL_REACHED) why.push_back("iteration limit of " + std::to_string(o.max_iterations) + " reached");
-    else if (!optimiser_ok && nr != nlopt::MAXTIME_REACHED)
-      why.push_back("optimiser stopped without convergence (" + (stop_message.empty() ? std::string("SLSQP failure") : stop_message) + ")");
+    if (!equilibrium) {
+      std::ostringstream t;
+      t << "not in equilibrium at t_f: acceleration " << r.final_accel << " m/s^2 (limit " << o.equilibrium_accel
+        << "), pitch acceleration " << model::rad_to_deg(r.final_pitch_accel) << " deg/s^2 (limit "
+        << model::rad_to_deg(o.equilibrium_pitch_accel) << ")";
+      why.push_back(t.str());
+    }
+    if (!stationary && nr != nlopt::MAXTIME_REACHED) {
+      std::ostringstream t;
+      t << "first-order optimality " << r.optimality << " above " << o.optimality_tolerance
+        << " and still improving on restart";
+      if (nr == nlopt::MAXEVAL_REACHED || r.evaluations >= o.max_iterations)
+        t << " (iteration limit of " << o.max_iterations << " reached)";
+      else if (!stop_message.empty())
+        t << " (" << stop_message << ")";
+      why.push_back(t.str());
+    }
     if (nr == nlopt::MAXTIME_REACHED) r.status = TransitionStatus::kTimeLimit;
     else if (!r.feasible) r.status = TransitionStatus::kInfeasible;
-    else if (!optimiser_ok || !reached) r.status = TransitionStatus::kNotConverged;
+    else if (!reached || !equilibrium || !stationary) r.status = TransitionStatus::kNotConverged;
     else r.status = TransitionStatus::kConverged;
     std::ostringstream m;
     for (std::size_t i = 0; i < why.size(); ++i) m << (i ? "; " : "") << why[i];
@@ -218,7 +369,77 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
   return r;
 }
 
+bool is_backward(Objective o) {
+  return o == Objective::kBackwardJ1 || o == Objective::kBackwardJ2 || o == Objective::kBackwardJ3;
+}
+
+/// Uniform draw in [0, 1) number k of start `start` (splitmix64 of the seed).
+double draw(std::uint64_t seed, int start, int k) {
+  return static_cast<double>(internal::point_seed(seed, static_cast<std::uint64_t>(start), k) >> 11) * 0x1.0p-53;
+}
+
+/// The pitch-pulse guess: an elevon pulse that pitches towards the target
+/// (first quarter of the intervals) and back (second quarter), with full
+/// thrust over the first half when pitching forward.
+Commands pitch_pulse_guess(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& s) {
+  const double full = 2 * std::min(v.T_cap, v.T_static);
+  // Sign of the elevon that raises q_dot, from the model at the start.
+  const double dq = model::state_rates(v, o.initial, s.thrust0, 0.1)[model::kQ] -
+                    model::state_rates(v, o.initial, s.thrust0, -0.1)[model::kQ];
+  const double towards = s.target[model::kTheta] < o.initial[model::kTheta] ? -1.0 : 1.0;
+  const double de = 0.5 * model::deg_to_rad(25.0) * towards * (dq >= 0 ? 1.0 : -1.0);
+  Commands c = s.guess;
+  const int n = o.intervals;
+  for (int k = 0; k < n; ++k) {
+    c.elevon[k] = 4 * k < n ? de : (2 * k < n ? -de : 0.0);
+    c.thrust[k] = towards < 0 && 2 * k < n ? full : std::min(s.thrust0, full);
+  }
+  return c;
+}
+
+/// A seeded random guess: elevon and thrust interpolated between four
+/// uniform knots (elevon within half its range, thrust 20-100 % of the
+/// largest), t_f uniform in [1, 6] s.
+Commands random_guess(const model::Vehicle& v, const TransitionOptions& o, int start) {
+  constexpr int kKnots = 4;
+  const double full = 2 * std::min(v.T_cap, v.T_static);
+  std::array<double, kKnots> de{}, T{};
+  for (int j = 0; j < kKnots; ++j) {
+    de[j] = (draw(o.seed, start, 2 * j) - 0.5) * model::deg_to_rad(25.0);
+    T[j] = (0.2 + 0.8 * draw(o.seed, start, 2 * j + 1)) * full;
+  }
+  Commands c;
+  const int n = o.intervals;
+  for (int k = 0; k < n; ++k) {
+    const double pos = (k + 0.5) / n * (kKnots - 1);
+    const int j = std::min(kKnots - 2, static_cast<int>(pos));
+    const double f = pos - j;
+    c.elevon.push_back((1 - f) * de[j] + f * de[j + 1]);
+    c.thrust.push_back((1 - f) * T[j] + f * T[j + 1]);
+  }
+  c.final_time = std::clamp(1.0 + 5.0 * draw(o.seed, start, 2 * kKnots), o.min_final_time, o.max_final_time);
+  return c;
+}
+
+/// Order of results: a better status first (converged, not converged,
+/// infeasible, time limit, error), then the lower objective.
+bool better(const TransitionResult& a, const TransitionResult& b) {
+  const auto rank = [](TransitionStatus s) {
+    switch (s) {
+      case TransitionStatus::kConverged: return 0;
+      case TransitionStatus::kNotConverged: return 1;
+      case TransitionStatus::kInfeasible: return 2;
+      case TransitionStatus::kTimeLimit: return 3;
+      default: return 4;
+    }
+  };
+  if (rank(a.status) != rank(b.status)) return rank(a.status) < rank(b.status);
+  return a.objective_value < b.objective_value;
+}
+
 }  // namespace
+
+std::string_view to_string(StartKind k) { return kStartKindNames[static_cast<std::size_t>(k)]; }
 
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
   const auto start = std::chrono::steady_clock::now();
@@ -231,32 +452,53 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
   }
   TransitionSetup setup;
   try {
-    setup = transition_setup(v, o);  // target and start trims, once for both solves
+    setup = transition_setup(v, o);  // target and start trims, once for every start
   } catch (const std::exception& e) {
     r.status = TransitionStatus::kError;
     r.message = e.what();
     r.wall_s = elapsed();
     return r;
   }
-  // Coarse first solve: the same step size on fewer intervals.
-  std::optional<Commands> coarse_guess;
-  int coarse_iterations = 0, coarse_evaluations = 0;
-  const bool backward = o.objective == Objective::kBackwardJ1 || o.objective == Objective::kBackwardJ2 ||
-                        o.objective == Objective::kBackwardJ3;
-  const int coarse = o.coarse_intervals.value_or(backward ? 0 : 5);
-  if (!warm_start && coarse > 0 && coarse < o.intervals) {
-    TransitionOptions oc = o;
-    oc.intervals = coarse;
-    oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
-    oc.time_limit_s = 0.5 * o.time_limit_s;
-    const TransitionResult c = optimise(v, oc, setup, resample(setup.guess, coarse), elapsed);
-    coarse_iterations = c.iterations;
-    coarse_evaluations = c.evaluations;
-    if (c.status != TransitionStatus::kError) coarse_guess = resample(c.commands, o.intervals);
+  // The starts, in order: the warm start, then the default guess, the
+  // pitch pulse and seeded random guesses up to `starts`.
+  std::vector<std::pair<StartKind, Commands>> starts;
+  if (warm_start) starts.emplace_back(StartKind::kWarm, *warm_start);
+  for (int k = 0; k < o.starts; ++k) {
+    if (k == 0) starts.emplace_back(StartKind::kDefault, setup.guess);
+    else if (k == 1) starts.emplace_back(StartKind::kPitchPulse, pitch_pulse_guess(v, o, setup));
+    else starts.emplace_back(StartKind::kRandom, random_guess(v, o, k));
   }
-  r = optimise(v, o, setup, warm_start ? *warm_start : (coarse_guess ? *coarse_guess : setup.guess), elapsed);
-  r.iterations += coarse_iterations;
-  r.evaluations += coarse_evaluations;
+  // Coarse first solve of every guess but a warm start: the same step size
+  // on fewer intervals.
+  const int coarse = o.coarse_intervals.value_or(is_backward(o.objective) ? 0 : 5);
+  int iterations = 0, evaluations = 0, tried = 0;
+  bool have = false;
+  for (const auto& [kind, guess] : starts) {
+    if (tried > 0 && elapsed() >= o.time_limit_s) break;
+    ++tried;
+    Commands g = guess;
+    if (kind != StartKind::kWarm && coarse > 0 && coarse < o.intervals) {
+      TransitionOptions oc = o;
+      oc.intervals = coarse;
+      oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
+      oc.time_limit_s = 0.5 * o.time_limit_s;
+      const TransitionResult c = optimise(v, oc, setup, resample(guess, coarse), elapsed);
+      iterations += c.iterations;
+      evaluations += c.evaluations;
+      if (c.status != TransitionStatus::kError) g = resample(c.commands, o.intervals);
+    }
+    TransitionResult t = optimise(v, o, setup, g, elapsed);
+    iterations += t.iterations;
+    evaluations += t.evaluations;
+    if (!have || better(t, r)) {
+      r = std::move(t);
+      r.best_start = kind;
+      have = true;
+    }
+  }
+  r.starts_tried = tried;
+  r.iterations = iterations;
+  r.evaluations = evaluations;
   r.wall_s = elapsed();
   return r;
 }

@@ -3,9 +3,10 @@
 // its command and its step size, and the
 // sensitivity matrix S = dX/dx is carried along, S <- A S + B. Cost and path
 // constraints take their gradients from the rows of S. The thrust limit is
-// not a constraint: the model clips the acting thrust to it (docs/model.md
-// eq. 4.2), so a command above the limit acts as the limit. Allocation happens
-// once per evaluation, not per step.
+// not a constraint: the thrust command is clipped to the current limit
+// before it drives the lag (no wind-up, docs/model.md eq. 4.3), and the
+// acting thrust is clipped to it (eq. 4.2), so a command above the limit acts
+// as the limit. Allocation happens once per evaluation, not per step.
 #include "transition_problem.hpp"
 
 #include <algorithm>
@@ -42,8 +43,11 @@ std::array<S, NX> extended_rates(const model::Vehicle& v, const std::array<S, NX
   model::State<S> r;
   if constexpr (NX == 8) {
     r = model::state_rates(v, body, x[6], x[7]);
-    d[6] = v.w_T * (thrust_c - x[6]);
-    d[7] = v.w_de * (elevon_c - x[7]);
+    // The command is clipped to the current limit before the lag (eq. 4.3).
+    const S held = model::acting_thrust(thrust_c, model::thrust_limit(v, S(-x[kW])));
+    const model::Actuators<S> lag = model::lag_rates(v, model::Actuators<S>{x[6], x[7]}, {held, elevon_c});
+    d[6] = lag.thrust;
+    d[7] = lag.elevon;
   } else {
     r = model::state_rates(v, body, thrust_c, elevon_c);
   }
@@ -151,6 +155,32 @@ class Simulator {
     return out;
   }
 
+  /// Body accelerations (u_dot, w_dot, q_dot) in state s with the realised
+  /// actuators of command `source`, and their Jacobians dA = d/d s and
+  /// dB = d/d (de, T) of that command.
+  std::array<double, 3> accelerations(const Vec& s, int source, Eigen::Matrix<double, 3, NX>& dA,
+                                      Eigen::Matrix<double, 3, 2>& dB) const {
+    std::array<D, NX> y;
+    std::array<int, NX> seed{};
+    for (int i = 0, slot = 0; i < NX; ++i) {
+      seed[i] = (i == model::kX || i == kZ) ? -1 : slot++;
+      y[i] = seed[i] < 0 ? D(s[i]) : D(s[i], kAd, seed[i]);
+    }
+    const D de(elevon(source), kAd, kDynamic), T(thrust(source), kAd, kDynamic + 1);
+    const std::array<D, NX> r = extended_rates<NX>(*p_.vehicle, y, de, T);
+    std::array<double, 3> out;
+    constexpr std::array<int, 3> kRows{kU, kW, kQ};
+    for (int a = 0; a < 3; ++a) {
+      const D& v = r[kRows[a]];
+      out[a] = v.value();
+      const auto& g = v.derivatives();
+      for (int j = 0; j < NX; ++j) dA(a, j) = seed[j] < 0 ? 0.0 : g[seed[j]];
+      dB(a, 0) = g[kDynamic];
+      dB(a, 1) = g[kDynamic + 1];
+    }
+    return out;
+  }
+
   void evaluate(bool grad, Evaluation& e) {
     const int n = L_.n, nv = L_.size();
     const Problem& p = p_;
@@ -191,12 +221,22 @@ class Simulator {
       const double mid = 0.5 * (p.pitch_lo + p.pitch_hi), half = 0.5 * (p.pitch_hi - p.pitch_lo);
       const double off = s[kTheta] - mid;
       e.constraints[i] = off * off - half * half;
+      // Thrust command within the limit at the current inflow (no wind-up):
+      // (T_cmd - T_max(-w)) / T_scale <= 0.
+      const model::Dual<1> wd(s[kW], 1, 0);
+      const model::Dual<1> lim = model::thrust_limit(*p.vehicle, model::Dual<1>(-wd));
+      const std::size_t ti = schedule_.size() + i;
+      e.constraints[ti] = (thrust(st.source) - lim.value()) / L_.thrust_scale;
       // Altitude-change integral.
       const double dz = s[kZ] - z0;
       e.cost += w.altitude * dz * dz * st.h;
       if (grad) {
         double* row = &e.constraint_jac[i * nv];
         for (int c = 0; c < nv; ++c) row[c] = 2 * off * S(kTheta, c);
+        double* trow = &e.constraint_jac[ti * nv];
+        const double dlim_dw = lim.derivatives()[0];
+        for (int c = 0; c < nv; ++c) trow[c] = -dlim_dw * S(kW, c) / L_.thrust_scale;
+        if (st.source >= 0) trow[n + st.source] += 1.0;
         if (w.altitude > 0) {
           for (int c = 0; c < nv; ++c) e.cost_grad[c] += w.altitude * 2 * dz * st.h * S(kZ, c);
           e.cost_grad[2 * n] += w.altitude * dz * dz * st.dh_dtf;
@@ -217,6 +257,27 @@ class Simulator {
           e.cost_grad[c] += w.terminal[j] * 2 * err * S(j, c);
           e.terminal_jac[t * nv + c] = S(j, c);
         }
+    }
+    // Equilibrium on arrival: the body accelerations at t_f with the
+    // realised actuators (after t_f the realised commands are held).
+    {
+      Eigen::Matrix<double, 3, NX> dA;
+      Eigen::Matrix<double, 3, 2> dB;
+      const int src = schedule_.back().source;
+      const std::array<double, 3> acc = accelerations(s, src, dA, dB);
+      const std::array<double, 3> wa{w.accel, w.accel, w.pitch_accel};
+      e.terminal.resize(nt + 3);
+      if (grad) e.terminal_jac.resize((nt + 3) * nv);
+      for (int a = 0; a < 3; ++a) {
+        e.terminal[nt + a] = acc[a];
+        e.cost += wa[a] * acc[a] * acc[a];
+        if (!grad) continue;
+        double* row = &e.terminal_jac[(nt + a) * nv];
+        for (int c = 0; c < nv; ++c) row[c] = dA.row(a).dot(S.col(c));
+        row[src] += dB(a, 0) * L_.elevon_scale;
+        row[n + src] += dB(a, 1) * L_.thrust_scale;
+        for (int c = 0; c < nv; ++c) e.cost_grad[c] += wa[a] * 2 * acc[a] * row[c];
+      }
     }
     // Time, smoothness and effort act on the decision vector directly.
     e.cost += w.time * tf;

@@ -33,8 +33,10 @@ struct Problem {
 
   /// `setup` from transition_setup(v, o) (trims: computed once per job).
   Problem(const model::Vehicle& v, const TransitionOptions& o, TransitionSetup setup);
-  /// Pitch path bound after every sub-step: (theta - mid)^2 - half^2 <= 0.
-  int constraint_count() const { return layout.steps; }
+  /// Path constraints after every sub-step: the pitch bound
+  /// (theta - mid)^2 - half^2 <= 0 (rows 0..steps-1), then the thrust
+  /// command within the current limit, (T_cmd - T_max(-w)) / T_scale <= 0.
+  int constraint_count() const { return 2 * layout.steps; }
   /// State components with a terminal weight (the target's components).
   std::vector<int> terminal_index;
   std::vector<double> lower_bounds() const;

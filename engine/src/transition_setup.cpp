@@ -131,6 +131,10 @@ std::string TransitionOptions::validate() const {
   else if (!(final_airspeed > 0)) e << "transition.final_airspeed = " << final_airspeed << ": must be > 0 m/s";
   else if (!(min_final_time > 0 && min_final_time < max_final_time))
     e << "transition.final_time bounds: need 0 < min < max";
+  else if (starts < 1) e << "transition.starts = " << starts << ": must be >= 1";
+  else if (!(optimality_tolerance > 0)) e << "transition.optimality_tolerance = " << optimality_tolerance << ": must be > 0";
+  else if (!(equilibrium_accel > 0 && equilibrium_pitch_accel > 0))
+    e << "transition equilibrium limits: must be > 0";
   else if (max_iterations < 1) e << "transition.max_iterations = " << max_iterations << ": must be >= 1";
   else if (!(time_limit_s > 0)) e << "transition.time_limit = " << time_limit_s << ": must be > 0 s";
   else if (!(tolerance > 0)) e << "transition.tolerance = " << tolerance << ": must be > 0";
@@ -140,7 +144,7 @@ std::string TransitionOptions::validate() const {
     for (double x : w.terminal)
       if (!(x >= 0) || !finite(x)) return "transition.weights.terminal: every weight must be >= 0";
     for (auto [name, x] : {std::pair{"time", w.time}, {"altitude", w.altitude}, {"smoothness", w.smoothness},
-                           {"effort", w.effort}})
+                           {"effort", w.effort}, {"accel", w.accel}, {"pitch_accel", w.pitch_accel}})
       if (!(x >= 0) || !finite(x)) {
         e << "transition.weights." << name << " = " << x << ": must be >= 0";
         break;

@@ -58,6 +58,10 @@ struct ObjectiveWeights {
   double altitude = 0.0;             ///< on the integral of (z - z_0)^2 dt, 1/(m^2 s)
   double smoothness = 0.0;           ///< on sum of squared command steps (normalised)
   double effort = 0.0;               ///< on sum of squared thrust commands / (m g)^2
+  /// On the squared body accelerations u_dot^2 + w_dot^2 at t_f with the
+  /// realised actuators (equilibrium on arrival), s^4/m^2.
+  double accel = 1e3;
+  double pitch_accel = 1e3;          ///< on q_dot(t_f)^2, s^4/rad^2
 };
 
 ObjectiveWeights default_weights(Objective o);
@@ -93,8 +97,19 @@ struct TransitionOptions {
   bool hard_terminal = false;        ///< also impose the weighted final-state components
                                      ///< as equality constraints (exact end state)
   double time_limit_s = 30.0;        ///< wall-time limit of the job, s
-  double tolerance = 1e-6;           ///< relative objective tolerance of the optimiser
+  double tolerance = 1e-6;           ///< relative objective change that stops one SLSQP run (then optimality is checked)
   double target_tolerance = 0.05;    ///< final-error norm counted as reaching the target
+  /// Equilibrium on arrival: |(u_dot, w_dot)| at t_f (m/s^2) and |q_dot|
+  /// (rad/s^2) with the realised actuators, above which a case is not converged.
+  double equilibrium_accel = 0.5;
+  double equilibrium_pitch_accel = 0.1;
+  /// First-order optimality: the projected gradient of the Lagrangian,
+  /// infinity norm in the scaled variables, relative to max(1, |J|).
+  double optimality_tolerance = 1e-4;
+  /// Starts of the multi-start search (>= 1): the default guess, a pitch
+  /// pulse, then seeded random guesses; the warm start, when given, first.
+  int starts = 3;
+  std::uint64_t seed = 1;            ///< random starts: splitmix64 of (seed, start index)
 
   /// Empty if valid, else a message naming the first violated option.
   std::string validate() const;
@@ -117,6 +132,16 @@ struct Trajectory {
   std::vector<double> alpha_in, alpha_out, airspeed;  ///< rad, rad, m/s
 };
 
+/// Which start gave the answer (values are the HDF5 `best_start` flags).
+enum class StartKind : std::int8_t {
+  kDefault = 0,     ///< the objective's default guess (after the coarse first solve)
+  kPitchPulse = 1,  ///< full thrust with a pitch pulse towards the target pitch
+  kRandom = 2,      ///< a seeded random guess
+  kWarm = 3,        ///< a given warm start (a sibling's or neighbour's answer)
+};
+inline constexpr std::array<std::string_view, 4> kStartKindNames{"default", "pitch_pulse", "random", "warm"};
+std::string_view to_string(StartKind k);
+
 /// Result of one optimisation.
 struct TransitionResult {
   TransitionStatus status = TransitionStatus::kNotRun;
@@ -133,6 +158,11 @@ struct TransitionResult {
   bool feasible = false;               ///< every bound and path constraint held
   bool tail_first = false;             ///< some sample has u_a = -w < 0 (vortex ring:
                                        ///< momentum theory, eq. 2.2, does not hold there)
+  double final_accel = 0;              ///< |(u_dot, w_dot)| at t_f, realised actuators, m/s^2
+  double final_pitch_accel = 0;        ///< |q_dot| at t_f, realised actuators, rad/s^2
+  double optimality = 0;               ///< first-order optimality measure at the answer (see options)
+  int starts_tried = 0;                ///< starts of the multi-start search
+  StartKind best_start = StartKind::kDefault;
   double objective_value = 0;
   int iterations = 0;                  ///< optimiser iterations (gradient evaluations)
   int evaluations = 0;                 ///< simulations
