@@ -71,11 +71,11 @@ double optimality_measure(const Problem& p, const std::vector<double>& x, const 
   const int nv = p.layout.size();
   const std::vector<double> lb = p.lower_bounds(), ub = p.upper_bounds();
   std::vector<int> rows;  // active constraint rows: path (>= 0) and terminal (encoded -1 - t)
-  if (!p.options.barrier)
-    for (std::size_t i = 0; i < e.constraints.size(); ++i) {
-      if (e.constraints[i] > kViolation) return std::numeric_limits<double>::infinity();
-      if (e.constraints[i] > -kActive) rows.push_back(static_cast<int>(i));
-    }
+  // With the barrier the pitch rows are in the cost; the thrust rows stay constraints.
+  for (std::size_t i = p.options.barrier ? p.layout.steps : 0; i < e.constraints.size(); ++i) {
+    if (e.constraints[i] > kViolation) return std::numeric_limits<double>::infinity();
+    if (e.constraints[i] > -kActive) rows.push_back(static_cast<int>(i));
+  }
   if (p.options.hard_terminal)
     for (std::size_t t = 0; t < e.terminal.size(); ++t) {
       if (std::abs(e.terminal[t]) > 1e-6) return std::numeric_limits<double>::infinity();
@@ -133,11 +133,12 @@ struct Barrier {
   std::vector<double> gradient;
 };
 
-Barrier barrier(const Evaluation& e, double mu, unsigned n, bool with_gradient) {
+/// Over the pitch rows (the first `pitch_rows` constraints) only.
+Barrier barrier(const Evaluation& e, std::size_t pitch_rows, double mu, unsigned n, bool with_gradient) {
   constexpr double kDelta = 1e-4;  // rad^2
   Barrier b;
   if (with_gradient) b.gradient.assign(n, 0.0);
-  for (std::size_t i = 0; i < e.constraints.size(); ++i) {
+  for (std::size_t i = 0; i < pitch_rows; ++i) {
     const double g = e.constraints[i];
     double phi, dphi;
     if (g < -kDelta) {
@@ -159,7 +160,7 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
   const Evaluation& e = c->at(x, grad != nullptr);
   const TransitionOptions& o = c->problem->options;
-  const Barrier b = o.barrier ? barrier(e, o.barrier_weight, n, grad != nullptr) : Barrier{};
+  const Barrier b = o.barrier ? barrier(e, c->problem->layout.steps, o.barrier_weight, n, grad != nullptr) : Barrier{};
   if (grad) {
     std::vector<double> g(n);
     for (unsigned i = 0; i < n; ++i) g[i] = e.cost_grad[i] + (o.barrier ? b.gradient[i] : 0.0);
@@ -173,11 +174,13 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   return c->scale * (e.cost + b.value);
 }
 
+/// The last m path constraints (all of them, or with the barrier the thrust rows).
 void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
   const Evaluation& e = c->at(x, grad != nullptr);
-  std::copy(e.constraints.begin(), e.constraints.begin() + m, result);
-  if (grad) std::copy(e.constraint_jac.begin(), e.constraint_jac.begin() + static_cast<std::size_t>(m) * n, grad);
+  const std::size_t first = e.constraints.size() - m;
+  std::copy(e.constraints.begin() + first, e.constraints.end(), result);
+  if (grad) std::copy(e.constraint_jac.begin() + first * n, e.constraint_jac.end(), grad);
 }
 
 void summarise(const Problem& p, const std::vector<double>& x, TransitionResult& r) {
@@ -225,7 +228,7 @@ std::pair<double, double> objective_and_optimality(const Problem& p, const std::
   internal::evaluate(p, x, true, e);
   if (!e.finite) return {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   const unsigned n = static_cast<unsigned>(x.size());
-  const Barrier b = p.options.barrier ? barrier(e, p.options.barrier_weight, n, true) : Barrier{};
+  const Barrier b = p.options.barrier ? barrier(e, p.layout.steps, p.options.barrier_weight, n, true) : Barrier{};
   std::vector<double> g = e.cost_grad;
   if (p.options.barrier)
     for (unsigned i = 0; i < n; ++i) g[i] += b.gradient[i];
@@ -265,21 +268,21 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
                                   std::to_string(o.intervals));
     std::vector<double> x = p.pack(guess);
     Context ctx{&p, {}, {}, false, false, 0, 0, 1.0, std::nullopt};
-    // SLSQP's line search fails on objectives of order 1e4 (a far guess):
-    // hand it the objective relative to its value at the guess.
-    ctx.scale = 1.0 / std::max(1.0, ctx.at(x.data(), false).cost);
     nlopt::result nr = nlopt::FAILURE;
     std::string stop_message;
     double measure = std::numeric_limits<double>::infinity();
     double previous = std::numeric_limits<double>::infinity();
     bool settled = false;  // a restart gained less than kSettled of the objective
     for (int run = 0; run <= kMaxRestarts; ++run) {
+      // SLSQP's line search fails on objectives of order 1e4 (a far guess):
+      // hand it the objective relative to its value where the run starts.
+      ctx.scale = 1.0 / std::max(1.0, ctx.at(x.data(), false).cost);
       nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(x.size()));
       opt.set_lower_bounds(p.lower_bounds());
       opt.set_upper_bounds(p.upper_bounds());
       opt.set_min_objective(objective, &ctx);
-      if (!o.barrier)
-        opt.add_inequality_mconstraint(constraints, &ctx, std::vector<double>(p.constraint_count(), 1e-9));
+      const int rows = p.constraint_count() - (o.barrier ? p.layout.steps : 0);
+      opt.add_inequality_mconstraint(constraints, &ctx, std::vector<double>(rows, 1e-9));
       if (o.hard_terminal)
         opt.add_equality_mconstraint(terminal_constraints, &ctx, std::vector<double>(p.terminal_index.size() + 3, 1e-8));
       opt.set_ftol_rel(o.tolerance);

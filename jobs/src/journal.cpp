@@ -103,8 +103,10 @@ std::string encode_transition(const outputs::TransitionCase& c) {
   b.put_string(r.message);
   b.put(r.target);
   for (double x : {r.final_time, r.final_error, r.dh_final, r.dh_max_loss, r.alpha_in_max, r.alpha_out_max, r.q_max,
-                   r.objective_value, r.wall_s})
+                   r.final_accel, r.final_pitch_accel, r.optimality, r.objective_value, r.wall_s})
     b.put(x);
+  b.put<std::int32_t>(r.starts_tried);
+  b.put(r.best_start);
   b.put<std::uint8_t>(r.feasible);
   b.put<std::uint8_t>(r.tail_first);
   b.put<std::int32_t>(r.iterations);
@@ -133,8 +135,10 @@ outputs::TransitionCase decode_transition(Reader& in) {
   r.message = in.get_string();
   r.target = in.get<model::State<double>>();
   for (double* x : {&r.final_time, &r.final_error, &r.dh_final, &r.dh_max_loss, &r.alpha_in_max, &r.alpha_out_max,
-                    &r.q_max, &r.objective_value, &r.wall_s})
+                    &r.q_max, &r.final_accel, &r.final_pitch_accel, &r.optimality, &r.objective_value, &r.wall_s})
     *x = in.get<double>();
+  r.starts_tried = in.get<std::int32_t>();
+  r.best_start = in.get<engine::StartKind>();
   r.feasible = in.get<std::uint8_t>() != 0;
   r.tail_first = in.get<std::uint8_t>() != 0;
   r.iterations = in.get<std::int32_t>();

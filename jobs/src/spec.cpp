@@ -180,7 +180,7 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (j.contains("trim")) parse_trim(j["trim"], s.trim);
   s.trim.seed = s.seed;
 
-  if (j.contains("transitions")) s.transitions = internal::parse_transitions(j["transitions"]);
+  if (j.contains("transitions")) s.transitions = internal::parse_transitions(j["transitions"], s.seed);
   const bool has_transitions = !s.transitions.empty();
   if (!j.contains("axes") && !has_transitions)
     fail("axes", "missing: give axes.airspeed and axes.pitch, or transitions");

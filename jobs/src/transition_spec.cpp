@@ -18,7 +18,8 @@ const std::vector<std::string> kGroupKeys{
     "objective", "actuator", "initial", "final_airspeed", "climb_speed", "altitude_gain", "intervals",
     "coarse_intervals", "u0", "w0", "q0", "x0", "z0", "theta0",
     "substeps", "weights", "pitch_min", "pitch_max", "hover_pitch_limit", "max_iterations", "time_limit",
-    "tolerance", "target_tolerance", "hard_terminal", "barrier", "barrier_weight"};
+    "tolerance", "target_tolerance", "hard_terminal", "barrier", "barrier_weight", "starts",
+    "optimality_tolerance"};
 
 /// A value or a non-empty list of values, as a list.
 std::vector<Json> as_list(const Json& j, const std::string& key) {
@@ -62,8 +63,8 @@ std::vector<model::State<double>> initial_states(const Json& j, const std::strin
 }
 
 engine::ObjectiveWeights weights(const Json& j, const std::string& key, Objective o) {
-  if (!j.is_object()) fail(key, "must be an object {terminal, time, altitude, smoothness, effort}");
-  check_keys(j, key, {"terminal", "time", "altitude", "smoothness", "effort"});
+  if (!j.is_object()) fail(key, "must be an object {terminal, time, altitude, smoothness, effort, accel, pitch_accel}");
+  check_keys(j, key, {"terminal", "time", "altitude", "smoothness", "effort", "accel", "pitch_accel"});
   engine::ObjectiveWeights w = engine::default_weights(o);
   if (j.contains("terminal")) {
     const Json& t = j["terminal"];
@@ -71,7 +72,7 @@ engine::ObjectiveWeights weights(const Json& j, const std::string& key, Objectiv
     for (int c = 0; c < 6; ++c) w.terminal[c] = number(t[c], key + ".terminal[" + std::to_string(c) + "]");
   }
   for (auto [name, field] : {std::pair{"time", &w.time}, {"altitude", &w.altitude}, {"smoothness", &w.smoothness},
-                             {"effort", &w.effort}})
+                             {"effort", &w.effort}, {"accel", &w.accel}, {"pitch_accel", &w.pitch_accel}})
     if (j.contains(name)) *field = number(j[name], key + "." + name);
   return w;
 }
@@ -112,7 +113,7 @@ double target_value(const engine::TransitionOptions& o) {
   }
 }
 
-void parse_group(const Json& g, const std::string& key, std::vector<TransitionCaseSpec>& out) {
+void parse_group(const Json& g, const std::string& key, std::uint64_t seed, std::vector<TransitionCaseSpec>& out) {
   if (!g.is_object()) fail(key, "a transition group must be an object");
   check_keys(g, key, kGroupKeys);
   if (!g.contains("objective")) fail(key + ".objective", "missing; accepted: " + names(engine::kObjectiveNames));
@@ -132,6 +133,7 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
     }
   }
   engine::TransitionOptions base;
+  base.seed = seed;
   const auto integer_option = [&](const char* k, int& field, long long lo) {
     if (!g.contains(k)) return;
     const long long x = integer(g[k], key + "." + k);
@@ -146,11 +148,13 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
   }
   integer_option("substeps", base.substeps, 1);
   integer_option("max_iterations", base.max_iterations, 1);
+  integer_option("starts", base.starts, 1);
   for (auto [k, field, degrees] : {std::tuple{"pitch_min", &base.pitch_min, true}, {"pitch_max", &base.pitch_max, true},
                                    {"hover_pitch_limit", &base.hover_pitch_limit, true},
                                    {"time_limit", &base.time_limit_s, false}, {"tolerance", &base.tolerance, false},
                                    {"target_tolerance", &base.target_tolerance, false},
-                                   {"barrier_weight", &base.barrier_weight, false}})
+                                   {"barrier_weight", &base.barrier_weight, false},
+                                   {"optimality_tolerance", &base.optimality_tolerance, false}})
     if (g.contains(k)) *field = degrees ? model::deg_to_rad(number(g[k], key + "." + k)) : number(g[k], key + "." + k);
   for (auto [k, field] : {std::pair{"hard_terminal", &base.hard_terminal}, {"barrier", &base.barrier}})
     if (g.contains(k)) {
@@ -196,12 +200,12 @@ void parse_group(const Json& g, const std::string& key, std::vector<TransitionCa
 
 }  // namespace
 
-std::vector<TransitionCaseSpec> parse_transitions(const Json& j) {
+std::vector<TransitionCaseSpec> parse_transitions(const Json& j, std::uint64_t seed) {
   const Json list = j.is_array() ? j : Json::array({j});
   if (list.empty()) fail("transitions", "empty list: give at least one group");
   std::vector<TransitionCaseSpec> out;
   for (std::size_t i = 0; i < list.size(); ++i)
-    parse_group(list[i], "transitions[" + std::to_string(i) + "]", out);
+    parse_group(list[i], "transitions[" + std::to_string(i) + "]", seed, out);
   return out;
 }
 

@@ -71,7 +71,7 @@ constexpr std::array<CaseVariable<double>, 7> kCaseInitial{{
 }};
 
 /// Summary of the optimised transition; angles converted from rad to degree.
-constexpr std::array<CaseVariable<double>, 7> kCaseSummary{{
+constexpr std::array<CaseVariable<double>, 10> kCaseSummary{{
     {"t_final", {"s", "final time t_f of the transition"}, kNaN,
      [](const TransitionCase& c) { return c.result.final_time; }},
     {"final_error", {"1", "norm of the weighted final-state error, SI"}, kNaN,
@@ -86,6 +86,15 @@ constexpr std::array<CaseVariable<double>, 7> kCaseSummary{{
      [](const TransitionCase& c) { return model::rad_to_deg(c.result.alpha_out_max); }},
     {"q_max", {"degree s-1", "largest |q|, pitch rate"}, kNaN,
      [](const TransitionCase& c) { return model::rad_to_deg(c.result.q_max); }},
+    {"final_accel",
+     {"m s-2", "|(du/dt, dw/dt)| at t_f from the final state and the realised actuators (equilibrium on arrival)"},
+     kNaN, [](const TransitionCase& c) { return c.result.final_accel; }},
+    {"final_pitch_accel", {"degree s-2", "|dq/dt| at t_f from the final state and the realised actuators"}, kNaN,
+     [](const TransitionCase& c) { return model::rad_to_deg(c.result.final_pitch_accel); }},
+    {"optimality",
+     {"1", "first-order optimality at the answer: projected Lagrangian gradient, infinity norm over the scaled "
+           "variables, relative to max(1, |J|)"},
+     kNaN, [](const TransitionCase& c) { return c.result.optimality; }},
 }};
 
 constexpr CaseVariable<std::uint8_t> kCaseFeasible{
@@ -103,12 +112,18 @@ constexpr CaseVariable<std::int8_t> kCaseStatus{
     "status", {"1", "outcome of the transition optimisation"}, 0,
     [](const TransitionCase& c) { return static_cast<std::int8_t>(c.result.status); }};
 
-constexpr std::array<CaseVariable<std::int32_t>, 2> kCaseCounts{{
+constexpr std::array<CaseVariable<std::int32_t>, 3> kCaseCounts{{
     {"iterations", {"1", "optimiser iterations (gradient evaluations)"}, std::nullopt,
      [](const TransitionCase& c) { return static_cast<std::int32_t>(c.result.iterations); }},
     {"evaluations", {"1", "simulations of the trajectory"}, std::nullopt,
      [](const TransitionCase& c) { return static_cast<std::int32_t>(c.result.evaluations); }},
+    {"starts_tried", {"1", "starts of the multi-start search that were solved"}, std::nullopt,
+     [](const TransitionCase& c) { return static_cast<std::int32_t>(c.result.starts_tried); }},
 }};
+
+constexpr CaseVariable<std::int8_t> kCaseBestStart{
+    "best_start", {"1", "which start of the multi-start search gave the answer"}, std::nullopt,
+    [](const TransitionCase& c) { return static_cast<std::int8_t>(c.result.best_start); }};
 
 constexpr std::array<CaseVariable<double>, 2> kCaseCost{{
     {"wall_s", {"s", "wall-clock time of the case"}, kNaN,
@@ -172,6 +187,9 @@ void write_transition_rows(hid_t file, hid_t group,
       std::nullopt);
   write_dataset<std::int32_t>(message_id.id(), message_ids);
   for (const auto& variable : kCaseCounts) write_row_variable(group, c, variable, rows);
+  Handle best_start = write_row_variable(group, c, kCaseBestStart, rows);
+  set_flags<std::int8_t>(best_start.id(), flag_values<std::int8_t>(engine::kStartKindNames.size()),
+                         joined(engine::kStartKindNames));
   for (const auto& variable : kCaseCost) write_row_variable(group, c, variable, rows);
 
   // Piecewise-constant commands [case, interval], NaN beyond a case's intervals.

@@ -70,14 +70,16 @@ TEST(Runner, OneAndTwoThreadsWriteIdenticalDatasets) {
 
 TEST(Runner, TransitionJobsGiveIdenticalDatasetsOnAnyThreadCount) {
   const Spec s = parse_spec(Json::parse(R"({"axes": {"m": [0.8, 0.9]}, "transitions": [
-      {"objective": ["forward_J1", "hover_climb"], "actuator": ["lag", "delay"], "intervals": 6}]})"));
+      {"objective": ["forward_J1", "hover_climb"], "actuator": ["lag", "delay"], "intervals": 6,
+       "starts": 3}]})"));
   const fs::path one = temp_file("tr_one.h5"), two = temp_file("tr_two.h5");
   const RunSummary a = run(s, one, 1);
   const RunSummary b = run(s, two, 2);
   EXPECT_EQ(a.case_counts, b.case_counts);
   EXPECT_EQ(a.jobs, 8u);
   for (const char* name : {"/transitions/t_final", "/transitions/status", "/transitions/design",
-                           "/transitions/iterations", "/transitions/final_error", "/trajectories/row_size",
+                           "/transitions/iterations", "/transitions/final_error", "/transitions/objective_value",
+                           "/transitions/best_start", "/transitions/starts_tried", "/trajectories/row_size",
                            "/trajectories/u", "/trajectories/theta", "/trajectories/thrust"}) {
     SCOPED_TRACE(name);
     const auto x = read(one, name);

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "tailsweep/model/units.hpp"
 #include "tailsweep/outputs/h5.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
 #include "test_support.hpp"
@@ -77,6 +78,11 @@ TransitionCase synthetic_case(std::size_t k, std::size_t samples, std::size_t in
   r.objective_value = 10.0 * static_cast<double>(k);
   r.iterations = static_cast<int>(20 + k);
   r.evaluations = static_cast<int>(40 + k);
+  r.final_accel = 0.01 * static_cast<double>(k);
+  r.final_pitch_accel = 0.002 * static_cast<double>(k);
+  r.optimality = 1e-5 * static_cast<double>(k);
+  r.starts_tried = static_cast<int>(1 + k);
+  r.best_start = static_cast<engine::StartKind>(k % engine::kStartKindNames.size());
   r.wall_s = 0.5;
   for (std::size_t i = 0; i < intervals; ++i) {
     r.commands.elevon.push_back(0.01 * static_cast<double>(i + k));
@@ -182,6 +188,10 @@ TEST(TransitionFile, CasesSubmittedOutOfOrderFromTwoThreadsComeBackInCaseOrder) 
   const auto t_final = read<double>(transitions.id(), "t_final");
   const auto dh_final = read<double>(transitions.id(), "dh_final");
   const auto objective_value = read<double>(transitions.id(), "objective_value");
+  const auto final_accel = read<double>(transitions.id(), "final_accel");
+  const auto final_pitch_accel = read<double>(transitions.id(), "final_pitch_accel");
+  const auto starts_tried = read<int>(transitions.id(), "starts_tried");
+  const auto best_start = read<int>(transitions.id(), "best_start");
   const auto thrust_cmd_k = read<double>(transitions.id(), "thrust_cmd_k");
   for (std::size_t k = 0; k < kCases; ++k) {
     SCOPED_TRACE(testing::Message() << "case " << k);
@@ -198,6 +208,10 @@ TEST(TransitionFile, CasesSubmittedOutOfOrderFromTwoThreadsComeBackInCaseOrder) 
     EXPECT_DOUBLE_EQ(t_final[k], c.result.final_time);
     EXPECT_DOUBLE_EQ(dh_final[k], c.result.dh_final);
     EXPECT_DOUBLE_EQ(objective_value[k], c.result.objective_value);
+    EXPECT_DOUBLE_EQ(final_accel[k], c.result.final_accel);
+    EXPECT_DOUBLE_EQ(final_pitch_accel[k], model::rad_to_deg(c.result.final_pitch_accel));
+    EXPECT_EQ(starts_tried[k], c.result.starts_tried);
+    EXPECT_EQ(best_start[k], static_cast<int>(c.result.best_start));
     for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(thrust_cmd_k[k * 3 + i], c.result.commands.thrust[i]);
   }
 

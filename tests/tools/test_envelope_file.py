@@ -51,9 +51,10 @@ TRANSITION_VARIABLES = {
     "design": "1", "objective": "1", "actuator_mode": "1", "u0": "m s-1", "w0": "m s-1",
     "q0": "degree s-1", "x0": "m", "z0": "m", "theta0": "degree", "target": "1", "t_final": "s",
     "final_error": "1", "dh_final": "m", "dh_max_loss": "m", "alpha_in_max": "degree",
-    "alpha_out_max": "degree", "q_max": "degree s-1", "feasible": "1", "status": "1",
-    "message_id": "1", "iterations": "1", "evaluations": "1", "wall_s": "s",
-    "objective_value": "1",
+    "alpha_out_max": "degree", "q_max": "degree s-1", "final_accel": "m s-2",
+    "final_pitch_accel": "degree s-2", "optimality": "1", "feasible": "1", "status": "1",
+    "message_id": "1", "iterations": "1", "evaluations": "1", "starts_tried": "1", "best_start": "1",
+    "wall_s": "s", "objective_value": "1",
 }
 COMMAND_VARIABLES = {"elevon_cmd_k": "degree", "thrust_cmd_k": "N"}
 TRAJECTORY_VARIABLES = {
