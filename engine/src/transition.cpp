@@ -251,7 +251,7 @@ Commands resample(const Commands& c, int n) {
 
 /// At most this many fresh SLSQP runs from the last answer while
 /// first-order optimality is not met (each resets its quasi-Newton Hessian).
-constexpr int kMaxRestarts = 10;
+constexpr int kMaxRestarts = 20;
 constexpr double kSettled = 1e-6;
 
 /// SLSQP solves of the discretised problem from `guess`, restarted from

@@ -88,7 +88,7 @@ struct TransitionOptions {
   std::optional<ObjectiveWeights> weights;  ///< none: default_weights(objective)
   double min_final_time = 0.2;       ///< s
   double max_final_time = 20.0;      ///< s
-  int max_iterations = 1500;         ///< optimiser iterations (NLopt evaluations)
+  int max_iterations = 3000;         ///< optimiser evaluations per start, over its SLSQP runs
   /// Pitch path bounds as SLSQP inequality constraints, or (the paper's
   /// way) as a log barrier mu sum -log(-g) in the cost, extended
   /// quadratically near the bound so that every iterate can be evaluated.
