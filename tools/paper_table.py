@@ -7,7 +7,10 @@ and examples/paper-backward.json and prints a Markdown table, or with
   paper_table.py FORWARD.h5 BACKWARD.h5 [--write docs/model.md]
 
 Paper values are those its text states (Zhong & Wang 2021, sections 3.5
-and 3.6); "-" where it states none."""
+and 3.6); "-" where it states none. The largest angles of attack are taken
+over the samples with airspeed above 1 m/s: near rest (the hover ends of
+every transition) the free-stream direction, and with it alpha_out, is
+arbitrary and carries no load."""
 import argparse
 import pathlib
 import re
@@ -29,9 +32,14 @@ PAPER = {
 }
 
 
+MIN_AIRSPEED = 1.0  # m/s
+
+
 def rows(path):
     with h5py.File(path, "r") as f:
         t = f["transitions"]
+        tr = f["trajectories"]
+        start, size = tr["row_start"][()], tr["row_size"][()]
         names = t["objective"].attrs["flag_meanings"]
         names = (names.decode() if isinstance(names, bytes) else str(names)).split()
         status = t["status"].attrs["flag_meanings"]
@@ -40,14 +48,16 @@ def rows(path):
             u0, w0 = float(t["u0"][k]), float(t["w0"][k])
             if u0 != 0 or (w0 not in (0.0, -15.0)):
                 continue  # the perturbed starts of Table 5 are not in the paper's text
+            rows_k = slice(int(start[k]), int(start[k] + size[k]))
+            moving = tr["V"][rows_k] > MIN_AIRSPEED
             yield {
                 "objective": names[int(t["objective"][k])],
                 "status": status[int(t["status"][k])],
                 "t_f": float(t["t_final"][k]),
                 "dh": float(t["dh_final"][k]),
                 "loss": float(t["dh_max_loss"][k]),
-                "alpha_in": float(t["alpha_in_max"][k]),
-                "alpha_out": float(t["alpha_out_max"][k]),
+                "alpha_in": float(np.abs(tr["alpha_in"][rows_k][moving]).max()),
+                "alpha_out": float(np.abs(tr["alpha_out"][rows_k][moving]).max()),
                 "accel": float(t["final_accel"][k]),
                 "pitch_accel": float(t["final_pitch_accel"][k]),
             }
@@ -55,7 +65,7 @@ def rows(path):
 
 def table(paths):
     out = ["| case | status | t_f model / paper (s) | h(t_f) - h(0) model (largest loss) / paper (m) "
-           "| max alpha_in model / paper (deg) | max alpha_out model / paper (deg) "
+           "| max alpha_in, V > 1 m/s, model / paper (deg) | max alpha_out, V > 1 m/s, model / paper (deg) "
            "| final accel (m/s^2) | final pitch accel (deg/s^2) |",
            "|---|---|---|---|---|---|---|---|"]
     for path in paths:
