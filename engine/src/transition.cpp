@@ -372,10 +372,6 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
   return r;
 }
 
-bool is_backward(Objective o) {
-  return o == Objective::kBackwardJ1 || o == Objective::kBackwardJ2 || o == Objective::kBackwardJ3;
-}
-
 /// Uniform draw in [0, 1) number k of start `start` (splitmix64 of the seed).
 double draw(std::uint64_t seed, int start, int k) {
   return static_cast<double>(internal::point_seed(seed, static_cast<std::uint64_t>(start), k) >> 11) * 0x1.0p-53;
@@ -442,8 +438,6 @@ bool better(const TransitionResult& a, const TransitionResult& b) {
 
 }  // namespace
 
-std::string_view to_string(StartKind k) { return kStartKindNames[static_cast<std::size_t>(k)]; }
-
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -473,7 +467,7 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
   }
   // Coarse first solve of every guess but a warm start: the same step size
   // on fewer intervals.
-  const int coarse = o.coarse_intervals.value_or(is_backward(o.objective) ? 0 : 5);
+  const int coarse = o.coarse_intervals.value_or(objective_info(o.objective).coarse_intervals);
   int iterations = 0, evaluations = 0, tried = 0;
   bool have = false;
   for (const auto& [kind, guess] : starts) {

@@ -101,8 +101,8 @@ TEST_P(PaperTransitions, EndInEquilibriumReplayWithCommandClippingAndDoNotImprov
     // Examples that list several modes: each case once, in the mode under test.
     if (o.actuator != spec.transitions.front().options.actuator) continue;
     o.actuator = mode;
-    SCOPED_TRACE(testing::Message() << example << " case " << c << " " << engine::to_string(o.objective) << " "
-                                    << model::to_string(mode));
+    SCOPED_TRACE(testing::Message() << example << " case " << c << " " << tailsweep::to_string(o.objective) << " "
+                                    << tailsweep::to_string(mode));
     const engine::TransitionResult r = engine::solve_transition(v, o);
     // Replay: every case, converged or not, ends where the result says.
     const model::State<double> end = replay(v, o, r);
@@ -149,7 +149,7 @@ INSTANTIATE_TEST_SUITE_P(
                      testing::Values(ActuatorMode::kLag, ActuatorMode::kIdeal, ActuatorMode::kDelay)),
     [](const auto& info) {
       std::string name = std::string(std::get<0>(info.param)) + "_" +
-                         std::string(model::to_string(std::get<1>(info.param)));
+                         std::string(tailsweep::to_string(std::get<1>(info.param)));
       for (char& ch : name)
         if (ch == '-') ch = '_';
       return name;

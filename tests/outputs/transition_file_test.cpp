@@ -82,7 +82,7 @@ TransitionCase synthetic_case(std::size_t k, std::size_t samples, std::size_t in
   r.final_pitch_accel = 0.002 * static_cast<double>(k);
   r.optimality = 1e-5 * static_cast<double>(k);
   r.starts_tried = static_cast<int>(1 + k);
-  r.best_start = static_cast<engine::StartKind>(k % engine::kStartKindNames.size());
+  r.best_start = static_cast<engine::StartKind>(k % enum_count<engine::StartKind>);
   r.wall_s = 0.5;
   for (std::size_t i = 0; i < intervals; ++i) {
     r.commands.elevon.push_back(0.01 * static_cast<double>(i + k));

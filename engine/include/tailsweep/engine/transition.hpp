@@ -13,30 +13,12 @@
 #include <string_view>
 #include <vector>
 
+#include "tailsweep/engine/objectives.hpp"
 #include "tailsweep/model/actuators.hpp"
 #include "tailsweep/model/dynamics.hpp"
 #include "tailsweep/model/vehicle.hpp"
 
 namespace tailsweep::engine {
-
-/// What a transition asks (values are the HDF5 `objective` flags).
-enum class Objective : std::uint8_t {
-  kForwardJ1 = 0,     ///< hover to level-flight trim at final_airspeed, fast
-  kForwardJ2 = 1,     ///< forward J1 plus a penalty on altitude change
-  kForwardJ3 = 2,     ///< hover to a target altitude gain at level-flight pitch, fast
-  kBackwardJ1 = 3,    ///< level flight to hover, with an effort term: just finish
-  kBackwardJ2 = 4,    ///< backward J1 plus a penalty on altitude change
-  kBackwardJ3 = 5,    ///< backward J1 with a heavy time weight
-  kHoverClimb = 6,    ///< vertical climb to climb_speed with |theta| held small
-  kForwardFlight = 7, ///< level-flight acceleration to final_airspeed (paper 3.5.2)
-};
-
-inline constexpr std::array<std::string_view, 8> kObjectiveNames{
-    "forward_J1", "forward_J2", "forward_J3", "backward_J1", "backward_J2", "backward_J3",
-    "hover_climb", "forward_flight"};
-
-std::string_view to_string(Objective o);
-std::optional<Objective> parse_objective(std::string_view name);
 
 /// Outcome of one optimisation (values are the HDF5 `status` flags).
 enum class TransitionStatus : std::int8_t {
@@ -48,23 +30,15 @@ enum class TransitionStatus : std::int8_t {
   kError = 5,         ///< exception or NaN
 };
 
-const char* to_string(TransitionStatus s);
+}  // namespace tailsweep::engine
 
-/// Weights and targets of an objective; defaults come from
-/// default_weights(objective). Weights are >= 0.
-struct ObjectiveWeights {
-  std::array<double, 6> terminal{};  ///< W_1 diagonal on [u, w, q, x, z, theta], SI^-2
-  double time = 1.0;                 ///< W_t, 1/s
-  double altitude = 0.0;             ///< on the integral of (z - z_0)^2 dt, 1/(m^2 s)
-  double smoothness = 0.0;           ///< on sum of squared command steps (normalised)
-  double effort = 0.0;               ///< on sum of squared thrust commands / (m g)^2
-  /// On the squared body accelerations u_dot^2 + w_dot^2 at t_f with the
-  /// realised actuators (equilibrium on arrival), s^4/m^2.
-  double accel = 1e3;
-  double pitch_accel = 1e3;          ///< on q_dot(t_f)^2, s^4/rad^2
+template <>
+struct tailsweep::EnumNames<tailsweep::engine::TransitionStatus> {
+  static constexpr std::array<std::string_view, 6> names{"not_run",    "converged", "not_converged",
+                                                         "infeasible", "time_limit", "error"};
 };
 
-ObjectiveWeights default_weights(Objective o);
+namespace tailsweep::engine {
 
 /// Options of one transition job. Angles in rad, speeds m/s, times s.
 struct TransitionOptions {
@@ -85,7 +59,7 @@ struct TransitionOptions {
   double pitch_min = -1.7453292519943295;  ///< path bound on theta, rad (-100 deg)
   double pitch_max = 0.17453292519943295;  ///< path bound on theta, rad (10 deg)
   double hover_pitch_limit = 0.17453292519943295;  ///< hover climb |theta| bound, rad
-  std::optional<ObjectiveWeights> weights;  ///< none: default_weights(objective)
+  std::optional<ObjectiveWeights> weights;  ///< none: the objective's default weights
   double min_final_time = 0.2;       ///< s
   double max_final_time = 20.0;      ///< s
   int max_iterations = 3000;         ///< optimiser evaluations per start, over its SLSQP runs
@@ -94,10 +68,10 @@ struct TransitionOptions {
   /// quadratically near the bound so that every iterate can be evaluated.
   bool barrier = false;
   double barrier_weight = 1e-3;      ///< mu, same units as the cost
-  bool hard_terminal = false;        ///< also impose the weighted final-state components
-                                     ///< as equality constraints (exact end state)
+  bool hard_terminal = false;        ///< also impose the weighted final-state components and
+                                     ///< the accelerations at t_f as equality constraints
   double time_limit_s = 30.0;        ///< wall-time limit of the job, s
-  double tolerance = 1e-6;           ///< relative objective change that stops one SLSQP run (then optimality is checked)
+  double tolerance = 1e-6;           ///< relative objective change that ends one SLSQP run (then optimality is checked)
   double target_tolerance = 0.05;    ///< final-error norm counted as reaching the target
   /// Equilibrium on arrival: |(u_dot, w_dot)| at t_f (m/s^2) and |q_dot|
   /// (rad/s^2) with the realised actuators, above which a case is not converged.
@@ -139,8 +113,15 @@ enum class StartKind : std::int8_t {
   kRandom = 2,      ///< a seeded random guess
   kWarm = 3,        ///< a given warm start (a sibling's or neighbour's answer)
 };
-inline constexpr std::array<std::string_view, 4> kStartKindNames{"default", "pitch_pulse", "random", "warm"};
-std::string_view to_string(StartKind k);
+
+}  // namespace tailsweep::engine
+
+template <>
+struct tailsweep::EnumNames<tailsweep::engine::StartKind> {
+  static constexpr std::array<std::string_view, 4> names{"default", "pitch_pulse", "random", "warm"};
+};
+
+namespace tailsweep::engine {
 
 /// Result of one optimisation.
 struct TransitionResult {
@@ -180,9 +161,9 @@ struct TransitionSetup {
 };
 TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOptions& o);
 
-/// Solves one transition. `warm_start` (same interval count) replaces the
-/// default guess and the coarse first solve. Never throws for an expected
-/// failure: the status says.
+/// Solves one transition from the multi-start guesses (options.starts);
+/// `warm_start` (same interval count) is tried first, without a coarse
+/// first solve. Never throws for an expected failure: the status says.
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o,
                                   const Commands* warm_start = nullptr);
 
