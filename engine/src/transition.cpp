@@ -270,9 +270,9 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
     Context ctx{&p, {}, {}, false, false, 0, 0, 1.0, std::nullopt};
     nlopt::result nr = nlopt::FAILURE;
     std::string stop_message;
-    double measure = std::numeric_limits<double>::infinity();
     double previous = std::numeric_limits<double>::infinity();
-    bool settled = false;  // a restart gained less than kSettled of the objective
+    bool settled = false;  // restarts gained less than kSettled of the objective
+    int quiet = 0;         // fresh runs in a row that gained less than kSettled
     for (int run = 0; run <= kMaxRestarts; ++run) {
       // SLSQP's line search fails on objectives of order 1e4 (a far guess):
       // hand it the objective relative to its value where the run starts.
@@ -304,16 +304,16 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
         const std::string what = e.what();
         stop_message = what == "nlopt failure" ? "SLSQP found no descent step" : what;
       }
-      if (ctx.stationary) {
-        x = *ctx.stationary;
-        measure = 0;  // below the tolerance by construction; recomputed below
-        break;
-      }
+      if (ctx.stationary) x = *ctx.stationary;  // first-order optimality ended the run
       if (nr == nlopt::MAXTIME_REACHED || nr == nlopt::MAXEVAL_REACHED || ctx.evaluations >= o.max_iterations) break;
-      const auto [f, m] = objective_and_optimality(p, x);
-      measure = m;
-      if (measure <= o.optimality_tolerance) break;
-      if (run > 0 && !(f < previous - kSettled * std::abs(previous))) {
+      // Every stop, a stationary one included, is confirmed by a fresh run
+      // from the answer: a stationary point that is not a minimum (or a
+      // measure fooled by a kink) does not survive it.
+      const double f = objective_and_optimality(p, x).first;
+      // Settled after two fresh runs in a row that each gained less than
+      // kSettled: one such run is sometimes followed by a large gain.
+      quiet = run > 0 && !(f < previous - kSettled * std::abs(previous)) ? quiet + 1 : 0;
+      if (quiet >= 2) {
         settled = true;
         break;
       }
