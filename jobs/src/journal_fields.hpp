@@ -44,6 +44,11 @@ void visit_fields(Case& c, Visitor&& v) {
   v("alpha_in_max", r.alpha_in_max);
   v("alpha_out_max", r.alpha_out_max);
   v("q_max", r.q_max);
+  v("final_accel", r.final_accel);
+  v("final_pitch_accel", r.final_pitch_accel);
+  v("optimality", r.optimality);
+  v("starts_tried", r.starts_tried);
+  v("best_start", r.best_start);
   v("objective_value", r.objective_value);
   v("wall_s", r.wall_s);
   v("feasible", r.feasible);

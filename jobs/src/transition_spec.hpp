@@ -1,6 +1,7 @@
 // The `transitions` part of a spec (private to the jobs layer).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "json_checks.hpp"
@@ -9,7 +10,8 @@
 namespace tailsweep::jobs::internal {
 
 /// Parses `transitions`: a list of groups, each the product of its lists;
-/// every case's target and start trims take `trim` (the spec's).
+/// every case's target and start trims take `trim` (the spec's), and its
+/// seed (the spec seed) seeds the random starts of every case.
 std::vector<TransitionCaseSpec> parse_transitions(const Json& j, const engine::TrimOptions& trim);
 
 }  // namespace tailsweep::jobs::internal

@@ -59,6 +59,7 @@ void write_transition_rows(hid_t file, hid_t group,
   Handle message_id = create_variable<std::int32_t>(group, r::kMessageId, {c});
   write_dataset<std::int32_t>(message_id.id(), message_ids);
   for (const auto& variable : r::kCounts) write_row_variable(group, c, variable, rows);
+  write_row_variable(group, c, r::kBestStart, rows);
   for (const auto& variable : r::kCost) write_row_variable(group, c, variable, rows);
 
   std::size_t n_intervals = 0;

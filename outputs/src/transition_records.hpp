@@ -70,7 +70,7 @@ inline constexpr std::array<CaseVariable<double>, 2> kTarget{{
 }};
 
 /// Summary of the optimised transition; angles converted from rad to degree.
-inline constexpr std::array<CaseVariable<double>, 7> kSummary{{
+inline constexpr std::array<CaseVariable<double>, 10> kSummary{{
     {{"t_final", {"s", "final time t_f of the transition"}, kNaN, kCaseDim},
      [](const TransitionCase& c) { return c.result.final_time; }},
     {{"final_error", {"1", "norm of the weighted final-state error, SI"}, kNaN, kCaseDim},
@@ -85,6 +85,18 @@ inline constexpr std::array<CaseVariable<double>, 7> kSummary{{
      [](const TransitionCase& c) { return model::rad_to_deg(c.result.alpha_out_max); }},
     {{"q_max", {"degree s-1", "largest |q|, pitch rate"}, kNaN, kCaseDim},
      [](const TransitionCase& c) { return model::rad_to_deg(c.result.q_max); }},
+    {{"final_accel",
+      {"m s-2", "|(du/dt, dw/dt)| at t_f from the final state and the realised actuators (equilibrium on arrival)"},
+      kNaN, kCaseDim},
+     [](const TransitionCase& c) { return c.result.final_accel; }},
+    {{"final_pitch_accel", {"degree s-2", "|dq/dt| at t_f from the final state and the realised actuators"}, kNaN,
+      kCaseDim},
+     [](const TransitionCase& c) { return model::rad_to_deg(c.result.final_pitch_accel); }},
+    {{"optimality",
+      {"1", "first-order optimality at the answer: projected Lagrangian gradient, infinity norm over the scaled "
+            "variables, relative to max(1, |J|)"},
+      kNaN, kCaseDim},
+     [](const TransitionCase& c) { return c.result.optimality; }},
 }};
 
 inline constexpr CaseVariable<std::uint8_t> kFeasible{
@@ -107,12 +119,19 @@ inline constexpr CaseVariable<std::int8_t> kStatus{
 inline constexpr Field<std::int32_t> kMessageId{
     "message_id", {"1", "index of the case's message in /messages/text, -1: none"}, std::nullopt, kCaseDim};
 
-inline constexpr std::array<CaseVariable<std::int32_t>, 2> kCounts{{
+inline constexpr std::array<CaseVariable<std::int32_t>, 3> kCounts{{
     {{"iterations", {"1", "optimiser iterations (gradient evaluations)"}, std::nullopt, kCaseDim},
      [](const TransitionCase& c) { return static_cast<std::int32_t>(c.result.iterations); }},
     {{"evaluations", {"1", "simulations of the trajectory"}, std::nullopt, kCaseDim},
      [](const TransitionCase& c) { return static_cast<std::int32_t>(c.result.evaluations); }},
+    {{"starts_tried", {"1", "starts of the multi-start search that were solved"}, std::nullopt, kCaseDim},
+     [](const TransitionCase& c) { return static_cast<std::int32_t>(c.result.starts_tried); }},
 }};
+
+inline constexpr CaseVariable<std::int8_t> kBestStart{
+    {"best_start", {"1", "which start of the multi-start search gave the answer"}, std::nullopt, kCaseDim,
+     enum_names<engine::StartKind>()},
+    [](const TransitionCase& c) { return static_cast<std::int8_t>(c.result.best_start); }};
 
 inline constexpr std::array<CaseVariable<double>, 2> kCost{{
     {{"wall_s", {"s", "wall-clock time of the case"}, kNaN, kCaseDim},
@@ -132,7 +151,8 @@ inline constexpr Field<double> kThrustCommands{
 /// Every variable of /transitions, in the order written.
 inline constexpr std::tuple kAll{&kCase,     &kDesign, &kObjective, &kActuator, &kInitial, &kTarget,
                                  &kSummary,  &kFeasible, &kTailFirst, &kStatus, &kMessageId,
-                                 &kCounts,   &kCost,   &kInterval,  &kElevonCommands, &kThrustCommands};
+                                 &kCounts,   &kBestStart, &kCost,  &kInterval,  &kElevonCommands,
+                                 &kThrustCommands};
 
 /// /messages: the distinct non-empty messages of the cases.
 inline constexpr Field<std::int32_t> kMessage =

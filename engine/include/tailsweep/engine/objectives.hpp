@@ -59,6 +59,10 @@ struct ObjectiveWeights {
   double altitude = 0.0;             ///< on the integral of (z - z_0)^2 dt, 1/(m^2 s)
   double smoothness = 0.0;           ///< on sum of squared command steps (normalised)
   double effort = 0.0;               ///< on sum of squared thrust commands / (m g)^2
+  /// On the squared body accelerations u_dot^2 + w_dot^2 at t_f with the
+  /// realised actuators (equilibrium on arrival), s^4/m^2.
+  double accel = 1e3;
+  double pitch_accel = 1e3;          ///< on q_dot(t_f)^2, s^4/rad^2
 };
 
 /// One objective.

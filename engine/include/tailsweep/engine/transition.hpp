@@ -63,20 +63,31 @@ struct TransitionOptions {
   std::optional<ObjectiveWeights> weights;  ///< none: the objective's default weights
   double min_final_time = 0.2;       ///< s
   double max_final_time = 20.0;      ///< s
-  int max_iterations = 1500;         ///< optimiser iterations (NLopt evaluations)
+  int max_iterations = 3000;         ///< optimiser evaluations per start, over its SLSQP runs
   /// Pitch path bounds as SLSQP inequality constraints, or (the paper's
   /// way) as a log barrier mu sum -log(-g) in the cost, extended
   /// quadratically near the bound so that every iterate can be evaluated.
   bool barrier = false;
   double barrier_weight = 1e-3;      ///< mu, same units as the cost
-  bool hard_terminal = false;        ///< also impose the weighted final-state components
-                                     ///< as equality constraints (exact end state)
-  double time_limit_s = 30.0;        ///< wall-time limit of the job, s
-  double tolerance = 1e-6;           ///< relative objective tolerance of the optimiser
+  bool hard_terminal = false;        ///< also impose the weighted final-state components and
+                                     ///< the accelerations at t_f as equality constraints
+  double time_limit_s = 120.0;       ///< wall-time limit of the job, s (results depend on load once it binds)
+  double tolerance = 1e-6;           ///< relative objective change that ends one SLSQP run (then optimality is checked)
   double target_tolerance = 0.05;    ///< final-error norm counted as reaching the target
   /// Options of the trims behind the target and start states (the spec's
   /// `trim`); its elevon_limit_rad also bounds the elevon commands.
   TrimOptions trim;
+  /// Equilibrium on arrival: |(u_dot, w_dot)| at t_f (m/s^2) and |q_dot|
+  /// (rad/s^2) with the realised actuators, above which a case is not converged.
+  double equilibrium_accel = 0.5;
+  double equilibrium_pitch_accel = 0.1;
+  /// First-order optimality: the projected gradient of the Lagrangian,
+  /// infinity norm in the scaled variables, relative to max(1, |J|).
+  double optimality_tolerance = 1e-4;
+  /// Starts of the multi-start search (>= 1): the default guess, a pitch
+  /// pulse, then seeded random guesses; the warm start, when given, first.
+  int starts = 3;
+  std::uint64_t seed = 1;            ///< random starts: splitmix64 of (seed, start index); the spec seed
 
   /// Empty if valid, else a message naming the first violated option.
   std::string validate() const;
@@ -99,6 +110,23 @@ struct Trajectory {
   std::vector<double> alpha_in, alpha_out, airspeed;  ///< rad, rad, m/s
 };
 
+/// Which start gave the answer (values are the HDF5 `best_start` flags).
+enum class StartKind : std::int8_t {
+  kDefault = 0,     ///< the objective's default guess (after the coarse first solve)
+  kPitchPulse = 1,  ///< full thrust with a pitch pulse towards the target pitch
+  kRandom = 2,      ///< a seeded random guess
+  kWarm = 3,        ///< a given warm start (a sibling's or neighbour's answer)
+};
+
+}  // namespace tailsweep::engine
+
+template <>
+struct tailsweep::EnumNames<tailsweep::engine::StartKind> {
+  static constexpr std::array<std::string_view, 4> names{"default", "pitch_pulse", "random", "warm"};
+};
+
+namespace tailsweep::engine {
+
 /// Result of one optimisation.
 struct TransitionResult {
   TransitionStatus status = TransitionStatus::kNotRun;
@@ -115,6 +143,11 @@ struct TransitionResult {
   bool feasible = false;               ///< every bound and path constraint held
   bool tail_first = false;             ///< some sample has u_a = -w < 0 (vortex ring:
                                        ///< momentum theory, eq. 2.2, does not hold there)
+  double final_accel = 0;              ///< |(u_dot, w_dot)| at t_f, realised actuators, m/s^2
+  double final_pitch_accel = 0;        ///< |q_dot| at t_f, realised actuators, rad/s^2
+  double optimality = 0;               ///< first-order optimality measure at the answer (see options)
+  int starts_tried = 0;                ///< starts of the multi-start search
+  StartKind best_start = StartKind::kDefault;
   double objective_value = 0;
   int iterations = 0;                  ///< optimiser iterations (gradient evaluations)
   int evaluations = 0;                 ///< simulations
@@ -132,9 +165,9 @@ struct TransitionSetup {
 };
 TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOptions& o);
 
-/// Solves one transition. `warm_start` (same interval count) replaces the
-/// default guess and the coarse first solve. Never throws for an expected
-/// failure: the status says.
+/// Solves one transition from the multi-start guesses (options.starts);
+/// `warm_start` (same interval count) is tried first, without a coarse
+/// first solve. Never throws for an expected failure: the status says.
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o,
                                   const Commands* warm_start = nullptr);
 
