@@ -6,7 +6,7 @@ tailsweep_test(outputs/sweep_file_test.cpp LIBS tailsweep::outputs)
 tailsweep_test(outputs/transition_file_test.cpp LIBS tailsweep::outputs)
 
 # A small synthetic sweep file, read back by the Python reader test and drawn
-# by the plot scripts (all must also work on files from a real run).
+# by the figures tool (both must also work on files from a real run).
 add_executable(write_synthetic_file write_synthetic_file.cpp)
 # GTest for test_support.hpp (TempFile); the program has its own main().
 target_link_libraries(write_synthetic_file PRIVATE tailsweep::outputs tailsweep_settings GTest::gtest)
@@ -17,13 +17,10 @@ if(TAILSWEEP_PYTHON)
   add_test(NAME outputs.python_reads_file
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../tools/test_envelope_file.py
                    ${_synthetic_file})
-  add_test(NAME outputs.plot_envelope_draws_file
-           COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/plot_envelope.py
-                   ${_synthetic_file} -o ${CMAKE_CURRENT_BINARY_DIR}/synthetic_envelope.png)
-  add_test(NAME outputs.plot_transition_draws_file
-           COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/plot_transition.py
-                   ${_synthetic_file} --case 0 -o ${CMAKE_CURRENT_BINARY_DIR}/synthetic_transition.png)
-  set_tests_properties(outputs.python_reads_file outputs.plot_envelope_draws_file
-                       outputs.plot_transition_draws_file
+  # Run directly, without the binary: the model figures are skipped, the rest drawn.
+  add_test(NAME outputs.figures_draw_file
+           COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/tailsweep_figures.py
+                   ${_synthetic_file} -o ${CMAKE_CURRENT_BINARY_DIR}/synthetic-figures --only 7,17)
+  set_tests_properties(outputs.python_reads_file outputs.figures_draw_file
                        PROPERTIES FIXTURES_REQUIRED outputs_synthetic_file)
 endif()

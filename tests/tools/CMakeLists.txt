@@ -30,13 +30,9 @@ set_tests_properties(tools.vehicle_check_rejects_a_bad_file PROPERTIES
 
 add_test(NAME tools.python_reads_engine_file
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py ${_out})
-add_test(NAME tools.plot_envelope_draws_engine_file
-         COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_envelope.py ${_out} --design 1
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/small-envelope.png)
 add_test(NAME tools.compare_envelopes_finds_a_file_equal_to_itself
          COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py ${_out} ${_out})
-set_tests_properties(tools.python_reads_engine_file tools.plot_envelope_draws_engine_file
-                     tools.compare_envelopes_finds_a_file_equal_to_itself
+set_tests_properties(tools.python_reads_engine_file tools.compare_envelopes_finds_a_file_equal_to_itself
                      PROPERTIES FIXTURES_REQUIRED tools_small_file)
 set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPERTIES
                      PASS_REGULAR_EXPRESSION "classified differently: 0 ")
@@ -47,11 +43,6 @@ add_test(NAME tools.conceptual_study_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/conceptual-study.json -o ${_concept} --overwrite -q)
 set_tests_properties(tools.conceptual_study_runs PROPERTIES FIXTURES_SETUP tools_concept_file
                      PASS_REGULAR_EXPRESSION "13 jobs in .* s; transitions: converged 13")
-add_test(NAME tools.plot_conceptual_draws_the_study
-         COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_conceptual.py ${_concept}
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/concept.png)
-set_tests_properties(tools.plot_conceptual_draws_the_study PROPERTIES FIXTURES_REQUIRED tools_concept_file
-                     PASS_REGULAR_EXPRESSION "baseline .* converged")
 
 # Static versus dynamic end to end: envelope, 54 transitions, /comparison, figure.
 set(_svd ${CMAKE_CURRENT_BINARY_DIR}/static-vs-dynamic.h5)
@@ -59,15 +50,9 @@ add_test(NAME tools.static_vs_dynamic_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/static-vs-dynamic.json -o ${_svd} --overwrite -q)
 set_tests_properties(tools.static_vs_dynamic_runs PROPERTIES FIXTURES_SETUP tools_svd_file
                      PASS_REGULAR_EXPRESSION "354 jobs in .* s; trims: .*; transitions: converged")
-add_test(NAME tools.plot_comparison_draws_the_overlay
-         COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_comparison.py ${_svd}
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/static-vs-dynamic.png)
 add_test(NAME tools.python_reads_comparison_file
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py ${_svd})
-set_tests_properties(tools.plot_comparison_draws_the_overlay tools.python_reads_comparison_file
-                     PROPERTIES FIXTURES_REQUIRED tools_svd_file)
-set_tests_properties(tools.plot_comparison_draws_the_overlay PROPERTIES
-                     PASS_REGULAR_EXPRESSION "forward_J1 +cases +9 +outside fraction")
+set_tests_properties(tools.python_reads_comparison_file PROPERTIES FIXTURES_REQUIRED tools_svd_file)
 
 add_test(NAME tools.info_summarises_a_file COMMAND tailsweep info ${_out})
 set_tests_properties(tools.info_summarises_a_file PROPERTIES FIXTURES_REQUIRED tools_small_file
@@ -84,3 +69,87 @@ set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIE
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")
+
+# The paper's remaining examples, for the figures, report and export tests.
+foreach(_example paper-envelope paper-forward paper-backward paper-hover)
+  add_test(NAME tools.example_${_example}_runs
+           COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/${_example}.json
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/${_example}.h5 --overwrite -q)
+  set_tests_properties(tools.example_${_example}_runs PROPERTIES FIXTURES_SETUP tools_${_example}_file)
+endforeach()
+set(tools_small-envelope_h5 ${_out})
+set(tools_conceptual-study_h5 ${_concept})
+set(tools_static-vs-dynamic_h5 ${_svd})
+foreach(_example paper-envelope paper-forward paper-backward paper-hover)
+  set(tools_${_example}_h5 ${CMAKE_CURRENT_BINARY_DIR}/${_example}.h5)
+endforeach()
+set(tools_small-envelope_fixture tools_small_file)
+set(tools_conceptual-study_fixture tools_concept_file)
+set(tools_static-vs-dynamic_fixture tools_svd_file)
+foreach(_example paper-envelope paper-forward paper-backward paper-hover)
+  set(tools_${_example}_fixture tools_${_example}_file)
+endforeach()
+
+# `tailsweep figures` on every example output draws exactly the figures the
+# file supports (the model's Figs. 4, 5, 8 from any file's vehicle).
+set(_model fig04-aerodynamic-coefficients fig05-thrust-limit fig08-actuators)
+set(_forward fig17-forward-J1 fig19-forward-J2 fig20-forward-J3 fig17-19-20-forward-J1-J3)
+set(_backward fig21-backward-J1 fig22-backward-J2 fig23-backward-J3 fig21-23-backward-J1-J3)
+set(_figures_small-envelope ${_model} fig07-envelope fig07-envelopes-by-design)
+set(_figures_paper-envelope ${_model} fig07-envelope)
+set(_figures_paper-forward ${_model} ${_forward} fig18-initial-states)
+set(_figures_paper-backward ${_model} ${_backward})
+set(_figures_paper-hover ${_model} fig14-hover-states fig15-hover-climbs fig16-forward-flight)
+set(_figures_conceptual-study ${_model} fig17-forward-J1 fig24-conceptual)
+set(_figures_static-vs-dynamic ${_model} fig07-envelope ${_forward} fig18-initial-states ${_backward}
+    fig25-static-dynamic)
+foreach(_example small-envelope paper-envelope paper-forward paper-backward paper-hover conceptual-study
+                 static-vs-dynamic)
+  add_test(NAME tools.figures_of_${_example}
+           COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py $<TARGET_FILE:tailsweep>
+                   ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/figures-${_example} ${_figures_${_example}})
+  set_tests_properties(tools.figures_of_${_example} PROPERTIES FIXTURES_REQUIRED ${tools_${_example}_fixture})
+endforeach()
+
+# What a file cannot support fails in one line, without a traceback.
+set(_one_line ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_one_line_failure.py)
+add_test(NAME tools.figures_without_the_group_fail_in_one_line
+         COMMAND ${_one_line} "skipped fig25-static-dynamic: needs /transitions and /trajectories"
+                 $<TARGET_FILE:tailsweep> figures ${tools_paper-envelope_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
+                 --only 25)
+add_test(NAME tools.figures_of_a_study_without_designs_fail_in_one_line
+         COMMAND ${_one_line} "skipped fig24-conceptual: needs /designs"
+                 $<TARGET_FILE:tailsweep> figures ${tools_paper-forward_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
+                 --only fig24)
+add_test(NAME tools.export_without_the_group_fails_in_one_line
+         COMMAND ${_one_line} "tailsweep export: .*paper-envelope.h5 has no /transitions group"
+                 $<TARGET_FILE:tailsweep> export ${tools_paper-envelope_h5} --group transitions --format csv)
+add_test(NAME tools.report_of_a_file_that_is_not_hdf5_fails_in_one_line
+         COMMAND ${_one_line} "tailsweep report: .*bad-spec.json: cannot be read as an HDF5 sweep file"
+                 $<TARGET_FILE:tailsweep> report ${_data}/bad-spec.json -o ${CMAKE_CURRENT_BINARY_DIR}/none.html)
+set_tests_properties(tools.figures_without_the_group_fail_in_one_line tools.export_without_the_group_fails_in_one_line
+                     PROPERTIES FIXTURES_REQUIRED tools_paper-envelope_file)
+set_tests_properties(tools.figures_of_a_study_without_designs_fail_in_one_line
+                     PROPERTIES FIXTURES_REQUIRED tools_paper-forward_file)
+
+# The report parses and lists every case; Chromium renders it where installed.
+foreach(_example small-envelope paper-forward conceptual-study static-vs-dynamic)
+  add_test(NAME tools.report_of_${_example}
+           COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py $<TARGET_FILE:tailsweep>
+                   ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/report-${_example}.html)
+  set_tests_properties(tools.report_of_${_example} PROPERTIES FIXTURES_REQUIRED ${tools_${_example}_fixture})
+endforeach()
+add_test(NAME tools.report_renders_in_headless_chromium
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py $<TARGET_FILE:tailsweep>
+                 ${_svd} ${CMAKE_CURRENT_BINARY_DIR}/report-chromium.html --chromium)
+set_tests_properties(tools.report_renders_in_headless_chromium PROPERTIES FIXTURES_REQUIRED tools_svd_file
+                     SKIP_RETURN_CODE 77)
+
+# Exported tables round-trip through pandas with the numbers h5py reads.
+foreach(_example small-envelope paper-forward conceptual-study)
+  add_test(NAME tools.export_of_${_example}_round_trips
+           COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_export.py $<TARGET_FILE:tailsweep>
+                   ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/export-${_example})
+  set_tests_properties(tools.export_of_${_example}_round_trips PROPERTIES
+                       FIXTURES_REQUIRED ${tools_${_example}_fixture})
+endforeach()

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "default_spec.hpp"
+#include "model_curves.hpp"
+#include "python_tool.hpp"
 #include "tailsweep/jobs/runner.hpp"
 #include "tailsweep/jobs/spec.hpp"
 #include "tailsweep/model/vehicle.hpp"
@@ -95,14 +97,48 @@ int main(int argc, char** argv) {
   info->add_option("FILE", info_file, "sweep file (HDF5)")->required()->check(CLI::ExistingFile);
 
   std::string vehicle_file;
-  bool defaults = false;
+  bool defaults = false, curves = false;
   CLI::App* vehicle = app.add_subcommand("vehicle", "print or check a vehicle file");
   auto* defaults_flag = vehicle->add_flag("--defaults", defaults, "print the reference vehicle (JSON)");
   vehicle->add_option("--check", vehicle_file, "check a vehicle file and print it completed")
       ->check(CLI::ExistingFile)
       ->excludes(defaults_flag);
+  vehicle->add_flag("--curves", curves,
+                    "print the model's curves of the vehicle instead (JSON: CL, CD, Cm against alpha, thrust limit "
+                    "against inflow, actuator step responses; the paper's Figs. 4, 5, 8)");
+
+  // The analysis commands run the Python tools under tools/ (docs/analysis.md).
+  std::string sweep_file, figures_dir, only, report_file, export_group, export_format = "csv", export_file;
+  CLI::App* figures = app.add_subcommand("figures", "draw every paper figure the sweep file supports (PNG and SVG)");
+  figures->add_option("FILE", sweep_file, "sweep file (HDF5)")->required();
+  figures->add_option("-o,--output", figures_dir, "directory for the figures (created)")->required();
+  figures->add_option("--only", only, "comma-separated figure names or numbers (fig07, 25, ...); fail if one "
+                                       "cannot be drawn");
+  CLI::App* report = app.add_subcommand("report", "write a self-contained HTML report of a sweep file");
+  report->add_option("FILE", sweep_file, "sweep file (HDF5)")->required();
+  report->add_option("-o,--output", report_file, "HTML file to write")->required();
+  CLI::App* exporter = app.add_subcommand("export", "write one group of a sweep file as a tidy table");
+  exporter->add_option("FILE", sweep_file, "sweep file (HDF5)")->required();
+  exporter->add_option("--group", export_group, "table: one row per transition case, static grid point or design")
+      ->required()
+      ->check(CLI::IsMember({"transitions", "static", "designs"}));
+  exporter->add_option("--format", export_format, "table format (csv)")->check(CLI::IsMember({"csv"}));
+  exporter->add_option("-o,--output", export_file, "output file (default: stdout)");
 
   CLI11_PARSE(app, argc, argv);
+
+  if (*figures) {
+    std::vector<std::string> args{sweep_file, "-o", figures_dir, "--tailsweep", cli::self_path()};
+    if (!only.empty()) args.insert(args.end(), {"--only", only});
+    return cli::exec_python_tool("tailsweep_figures.py", args);
+  }
+  if (*report) return cli::exec_python_tool("tailsweep_report.py", {sweep_file, "-o", report_file, "--tailsweep",
+                                                                    cli::self_path()});
+  if (*exporter) {
+    std::vector<std::string> args{sweep_file, "--group", export_group, "--format", export_format};
+    if (!export_file.empty()) args.insert(args.end(), {"-o", export_file});
+    return cli::exec_python_tool("tailsweep_export.py", args);
+  }
 
   try {
     if (*run || *resume) {
@@ -150,11 +186,11 @@ int main(int argc, char** argv) {
       print_info(info_file, outputs::read_file_info(info_file));
     } else if (*vehicle) {
       if (!defaults && vehicle_file.empty()) {
-        std::cerr << "tailsweep vehicle: give --defaults or --check FILE\n";
+        std::cerr << "tailsweep vehicle: give --defaults or --check FILE (with --curves or without)\n";
         return 2;
       }
       const model::Vehicle v = vehicle_file.empty() ? model::Vehicle{} : model::load_vehicle(vehicle_file);
-      std::cout << model::vehicle_to_json(v).dump(2) << "\n";
+      std::cout << (curves ? cli::model_curves(v) : model::vehicle_to_json(v)).dump(curves ? -1 : 2) << "\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "tailsweep: error: " << e.what() << "\n";
