@@ -180,7 +180,8 @@ def static_failures(sweep):
 
 def report(path, tailsweep):
     sweep = Sweep(path, tailsweep)
-    common.FORMATS[:] = ["png"]  # the page embeds PNGs only
+    common.FORMATS[:] = ["png"]  # the page embeds PNGs only, at screen resolution
+    common.STYLE["savefig.dpi"] = 100
     title = sweep.attrs.get("title", os.path.basename(path))
     with tempfile.TemporaryDirectory() as directory:
         body = [f"<h1>{esc(title)}</h1><p><code>{esc(path)}</code>: groups "

@@ -20,7 +20,7 @@ if(TAILSWEEP_PYTHON)
   # Run directly, without the binary: the model figures are skipped, the rest drawn.
   add_test(NAME outputs.figures_draw_file
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/tailsweep_figures.py
-                   ${_synthetic_file} -o ${CMAKE_CURRENT_BINARY_DIR}/synthetic-figures --only 7,17)
+                   ${_synthetic_file} -o ${CMAKE_CURRENT_BINARY_DIR}/synthetic-figures --only fig07-envelope,fig17-forward-J1)
   set_tests_properties(outputs.python_reads_file outputs.figures_draw_file
                        PROPERTIES FIXTURES_REQUIRED outputs_synthetic_file)
 endif()

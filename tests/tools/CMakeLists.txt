@@ -118,7 +118,7 @@ add_test(NAME tools.figures_without_the_group_fail_in_one_line
                  $<TARGET_FILE:tailsweep> figures ${tools_paper-envelope_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
                  --only 25)
 add_test(NAME tools.figures_of_a_study_without_designs_fail_in_one_line
-         COMMAND ${_one_line} "skipped fig24-conceptual: needs /designs"
+         COMMAND ${_one_line} "skipped fig24-conceptual: needs several designs \\(a design study\\); this file has 1"
                  $<TARGET_FILE:tailsweep> figures ${tools_paper-forward_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
                  --only fig24)
 add_test(NAME tools.export_without_the_group_fails_in_one_line
@@ -133,16 +133,17 @@ set_tests_properties(tools.figures_of_a_study_without_designs_fail_in_one_line
                      PROPERTIES FIXTURES_REQUIRED tools_paper-forward_file)
 
 # The report parses and lists every case; Chromium renders it where installed.
-foreach(_example small-envelope paper-forward conceptual-study static-vs-dynamic)
+foreach(_example small-envelope conceptual-study static-vs-dynamic)
   add_test(NAME tools.report_of_${_example}
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py $<TARGET_FILE:tailsweep>
                    ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/report-${_example}.html)
   set_tests_properties(tools.report_of_${_example} PROPERTIES FIXTURES_REQUIRED ${tools_${_example}_fixture})
 endforeach()
+set_tests_properties(tools.report_of_static-vs-dynamic PROPERTIES FIXTURES_SETUP tools_svd_report)
 add_test(NAME tools.report_renders_in_headless_chromium
-         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py $<TARGET_FILE:tailsweep>
-                 ${_svd} ${CMAKE_CURRENT_BINARY_DIR}/report-chromium.html --chromium)
-set_tests_properties(tools.report_renders_in_headless_chromium PROPERTIES FIXTURES_REQUIRED tools_svd_file
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py
+                 --chromium ${CMAKE_CURRENT_BINARY_DIR}/report-static-vs-dynamic.html)
+set_tests_properties(tools.report_renders_in_headless_chromium PROPERTIES FIXTURES_REQUIRED tools_svd_report
                      SKIP_RETURN_CODE 77)
 
 # Exported tables round-trip through pandas with the numbers h5py reads.

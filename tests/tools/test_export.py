@@ -58,7 +58,7 @@ def main(tailsweep, path, directory):
             done = subprocess.run([tailsweep, "export", path, "--group", group, "--format", "csv", "-o", csv],
                                   capture_output=True, text=True)
             assert done.returncode == 0, done.stderr
-            table = pd.read_csv(csv, keep_default_na=True)
+            table = pd.read_csv(csv, float_precision="round_trip")  # the default parser may round the last digit
             n_rows = int(np.prod([f[group][d].shape[0] for d in dims]))
             assert len(table) == n_rows, f"{group}: {len(table)} rows, expected {n_rows}"
             grid = np.meshgrid(*[f[group][d][()] for d in dims], indexing="ij")

@@ -5,7 +5,8 @@ status h5py reads), counts by status, embeds its figures as PNG data and
 loads nothing from elsewhere. With --chromium the page is also rendered by
 a headless Chromium; exit 77 (skipped) where none is installed.
 
-    test_report.py TAILSWEEP FILE PAGE [--chromium]
+    test_report.py TAILSWEEP FILE PAGE
+    test_report.py --chromium PAGE      (a page written by the first form)
 """
 import base64
 import os
@@ -19,6 +20,10 @@ import h5py
 import numpy as np
 
 SKIPPED = 77
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
 
 
 class Page(HTMLParser):
@@ -71,7 +76,7 @@ def screenshot(page):
     return 0
 
 
-def main(tailsweep, path, page, *options):
+def main(tailsweep, path, page):
     done = subprocess.run([tailsweep, "report", path, "-o", page], capture_output=True, text=True)
     assert done.returncode == 0 and "Traceback" not in done.stderr, done.stdout + done.stderr
     parsed = Page()
@@ -83,29 +88,29 @@ def main(tailsweep, path, page, *options):
     for src in parsed.images:
         assert src.startswith("data:image/png;base64,")
         assert base64.b64decode(src.split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
-    text = " ".join(parsed.text)
+    page_text = " ".join(parsed.text)
     with h5py.File(path, "r") as f:
-        assert f.attrs["source"] in text, "provenance: source missing"
+        assert text(f.attrs["source"]) in page_text, "provenance: source missing"
         if "transitions" in f:
             cases = [t for t in parsed.tables if "cases" in t["class"].split()]
             assert len(cases) == 1 and "sortable" in cases[0]["class"], "one sortable table of cases"
             header, rows = cases[0]["rows"][0], cases[0]["rows"][1:]
             status = f["transitions/status"]
-            labels = dict(zip(status.attrs["flag_values"].tolist(), status.attrs["flag_meanings"].split()))
+            labels = dict(zip(status.attrs["flag_values"].tolist(), text(status.attrs["flag_meanings"]).split()))
             want = [labels[int(s)] for s in status[()]]
             assert [int(r[header.index("case")]) for r in rows] == list(range(len(want))), "every case once"
             assert [r[header.index("status")] for r in rows] == want, "statuses as in the file"
             for label in set(want):
-                assert f"{label} {want.count(label)}" in text, f"count of {label} missing"
+                assert f"{label} {want.count(label)}" in page_text, f"count of {label} missing"
         if "static" in f:
             codes = f["static/status"][0].ravel()
-            labels = f["static/status"].attrs["flag_meanings"].split()
+            labels = text(f["static/status"].attrs["flag_meanings"]).split()
             values, n = np.unique(codes, return_counts=True)
             summary = ", ".join(f"{labels[int(v)]} {c}" for v, c in zip(values, n))
-            assert summary in text, f"static counts {summary!r} missing"
+            assert summary in page_text, f"static counts {summary!r} missing"
     print(f"{page}: {len(parsed.images)} figures, {sum(len(t['rows']) for t in parsed.tables)} table rows")
-    return screenshot(page) if "--chromium" in options else 0
+    return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(*sys.argv[1:]))
+    sys.exit(screenshot(sys.argv[2]) if sys.argv[1] == "--chromium" else main(*sys.argv[1:]))

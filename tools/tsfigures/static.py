@@ -4,7 +4,7 @@ over it) and several designs' corridors in one plot."""
 import numpy as np
 from matplotlib.colors import ListedColormap
 
-from .common import Skip, figure, label, save
+from .common import ALPHA_OUT_MIN_AIRSPEED, Skip, figure, label, save
 
 STATUS_COLOURS = {"not_run": "#ffffff", "trimmed": "#9ecae1", "no_trim": "#d9d9d9", "undecided": "#bcbddc",
                   "error": "#e34a33"}
@@ -63,7 +63,10 @@ def envelope(sweep, out, name, design=0):
     ax.set_title(f"trimmable region ({int(trimmed.sum())} of {trimmed.size} points)")
     for ax, (var, text, cmap, centred) in zip(axes.flat, [(None,) * 4] + list(MAPPED)):
         if var is not None:
-            data = np.ma.masked_where(~trimmed | ~np.isfinite(s[var].values[design]), s[var].values[design])
+            hidden = ~trimmed | ~np.isfinite(s[var].values[design])
+            if var == "alpha_out":  # undefined in practice at rest
+                hidden |= (V < ALPHA_OUT_MIN_AIRSPEED)[np.newaxis, :]
+            data = np.ma.masked_where(hidden, s[var].values[design])
             if data.count():
                 limit = float(np.abs(data).max()) if centred else None
                 mesh = ax.pcolormesh(V, P, data, cmap=cmap, shading="nearest",

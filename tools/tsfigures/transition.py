@@ -136,6 +136,7 @@ def overlay(sweep, rows, labels, heading, panels=("theta", "V", "h", "thrust", "
 def objectives(kind, figures):
     """Figs. 17/19/20 or 21-23 overlaid: J1, J2, J3 from the reference start."""
     def draw(sweep, out, name):
+        sweep.need("transitions", "trajectories")
         rows, labels = [], []
         for j in ("J1", "J2", "J3"):
             try:
