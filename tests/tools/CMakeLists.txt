@@ -38,14 +38,15 @@ set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPER
                      PASS_REGULAR_EXPRESSION "classified differently: 0 ")
 
 # The conceptual study end to end: one-at-a-time designs, transitions, figure.
-set(_concept ${CMAKE_CURRENT_BINARY_DIR}/concept.h5)
+set(_examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
+set(_concept ${_examples}/conceptual-study.h5)
 add_test(NAME tools.conceptual_study_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/conceptual-study.json -o ${_concept} --overwrite -q)
 set_tests_properties(tools.conceptual_study_runs PROPERTIES FIXTURES_SETUP tools_concept_file
                      PASS_REGULAR_EXPRESSION "13 jobs in .* s; transitions: converged 13")
 
 # Static versus dynamic end to end: envelope, 54 transitions, /comparison, figure.
-set(_svd ${CMAKE_CURRENT_BINARY_DIR}/static-vs-dynamic.h5)
+set(_svd ${_examples}/static-vs-dynamic.h5)
 add_test(NAME tools.static_vs_dynamic_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/static-vs-dynamic.json -o ${_svd} --overwrite -q)
 set_tests_properties(tools.static_vs_dynamic_runs PROPERTIES FIXTURES_SETUP tools_svd_file
@@ -70,24 +71,37 @@ add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume $
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")
 
-# The paper's remaining examples, for the figures, report and export tests.
+# No result changes: every example's datasets against the digests written by
+# `example_digests.py write` (README, "Tests"). The conceptual study and
+# static-versus-dynamic files come from the tests above.
+set(_example_fixtures tools_concept_file tools_svd_file)
 foreach(_example paper-envelope paper-forward paper-backward paper-hover)
   add_test(NAME tools.example_${_example}_runs
            COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/${_example}.json
-                   -o ${CMAKE_CURRENT_BINARY_DIR}/${_example}.h5 --overwrite -q)
-  set_tests_properties(tools.example_${_example}_runs PROPERTIES FIXTURES_SETUP tools_${_example}_file)
+                   -o ${_examples}/${_example}.h5 --overwrite -q --threads 2)
+  set_tests_properties(tools.example_${_example}_runs PROPERTIES FIXTURES_SETUP tools_example_${_example})
+  list(APPEND _example_fixtures tools_example_${_example})
 endforeach()
+add_test(NAME tools.examples_match_their_digests
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/example_digests.py check
+                 ${_data}/example-digests.json ${_examples}/paper-envelope.h5 ${_examples}/paper-forward.h5
+                 ${_examples}/paper-backward.h5 ${_examples}/paper-hover.h5 ${_concept} ${_svd})
+set_tests_properties(tools.examples_match_their_digests PROPERTIES FIXTURES_REQUIRED "${_example_fixtures}"
+                     PASS_REGULAR_EXPRESSION "6 examples identical")
+
+# Every example's file (written above) and the small envelope, for the
+# figures, report and export tests.
 set(tools_small-envelope_h5 ${_out})
 set(tools_conceptual-study_h5 ${_concept})
 set(tools_static-vs-dynamic_h5 ${_svd})
 foreach(_example paper-envelope paper-forward paper-backward paper-hover)
-  set(tools_${_example}_h5 ${CMAKE_CURRENT_BINARY_DIR}/${_example}.h5)
+  set(tools_${_example}_h5 ${_examples}/${_example}.h5)
 endforeach()
 set(tools_small-envelope_fixture tools_small_file)
 set(tools_conceptual-study_fixture tools_concept_file)
 set(tools_static-vs-dynamic_fixture tools_svd_file)
 foreach(_example paper-envelope paper-forward paper-backward paper-hover)
-  set(tools_${_example}_fixture tools_${_example}_file)
+  set(tools_${_example}_fixture tools_example_${_example})
 endforeach()
 
 # `tailsweep figures` on every example output draws exactly the figures the
@@ -128,9 +142,9 @@ add_test(NAME tools.report_of_a_file_that_is_not_hdf5_fails_in_one_line
          COMMAND ${_one_line} "tailsweep report: .*bad-spec.json: cannot be read as an HDF5 sweep file"
                  $<TARGET_FILE:tailsweep> report ${_data}/bad-spec.json -o ${CMAKE_CURRENT_BINARY_DIR}/none.html)
 set_tests_properties(tools.figures_without_the_group_fail_in_one_line tools.export_without_the_group_fails_in_one_line
-                     PROPERTIES FIXTURES_REQUIRED tools_paper-envelope_file)
+                     PROPERTIES FIXTURES_REQUIRED tools_example_paper-envelope)
 set_tests_properties(tools.figures_of_a_study_without_designs_fail_in_one_line
-                     PROPERTIES FIXTURES_REQUIRED tools_paper-forward_file)
+                     PROPERTIES FIXTURES_REQUIRED tools_example_paper-forward)
 
 # The report parses and lists every case; Chromium renders it where installed.
 foreach(_example small-envelope conceptual-study static-vs-dynamic)
