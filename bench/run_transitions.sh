@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end benchmark of the transition optimisations: the paper's three
-# transition examples (14 + 6 cases) on one thread, then per-case wall time
+# transition examples (14 + 7 cases) on one thread, then per-case wall time
 # (median, spread), iterations and how many converged, read back from the
 # files. Usage: bench/run_transitions.sh
 set -euo pipefail
