@@ -2,7 +2,8 @@
 """`tailsweep export FILE --group G --format csv` round-trips through pandas:
 one row per case / grid point / design in file order, every number exactly
 as h5py reads it, enumerations as their flag labels, the design parameters
-joined on `design`.
+joined on `design`; and tailsweep_io.open_sweep() decodes every enumeration
+to the same labels.
 
     test_export.py TAILSWEEP FILE DIR
 """
@@ -13,6 +14,22 @@ import sys
 import h5py
 import numpy as np
 import pandas as pd
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+import tailsweep_io  # noqa: E402
+
+def check_open_sweep(f, path):
+    """open_sweep() decodes every enumeration of every group to the labels h5py's attributes give."""
+    groups = tailsweep_io.open_sweep(path)
+    decoded = 0
+    for group, dataset in groups.items():
+        for name, variable in f[group].items():
+            if isinstance(variable, h5py.Dataset) and "flag_values" in variable.attrs and variable.ndim:
+                want = expected_column(f, group, name, variable.size)
+                assert list(dataset[name].values.reshape(-1)) == list(want), f"open_sweep: {group}/{name}"
+                decoded += 1
+    assert decoded, f"{path}: no enumeration decoded"
+
 
 DIMS = {"transitions": ("case",), "static": ("design", "pitch", "airspeed"), "designs": ("design",)}
 
@@ -76,6 +93,7 @@ def main(tailsweep, path, directory):
                     if name not in ("design",) and dims_of(variable) == ("design",) and name not in f[group]:
                         compare(f"{group}/{name} (joined)", table[name], variable[()][design])
                         checked += 1
+        check_open_sweep(f, path)
     assert checked, f"{path}: nothing exported"
     print(f"{path}: {checked} columns equal to what h5py reads")
     return 0
