@@ -13,6 +13,10 @@ import sys
 
 import tailsweep_io
 
+# The tables take every variable as the file has it; by name they read only
+# their keys and joins.
+READS = tailsweep_io.READS
+
 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="tailsweep export", description=__doc__.split("\n\n")[0])

@@ -15,19 +15,8 @@ import re
 import sys
 
 import tailsweep_io
-from tsfigures import comparison, conceptual, model, static, transition
-from tsfigures.common import Skip, Sweep, first_case, ran
-
-
-def hover_states(sweep, out, name):
-    """Fig. 14: the hover climb with actuator dynamics to the slowest climb speed."""
-    first_case(sweep, "hover_climb")
-    cases = ran(sweep.cases)
-    rows = cases[(cases.objective.astype(str) == "hover_climb") & (cases.design == 0)]
-    rows = rows.assign(ideal=rows.actuator_mode.astype(str) == "ideal", speed=rows.target.abs())
-    row = rows.sort_values(["ideal", "speed", "case"]).iloc[0]
-    return transition.save(transition.case_figure(sweep, row, "States in hover verification (the paper's Fig. 14)"),
-                           out, name)
+from tsfigures import common, comparison, conceptual, model, static, transition
+from tsfigures.common import Skip, Sweep
 
 
 # (file name, the paper's figure numbers, drawing function(sweep, directory, name) -> files written)
@@ -37,7 +26,7 @@ FIGURES = (
     ("fig07-envelope", (7,), static.envelope),
     ("fig07-envelopes-by-design", (7,), static.envelopes),
     ("fig08-actuators", (8,), model.actuators),
-    ("fig14-hover-states", (14,), hover_states),
+    ("fig14-hover-states", (14,), transition.hover_states),
     ("fig15-hover-climbs", (15,), transition.hover_climbs),
     ("fig16-forward-flight", (16,),
      transition.single("forward_flight", "Forward-flight verification (the paper's Fig. 16)")),
@@ -53,6 +42,19 @@ FIGURES = (
     ("fig24-conceptual", (24,), conceptual.conceptual),
     ("fig25-static-dynamic", (25,), comparison.comparison),
 )
+
+
+MODULES = (common, comparison, conceptual, model, static, transition)
+# Every variable the figures read by name (tests/tools/check_tool_reads.py).
+READS = tailsweep_io.merge_reads(tailsweep_io.READS, *(m.READS for m in MODULES))
+
+
+def draw(sweep, figure, directory):
+    """Draws one FIGURES entry into `directory`, returning the files written;
+    Skip if the file lacks a variable the figure's module reads."""
+    name, _, function = figure
+    sweep.need_variables(tailsweep_io.merge_reads(common.READS, sys.modules[function.__module__].READS))
+    return function(sweep, directory, name)
 
 
 def selected(only):
@@ -85,9 +87,10 @@ def main(argv=None):
         return 1
     os.makedirs(args.output, exist_ok=True)
     drawn = skipped = 0
-    for name, _, draw in figures:
+    for figure in figures:
+        name = figure[0]
         try:
-            files = draw(sweep, args.output, name)
+            files = draw(sweep, figure, args.output)
         except Skip as why:
             print(f"skipped {name}: {why}", file=sys.stderr)
             skipped += 1

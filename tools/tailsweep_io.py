@@ -11,6 +11,12 @@ labels, in the tables into ordered pandas Categoricals (their categories in
 flag order). Variable names are taken from the file, so variables a newer
 writer adds come along. Angles stay in degrees and every unit as stored
 (each variable's `units` attribute).
+
+The variables a tool reads by name are listed in its READS ({group:
+(variable, ...)}; this module's own below): `require_variables` stops with a
+message naming what a file lacks (a file of another layout, or a run without
+them), and tests/tools/check_tool_reads.py checks every tool's READS against
+the writer's record schema (`tailsweep schema --json`).
 """
 import h5py
 import numpy as np
@@ -18,6 +24,11 @@ import pandas as pd
 import xarray as xr
 
 GROUPS = ("provenance", "designs", "static", "transitions", "trajectories", "messages", "comparison")
+# The variables this module names (the tables' keys and joins); every other
+# variable is taken from the file as it comes.
+READS = {"designs": ("design", "design_id"), "static": ("design", "pitch", "airspeed"),
+         "transitions": ("case", "design", "message_id"), "messages": ("text",), "comparison": ("case",),
+         "trajectories": ("obs", "row_start", "row_size")}
 
 
 class SweepError(Exception):
@@ -58,6 +69,31 @@ def require(path, *needed):
         raise SweepError(f"{path} has no {' or '.join('/' + g for g in missing)} group (it has {have})")
 
 
+def merge_reads(*reads):
+    """One READS of several: per group, every variable once, in first-seen order."""
+    merged = {}
+    for r in reads:
+        for group, names in r.items():
+            merged[group] = tuple(dict.fromkeys(merged.get(group, ()) + tuple(names)))
+    return merged
+
+
+def missing(path, reads):
+    """The '/group/variable' paths of `reads` that the file lacks (all of a
+    group the file does not have)."""
+    groups_of(path)
+    with h5py.File(path, "r") as f:
+        return [f"/{group}/{name}" for group, names in reads.items() for name in names
+                if group not in f or name not in f[group]]
+
+
+def require_variables(path, reads):
+    """Raises SweepError unless the file has every variable of `reads`."""
+    absent = missing(path, reads)
+    if absent:
+        raise SweepError(f"{path} lacks {', '.join(absent)} (not a file of this layout, or a run without them)")
+
+
 def root_attributes(path):
     """The root attributes (title, source, created, run_status, ...) as str."""
     groups_of(path)
@@ -66,8 +102,10 @@ def root_attributes(path):
 
 
 def open_group(path, group):
-    """One group as an xarray Dataset, raw: integer codes kept, NaN where not run."""
+    """One group as an xarray Dataset, raw: integer codes kept, NaN where not run;
+    SweepError if the group lacks a variable of READS."""
     require(path, group)
+    require_variables(path, {group: READS.get(group, ())})
     return xr.open_dataset(path, group=group, engine="h5netcdf", mask_and_scale=False).load()
 
 

@@ -21,6 +21,11 @@ import tailsweep_io
 from tsfigures import common
 from tsfigures.common import Skip, Sweep
 
+# The variables read by name: the sections' own and every figure's.
+READS = tailsweep_io.merge_reads(tailsweep_figures.READS, {
+    "static": ("pitch", "status", "trimmed", "v_min", "v_max", "intervals"),
+    "transitions": ("case", "design", "objective", "actuator_mode", "status")})
+
 SORT_SCRIPT = """
 document.querySelectorAll('table.sortable th').forEach(function (th, column) {
   th.addEventListener('click', function () {
@@ -143,9 +148,10 @@ def corridor_section(sweep):
 def figures_section(sweep, directory):
     parts = ["<h2>Figures</h2>"]
     skipped = []
-    for name, _, draw in tailsweep_figures.FIGURES:
+    for figure in tailsweep_figures.FIGURES:
+        name = figure[0]
         try:
-            files = draw(sweep, directory, name)
+            files = tailsweep_figures.draw(sweep, figure, directory)
         except Skip as why:
             skipped.append(f"<li>{esc(name)}: {esc(why)}</li>")
             continue
@@ -180,6 +186,7 @@ def static_failures(sweep):
 
 def report(path, tailsweep):
     sweep = Sweep(path, tailsweep)
+    tailsweep_io.require_variables(path, {g: names for g, names in READS.items() if g in sweep.groups})
     common.FORMATS[:] = ["png"]  # the page embeds PNGs only, at screen resolution
     common.STYLE["savefig.dpi"] = 100
     title = sweep.attrs.get("title", os.path.basename(path))

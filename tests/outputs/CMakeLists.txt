@@ -16,7 +16,7 @@ set_tests_properties(outputs.write_synthetic_file PROPERTIES FIXTURES_SETUP outp
 if(TAILSWEEP_PYTHON)
   add_test(NAME outputs.python_reads_file
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../tools/test_envelope_file.py
-                   ${_synthetic_file})
+                   $<TARGET_FILE:tailsweep> ${_synthetic_file})
   # Run directly, without the binary: the model figures are skipped, the rest drawn.
   add_test(NAME outputs.figures_draw_file
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/tailsweep_figures.py

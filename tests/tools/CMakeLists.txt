@@ -29,7 +29,7 @@ set_tests_properties(tools.vehicle_check_rejects_a_bad_file PROPERTIES
                      PASS_REGULAR_EXPRESSION "f_in = 1.4: wing fraction in the slipstream must be in \\[0, 1\\]")
 
 add_test(NAME tools.python_reads_engine_file
-         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py ${_out})
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_out})
 add_test(NAME tools.compare_envelopes_finds_a_file_equal_to_itself
          COMMAND ${TAILSWEEP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py ${_out} ${_out})
 set_tests_properties(tools.python_reads_engine_file tools.compare_envelopes_finds_a_file_equal_to_itself
@@ -52,7 +52,7 @@ add_test(NAME tools.static_vs_dynamic_runs
 set_tests_properties(tools.static_vs_dynamic_runs PROPERTIES FIXTURES_SETUP tools_svd_file
                      PASS_REGULAR_EXPRESSION "354 jobs in .* s; trims: .*; transitions: converged")
 add_test(NAME tools.python_reads_comparison_file
-         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py ${_svd})
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_svd})
 set_tests_properties(tools.python_reads_comparison_file PROPERTIES FIXTURES_REQUIRED tools_svd_file)
 
 add_test(NAME tools.info_summarises_a_file COMMAND tailsweep info ${_out})
@@ -168,3 +168,17 @@ foreach(_example small-envelope paper-forward conceptual-study)
   set_tests_properties(tools.export_of_${_example}_round_trips PROPERTIES
                        FIXTURES_REQUIRED ${tools_${_example}_fixture})
 endforeach()
+
+# The record schema is what the docs' tables say.
+add_test(NAME tools.layout_docs_match_the_schema
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout_docs.py $<TARGET_FILE:tailsweep>
+                 ${PROJECT_SOURCE_DIR}/docs/hdf5-layout.md)
+set_tests_properties(tools.layout_docs_match_the_schema PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")
+add_test(NAME tools.schema_lists_every_group COMMAND tailsweep schema)
+set_tests_properties(tools.schema_lists_every_group PROPERTIES
+                     PASS_REGULAR_EXPRESSION "/designs\n.*/static\n.*/transitions\n.*/trajectories\n.*/messages\n.*/comparison\n")
+add_test(NAME tools.python_tools_read_schema_variables
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_reads.py $<TARGET_FILE:tailsweep>
+                 ${PROJECT_SOURCE_DIR}/tools/tailsweep_figures.py ${PROJECT_SOURCE_DIR}/tools/tailsweep_report.py
+                 ${PROJECT_SOURCE_DIR}/tools/tailsweep_export.py ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py)
+set_tests_properties(tools.python_tools_read_schema_variables PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")

@@ -22,6 +22,11 @@ STYLE = {
 }
 
 
+# The variables read by name here (see tailsweep_io.READS): the case
+# columns of the titles and selections, and the trajectory index.
+READS = {"transitions": ("case", "design", "objective", "actuator_mode", "status", "target", "t_final", "u0", "w0", "q0", "x0", "z0", "theta0"),
+         "trajectories": ("row_start", "row_size", "V", "alpha_out")}
+
 # The formats every figure is saved in (the report asks for PNG only).
 FORMATS = ["png", "svg"]
 
@@ -48,6 +53,13 @@ class Sweep:
         missing = [g for g in groups if g not in self.groups]
         if missing:
             raise Skip(f"needs {' and '.join('/' + g for g in missing)}, which this file does not have")
+
+    def need_variables(self, reads):
+        """Skip unless the file has every variable of `reads` in the groups it has
+        (a missing group is need()'s to report)."""
+        absent = tailsweep_io.missing(self.path, {g: n for g, n in reads.items() if g in self.groups})
+        if absent:
+            raise Skip(f"needs {', '.join(absent)}, which this file does not have (another layout?)")
 
     def group(self, name):
         if name not in self._open:

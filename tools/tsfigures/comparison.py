@@ -8,6 +8,10 @@ from .common import Skip, figure, label, ran, save
 from .static import corridor, limits
 
 DYNAMIC_BINS = 40  # airspeed bins of the dynamic boundary
+READS = {"static": ("airspeed", "pitch", "trimmed", "boundary_row_size", "boundary_airspeed", "boundary_pitch"),
+         "transitions": ("case", "design", "objective", "status"),
+         "trajectories": ("V", "theta"),
+         "comparison": ("outside_fraction",)}
 
 
 def dynamic_boundary(V, theta, bins=DYNAMIC_BINS):

@@ -3,6 +3,11 @@ transition per design with a table of t_f and altitude change, each design
 labelled by the parameter in which it differs from design 0."""
 from .common import Skip, figure, initial_state, label, ran, save
 
+READS = {"designs": ("design_id",),
+         "transitions": ("case", "design", "objective", "actuator_mode", "u0", "w0", "q0", "theta0", "target",
+                         "t_final", "dh_final", "dh_max_loss", "status"),
+         "trajectories": ("x", "h")}
+
 
 def design_labels(sweep):
     """'reference' for design 0, else e.g. 'm ↑ x1.25' for the parameters that differ from it."""

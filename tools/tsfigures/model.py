@@ -44,6 +44,8 @@ COEFFICIENT_KEYS = (("CL0", ""), ("CLa", " rad-1"), ("CD0", ""), ("CDa", " rad-1
                     ("Cma", " rad-1"), ("alpha_0", " degree"), ("M_s", ""))
 THRUST_KEYS = (("T_cap", " N"), ("T_static", " N"), ("V_zero", " m s-1"), ("p_T", ""))
 ACTUATOR_KEYS = (("w_T", " rad s-1"), ("w_de", " rad s-1"), ("tau", " s"))
+# Only /provenance/vehicle_json, which is not a record of the schema (checked in curves()).
+READS = {}
 
 
 def vehicle_title(sweep, keys):

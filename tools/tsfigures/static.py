@@ -12,6 +12,10 @@ BOUNDARY_COLOUR = "tab:orange"
 MAPPED = (("thrust", "thrust T", "viridis", False), ("elevon", "elevon δe", "coolwarm", True),
           ("alpha_out", "free-stream angle of attack α_out", "plasma", False))
 
+READS = {"static": ("airspeed", "pitch", "status", "trimmed", "boundary_row_size", "boundary_airspeed",
+                    "boundary_pitch") + tuple(name for name, *_ in MAPPED),
+         "designs": ("design_id",)}
+
 
 def corridor(static, design):
     """(airspeed, pitch) of the closed corridor polyline of `design`."""

@@ -10,6 +10,10 @@ from .common import Skip, case_title, figure, first_case, initial_state, label, 
 
 COMMAND_COLOUR, REALISED_COLOUR, LIMIT_COLOUR = "tab:blue", "tab:orange", "tab:red"
 BODY_SEGMENTS = 24  # thrust-axis segments drawn along the flight path
+READS = {"transitions": ("case", "design", "objective", "actuator_mode", "status", "target", "t_final", "dh_final",
+                         "dh_max_loss", "u0", "w0", "q0", "x0", "z0", "theta0"),
+         "trajectories": ("time", "x", "h", "w", "theta", "V", "alpha_in", "alpha_out", "thrust_cmd", "thrust",
+                          "thrust_limit", "elevon_cmd", "elevon")}
 
 
 def thrust_axis(theta_deg):
@@ -152,6 +156,16 @@ def objectives(kind, figures):
                    f"{frame.iloc[0].actuator_mode} actuators\n{initial_state(frame.iloc[0])}")
         return save(overlay(sweep, frame, labels, heading), out, name)
     return draw
+
+
+def hover_states(sweep, out, name):
+    """Fig. 14: the hover climb with actuator dynamics to the slowest climb speed."""
+    first_case(sweep, "hover_climb")
+    cases = ran(sweep.cases)
+    rows = cases[(cases.objective.astype(str) == "hover_climb") & (cases.design == 0)]
+    rows = rows.assign(ideal=rows.actuator_mode.astype(str) == "ideal", speed=rows.target.abs())
+    row = rows.sort_values(["ideal", "speed", "case"]).iloc[0]
+    return save(case_figure(sweep, row, "States in hover verification (the paper's Fig. 14)"), out, name)
 
 
 def hover_climbs(sweep, out, name):
