@@ -88,7 +88,7 @@ nlohmann::ordered_json model_curves(const model::Vehicle& v) {
   step["thrust_command"] = 2.0 * v.T_cap;
   step["elevon_command"] = kElevonStep;
   for (auto mode : {model::ActuatorMode::kIdeal, model::ActuatorMode::kLag, model::ActuatorMode::kDelay}) {
-    const std::string name(model::to_string(mode));
+    const std::string name(tailsweep::to_string(mode));
     step[name]["thrust"] = step_response(v, mode, 2.0 * v.T_cap, true, time);
     std::vector<double> elevon = step_response(v, mode, kElevonStep * kDegree, false, time);
     for (double& e : elevon) e /= kDegree;
