@@ -33,7 +33,8 @@ std::vector<double> step_response(const model::Vehicle& v, model::ActuatorMode m
   for (double t : time) {
     model::Actuators<double> now = realised;
     if (mode == model::ActuatorMode::kIdeal) now = command(t);
-    if (mode == model::ActuatorMode::kDelay) now = model::delayed(v, t, model::Actuators<double>{0.0, 0.0}, command);
+    // delay: the command of tau seconds earlier (zero before the step, so also before t = tau)
+    if (mode == model::ActuatorMode::kDelay) now = command(t - v.tau);
     out.push_back(thrust ? now.thrust : now.elevon);
     if (mode == model::ActuatorMode::kLag) {  // RK4 over [t, t + dt] of the lag rates
       const auto rate = [&](double s, const model::Actuators<double>& r) { return model::lag_rates(v, r, command(s)); };
