@@ -14,7 +14,7 @@ import sys
 import numpy as np
 import xarray as xr
 
-import sweep_reader
+import tailsweep_io
 
 READS = {"static": ("trimmed", "pitch", "airspeed", "alpha_out", "status")}
 
@@ -35,8 +35,11 @@ def main():
     ap.add_argument("a")
     ap.add_argument("b")
     args = ap.parse_args()
-    for path in (args.a, args.b):
-        sweep_reader.require(path, READS, "compare_envelopes")
+    try:
+        for path in (args.a, args.b):
+            tailsweep_io.require_variables(path, READS)
+    except tailsweep_io.SweepError as error:
+        sys.exit(f"compare_envelopes: {error}")
     a = xr.open_dataset(args.a, group="static", engine="h5netcdf", mask_and_scale=False)
     b = xr.open_dataset(args.b, group="static", engine="h5netcdf", mask_and_scale=False)
     if a.trimmed.shape != b.trimmed.shape or not (

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Checks that every variable the Python tools read (their READS, see
-tools/sweep_reader.py) is in the writer's record schema.
+tools/tailsweep_io.py) is in the writer's record schema.
 
     /usr/bin/python3 tests/tools/check_tool_reads.py TAILSWEEP tools/TOOL.py...
 """
