@@ -24,7 +24,7 @@ STYLE = {
 
 # The variables read by name here (see tailsweep_io.READS): the case
 # columns of the titles and selections, and the trajectory index.
-READS = {"transitions": ("case", "design", "objective", "actuator_mode", "status", "target", "t_final", "u0", "w0", "q0", "x0", "z0", "theta0"),
+READS = {"transitions": ("case", "design", "objective", "actuator_mode", "status", "target_speed", "target_altitude_gain", "t_final", "u0", "w0", "q0", "x0", "z0", "theta0"),
          "trajectories": ("row_start", "row_size", "V", "alpha_out")}
 
 # The formats every figure is saved in (the report asks for PNG only).

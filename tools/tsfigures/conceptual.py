@@ -4,7 +4,7 @@ labelled by the parameter in which it differs from design 0."""
 from .common import Skip, figure, initial_state, label, ran, save
 
 READS = {"designs": ("design_id",),
-         "transitions": ("case", "design", "objective", "actuator_mode", "u0", "w0", "q0", "theta0", "target",
+         "transitions": ("case", "design", "objective", "actuator_mode", "u0", "w0", "q0", "theta0", "target_speed", "target_altitude_gain",
                          "t_final", "dh_final", "dh_max_loss", "status"),
          "trajectories": ("x", "h")}
 

@@ -10,7 +10,7 @@ from .common import Skip, case_title, figure, first_case, initial_state, label, 
 
 COMMAND_COLOUR, REALISED_COLOUR, LIMIT_COLOUR = "tab:blue", "tab:orange", "tab:red"
 BODY_SEGMENTS = 24  # thrust-axis segments drawn along the flight path
-READS = {"transitions": ("case", "design", "objective", "actuator_mode", "status", "target", "t_final", "dh_final",
+READS = {"transitions": ("case", "design", "objective", "actuator_mode", "status", "target_speed", "target_altitude_gain", "t_final", "dh_final",
                          "dh_max_loss", "u0", "w0", "q0", "x0", "z0", "theta0"),
          "trajectories": ("time", "x", "h", "w", "theta", "V", "alpha_in", "alpha_out", "thrust_cmd", "thrust",
                           "thrust_limit", "elevon_cmd", "elevon")}
