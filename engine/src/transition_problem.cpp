@@ -193,16 +193,32 @@ class Simulator {
       e.cost_grad.assign(nv, 0.0);
       e.constraint_jac.assign(static_cast<std::size_t>(p.constraint_count()) * nv, 0.0);
     }
-    Eigen::Matrix<double, NX, Eigen::Dynamic> S = Eigen::Matrix<double, NX, Eigen::Dynamic>::Zero(NX, nv);
+    // Sensitivities: columns of the commands of intervals not yet started
+    // are zero, so each step propagates only the first `active` elevon and
+    // thrust columns and the t_f column, through one preallocated workspace.
+    Eigen::Matrix<double, NX, Eigen::Dynamic> S, work;
+    if (grad) {
+      S.setZero(NX, nv);
+      work.resize(NX, nv);
+    }
     Eigen::Matrix<double, NX, NX> A;
     Eigen::Matrix<double, NX, 2> B;
     Eigen::Matrix<double, NX, 1> Bh;
+    int active = 0;
     Vec s = initial();
     for (std::size_t i = 0; i < schedule_.size(); ++i) {
       const Step& st = schedule_[i];
       if (grad) {
         s = step_jacobian(s, st, A, B, Bh);
-        S = A * S;
+        if (active > 0) {
+          work.leftCols(active).noalias() = A * S.leftCols(active);
+          S.leftCols(active) = work.leftCols(active);
+          work.middleCols(n, active).noalias() = A * S.middleCols(n, active);
+          S.middleCols(n, active) = work.middleCols(n, active);
+        }
+        work.col(2 * n).noalias() = A * S.col(2 * n);
+        S.col(2 * n) = work.col(2 * n);
+        active = std::max(active, st.source + 1);
         if (st.source >= 0) {
           S.col(st.source) += B.col(0) * L_.elevon_scale;
           S.col(n + st.source) += B.col(1) * L_.thrust_scale;
