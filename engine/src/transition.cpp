@@ -436,6 +436,18 @@ bool better(const TransitionResult& a, const TransitionResult& b) {
   return a.objective_value < b.objective_value;
 }
 
+/// Terminal-weight escalations of an answer that misses its target, and their factor.
+constexpr int kEscalations = 2;
+constexpr double kEscalation = 10.0;
+
+/// Not converged with a near miss of the target (final error above the
+/// tolerance, below kEscalation times it) on a feasible path: the penalty
+/// traded the miss for time. A far miss is a target beyond reach.
+bool near_miss(const TransitionResult& r, const TransitionOptions& o) {
+  return r.status == TransitionStatus::kNotConverged && r.feasible && r.final_error > o.target_tolerance &&
+         r.final_error < kEscalation * o.target_tolerance;
+}
+
 }  // namespace
 
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
@@ -509,6 +521,25 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
       r = std::move(t);
       r.best_start = kind;
       have = true;
+    }
+  }
+  // A penalty answer can trade a terminal miss for flight time: a near
+  // miss is solved again from its own commands with the
+  // terminal weights raised tenfold, at most kEscalations times, and the
+  // answer of the raised weights is kept once it reaches the target.
+  TransitionOptions raised = o;
+  for (int k = 0; k < kEscalations && have && near_miss(r, o); ++k) {
+    ObjectiveWeights w = raised.weights.value_or(default_weights(o.objective));
+    for (double& t : w.terminal) t *= kEscalation;
+    raised.weights = w;
+    TransitionResult t = optimise(v, raised, setup, r.commands, elapsed);
+    iterations += t.iterations;
+    evaluations += t.evaluations;
+    if (t.status == TransitionStatus::kTimeLimit || t.status == TransitionStatus::kError) break;
+    if (t.final_error < r.final_error) {
+      const StartKind kind = r.best_start;
+      r = std::move(t);
+      r.best_start = kind;
     }
   }
   r.starts_tried = tried;

@@ -162,6 +162,20 @@ TEST(Transition, ClimbToFifteenMetresPerSecondIsReportedAsNotReached) {
   EXPECT_NE(r.message.find("target not reached"), std::string::npos) << r.message;
 }
 
+TEST(Transition, ANearMissOfTheTargetIsSolvedAgainUntilItArrivesWithoutPitchRate) {
+  // Forward J3 from a tail-first descent: with the default weights the
+  // penalty trades a pitch rate of 0.06 rad/s at t_f (still rotating) for
+  // flight time; the raised terminal weights reach the target trim.
+  const model::Vehicle v;
+  TransitionOptions o = options(Objective::kForwardJ3);
+  o.initial = {-5, 5, 0, 0, 0, 0};
+  const TransitionResult r = solve_transition(v, o);
+  ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
+  EXPECT_LE(r.final_error, o.target_tolerance);
+  EXPECT_LE(std::abs(r.trajectory.state.back()[model::kQ] - r.target[model::kQ]), o.target_tolerance);
+  EXPECT_NEAR(r.dh_final, o.altitude_gain, o.target_tolerance);
+}
+
 TEST(Transition, AltitudePenaltyReducesTheAltitudeChange) {
   const model::Vehicle v;
   const TransitionResult j1 = solve_transition(v, options(Objective::kForwardJ1));
