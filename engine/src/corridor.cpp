@@ -28,6 +28,7 @@ constexpr int kProbeThrustSamples = 5;
 constexpr double kProbeTolerance = 0.05;  // rad
 constexpr int kRestarts = 8;         // branches followed past one another's ends
 constexpr int kBranchIterations = 15;  // damped-Newton iterations per step along a branch
+constexpr double kOnBound = 1e-9;      // share of a variable's range within which it sits on a bound
 
 bool polished(const NewtonResult& r, const TrimOptions& o) { return r.finite && r.J < o.polish_tolerance; }
 
@@ -78,8 +79,8 @@ bool solve_with_active_bound(const model::Vehicle& v, double pitch, const TrimBo
 /// `x` (a trim at `inside`) can be followed by local polishing: bisection
 /// to kCoarse, then the exact solve with the bound nearest the root active;
 /// if that fails (a fold of the curve, no bound), bisection to kBisection.
-double branch_end(const model::Vehicle& v, const TrimOptions& o, const TrimBox& box, double pitch, double inside,
-                  double outside, TrimVariables x) {
+EndPoint branch_end(const model::Vehicle& v, const TrimOptions& o, const TrimBox& box, double pitch, double inside,
+                    double outside, TrimVariables x) {
   double lo = inside, hi = outside;
   bool exact_tried = false;
   while (std::abs(hi - lo) > kBisection) {
@@ -97,7 +98,8 @@ double branch_end(const model::Vehicle& v, const TrimOptions& o, const TrimBox& 
         }
       double V = lo;
       TrimVariables z = x;
-      if (solve_with_active_bound(v, pitch, box, fixed, std::min(lo, hi), std::max(lo, hi), V, z)) return V;
+      if (solve_with_active_bound(v, pitch, box, fixed, std::min(lo, hi), std::max(lo, hi), V, z))
+        return {V, z, EndKind::kBound, fixed};
     }
     const double mid = 0.5 * (lo + hi);
     const NewtonResult r = internal::damped_newton(v, mid, pitch, box, x, o.polish_tolerance, kBranchIterations);
@@ -108,13 +110,20 @@ double branch_end(const model::Vehicle& v, const TrimOptions& o, const TrimBox& 
       hi = mid;
     }
   }
-  return lo;
+  // Polishing clips to the box: a variable left on its bound limits the
+  // branch there (the exact solve above did not converge); else a fold.
+  const std::array<double, 3> y{x.alpha_out, x.elevon, x.throttle};
+  const std::array<double, 3> l{box.lower.alpha_out, box.lower.elevon, box.lower.throttle};
+  const std::array<double, 3> u{box.upper.alpha_out, box.upper.elevon, box.upper.throttle};
+  for (int k = 0; k < 3; ++k)
+    if (std::min(y[k] - l[k], u[k] - y[k]) <= kOnBound * (u[k] - l[k])) return {lo, x, EndKind::kBound, k};
+  return {lo, x, EndKind::kFold, -1};
 }
 
 }  // namespace
 
-double interval_end(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
-                    const TrimVariables& root, double outside) {
+EndPoint interval_end_point(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
+                            const TrimVariables& root, double outside) {
   TrimOptions o = options;
   o.method = TrimMethod::kFast;
   // The probe asks only whether a trim exists (damped Newton decides it):
@@ -127,22 +136,29 @@ double interval_end(const model::Vehicle& v, const TrimOptions& options, double 
   const double direction = outside > inside ? 1.0 : -1.0;
   TrimVariables x = root;
   for (int restart = 0; restart < kRestarts; ++restart) {
-    const double end = branch_end(v, o, box, pitch_rad, inside, outside, x);
-    const double probe = end + direction * kProbe;
+    const EndPoint end = branch_end(v, o, box, pitch_rad, inside, outside, x);
+    const double probe = end.airspeed + direction * kProbe;
     if ((outside - probe) * direction <= 0) return end;
     const TrimPoint p = trim_point(v, probe, pitch_rad, probe_options);
     if (p.status != TrimStatus::kTrimmed) return end;
     inside = probe;  // another root trims beyond this branch's end: follow it
     x = trim_variables(v, probe, p);
   }
-  return inside;
+  return {inside, x, EndKind::kUnresolved, -1};
+}
+
+double interval_end(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
+                    const TrimVariables& root, double outside) {
+  return interval_end_point(v, options, pitch_rad, inside, root, outside).airspeed;
 }
 
 std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimOptions& options, double pitch_rad,
                                             std::span<const double> airspeed_mps,
                                             std::span<const std::uint8_t> trimmed,
-                                            std::span<const TrimVariables> roots) {
+                                            std::span<const TrimVariables> roots,
+                                            std::vector<IntervalEndPoints>* ends) {
   std::vector<AirspeedInterval> out;
+  if (ends) ends->clear();
   const std::size_t n = airspeed_mps.size();
   for (std::size_t a = 0; a < n;) {
     if (!trimmed[a]) {
@@ -152,9 +168,17 @@ std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimO
     std::size_t b = a;
     while (b + 1 < n && trimmed[b + 1]) ++b;
     AirspeedInterval i{airspeed_mps[a], airspeed_mps[b]};
-    if (a > 0) i.lo = interval_end(v, options, pitch_rad, airspeed_mps[a], roots[a], airspeed_mps[a - 1]);
-    if (b + 1 < n) i.hi = interval_end(v, options, pitch_rad, airspeed_mps[b], roots[b], airspeed_mps[b + 1]);
+    IntervalEndPoints e;
+    if (a > 0) {
+      e.lo = interval_end_point(v, options, pitch_rad, airspeed_mps[a], roots[a], airspeed_mps[a - 1]);
+      i.lo = e.lo->airspeed;
+    }
+    if (b + 1 < n) {
+      e.hi = interval_end_point(v, options, pitch_rad, airspeed_mps[b], roots[b], airspeed_mps[b + 1]);
+      i.hi = e.hi->airspeed;
+    }
     out.push_back(i);
+    if (ends) ends->push_back(e);
     a = b + 1;
   }
   return out;

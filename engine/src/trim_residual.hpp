@@ -14,9 +14,10 @@ namespace tailsweep::engine::internal {
 /// R = [m u_dot, m w_dot, Iyy q_dot] (N, N, N m) at q = 0 for airspeed V
 /// (m/s), pitch (rad), alpha_out (rad), elevon (rad) and throttle s in [0, 1]
 /// of the thrust limit at axial inflow V cos(alpha_out) (docs/model.md 5).
-/// The airspeed is a double or the scalar S (derivatives in V).
-template <class S, class A>
-std::array<S, 3> trim_residual_t(const model::Vehicle& v, const A& airspeed, double pitch,
+/// The airspeed is a double or the scalar S (derivatives in V), the
+/// vehicle's parameters doubles or S (derivatives in the parameters).
+template <class S, class A, class P>
+std::array<S, 3> trim_residual_t(const model::BasicVehicle<P>& v, const A& airspeed, double pitch,
                                  const S& alpha, const S& elevon, const S& throttle) {
   using std::cos;
   using std::sin;
@@ -24,7 +25,7 @@ std::array<S, 3> trim_residual_t(const model::Vehicle& v, const A& airspeed, dou
   const S w = S(-airspeed * cos(alpha));
   const S thrust = throttle * model::thrust_limit(v, S(-w));
   const model::AeroLoads<S> a = model::aero_loads(v, u, w, S(0.0), thrust, elevon);
-  const double weight = v.m * model::kGravity;
+  const P weight = v.m * model::kGravity;
   return {a.X_a - weight * std::sin(pitch), a.Z_a - thrust + weight * std::cos(pitch), a.M_a};
 }
 

@@ -15,6 +15,7 @@
 
 #include "design_spec.hpp"
 #include "json_checks.hpp"
+#include "sensitivity_spec.hpp"
 #include "tailsweep/model/json_file.hpp"
 #include "tailsweep/model/units.hpp"
 #include "transition_spec.hpp"
@@ -140,7 +141,8 @@ model::Vehicle Spec::design_vehicle(std::size_t d) const {
 
 Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (!j.is_object()) fail("(top level)", "a spec must be a JSON object");
-  check_keys(j, "", {"title", "seed", "vehicle", "axes", "combine", "sampling", "trim", "transitions"});
+  check_keys(j, "", {"title", "seed", "vehicle", "axes", "combine", "sampling", "trim", "transitions",
+                     "sensitivities"});
   Spec s;
   s.source = j;
   if (j.contains("title")) {
@@ -156,6 +158,7 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (j.contains("vehicle")) s.base_vehicle = parse_vehicle(j["vehicle"], o);
   if (j.contains("trim")) parse_trim(j["trim"], s.trim);
   s.trim.seed = s.seed;
+  if (j.contains("sensitivities")) s.sensitivity_parameters = internal::parse_sensitivities(j["sensitivities"]);
 
   if (j.contains("transitions")) s.transitions = internal::parse_transitions(j["transitions"], s.trim);
   const bool has_transitions = !s.transitions.empty();

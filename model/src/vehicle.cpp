@@ -20,7 +20,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // key, unit, meaning, member, degrees, lower, upper, lower_open, upper_open, nonzero
-constexpr std::array<ParameterInfo, 27> kTable{{
+constexpr std::array<ParameterInfo, kParameterCount> kTable{{
     {"m", "kg", "mass", &Vehicle::m, false, 0, kInf, true, true, false},
     {"Iyy", "kg m2", "pitch inertia", &Vehicle::Iyy, false, 0, kInf, true, true, false},
     {"S", "m2", "wing area", &Vehicle::S, false, 0, kInf, true, true, false},
@@ -49,6 +49,15 @@ constexpr std::array<ParameterInfo, 27> kTable{{
     {"w_de", "rad s-1", "elevon bandwidth", &Vehicle::w_de, false, 0, kInf, true, true, false},
     {"tau", "s", "input delay", &Vehicle::tau, false, 0, kInf, false, true, false},
 }};
+
+/// for_each_parameter visits the members in the order of the table.
+constexpr bool visit_order_matches_table() {
+  Vehicle v;
+  bool ok = true;
+  for_each_parameter(v, [&](int i, double& x) { ok = ok && &(v.*kTable[i].member) == &x; });
+  return ok;
+}
+static_assert(visit_order_matches_table(), "for_each_parameter and the parameter table disagree");
 
 std::string format_bound(double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -22,6 +23,30 @@ struct AirspeedInterval {
   double hi = 0;
 };
 
+/// How an interval end was located.
+enum class EndKind : std::uint8_t {
+  kBound,       ///< the bound `EndPoint::bound` active (solved exactly on it, or
+                ///< bisected to where polishing holds a variable on it)
+  kFold,        ///< a fold of the trim curve (no bound active), by bisection
+  kUnresolved,  ///< branches kept following one another past kRestarts ends
+};
+
+/// An interval end with the trim there: airspeed (m/s), the trim variables
+/// (rad, rad, throttle), how it was located and, for kBound, which variable
+/// sits at its bound (0 alpha_out, 1 elevon, 2 throttle).
+struct EndPoint {
+  double airspeed = 0;
+  TrimVariables trim;
+  EndKind kind = EndKind::kUnresolved;
+  int bound = -1;
+};
+
+/// The ends of one interval; none where the interval is clipped to the
+/// airspeed axis.
+struct IntervalEndPoints {
+  std::optional<EndPoint> lo, hi;
+};
+
 /// The airspeed (m/s) where the trims of `pitch_rad` end between
 /// `inside` (trims, with the trim `root`) and `outside` (does not), within
 /// kCorridorTolerance: the root's branch is followed by bisection to where
@@ -31,15 +56,21 @@ struct AirspeedInterval {
 double interval_end(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
                     const TrimVariables& root, double outside);
 
+/// interval_end with the trim at the end and how it was located.
+EndPoint interval_end_point(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
+                            const TrimVariables& root, double outside);
+
 /// The trimmable intervals of one pitch row from its classification
 /// `trimmed` and trims `roots` (read where trimmed) at the ascending
 /// airspeeds `airspeed_mps`: each run of trimmed
 /// airspeeds, its ends refined by interval_end towards the neighbouring
 /// untrimmed airspeeds; a run that reaches the first or last airspeed ends
-/// there (the corridor is clipped to the airspeed axis).
+/// there (the corridor is clipped to the airspeed axis). With `ends`,
+/// also each interval's end points, in the same order.
 std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimOptions& options, double pitch_rad,
                                             std::span<const double> airspeed_mps,
                                             std::span<const std::uint8_t> trimmed,
-                                            std::span<const TrimVariables> roots);
+                                            std::span<const TrimVariables> roots,
+                                            std::vector<IntervalEndPoints>* ends = nullptr);
 
 }  // namespace tailsweep::engine

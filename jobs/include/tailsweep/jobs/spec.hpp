@@ -34,6 +34,9 @@ struct Spec {
   DesignTable designs;                  ///< from the spec's design generator
   engine::TrimOptions trim;
   std::vector<TransitionCaseSpec> transitions;  ///< cases run for every design
+  /// Parameters (indices into model::parameter_table()) whose design
+  /// sensitivities are written, in the spec's order; empty: none (default).
+  std::vector<std::size_t> sensitivity_parameters;
   nlohmann::ordered_json source;        ///< the spec as written (provenance)
 
   std::size_t design_count() const { return designs.count; }

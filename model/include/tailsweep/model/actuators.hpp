@@ -32,8 +32,8 @@ struct Actuators {
 
 /// Rates of the realised values under the first-order lags
 /// T_dot = w_T (T_cmd - T), de_dot = w_de (de_cmd - de); units N/s, rad/s.
-template <class S>
-Actuators<S> lag_rates(const Vehicle& v, const Actuators<S>& realised, const Actuators<S>& command) {
+template <class S, class P>
+Actuators<S> lag_rates(const BasicVehicle<P>& v, const Actuators<S>& realised, const Actuators<S>& command) {
   return {v.w_T * (command.thrust - realised.thrust), v.w_de * (command.elevon - realised.elevon)};
 }
 

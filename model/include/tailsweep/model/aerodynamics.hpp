@@ -14,8 +14,8 @@ namespace tailsweep::model {
 
 /// Stall blending factor sigma(a) (eq. 3.1), 0 in attached flow, 1 when
 /// fully stalled. `alpha` in rad.
-template <class S>
-S stall_blend(const Vehicle& v, const S& alpha) {
+template <class S, class P>
+S stall_blend(const BasicVehicle<P>& v, const S& alpha) {
   using internal::exp_ratio;
   // sigma = 1 - [e1/(1+e1)] [e2/(1+e2)], e1 = exp(-M(a-a0)), e2 = exp(M(a+a0))
   return S(1.0) - exp_ratio(S(-v.M_s * (alpha - v.alpha_0))) *
@@ -23,8 +23,8 @@ S stall_blend(const Vehicle& v, const S& alpha) {
 }
 
 /// Lift coefficient without the elevon term (eq. 3.2); `alpha` in rad.
-template <class S>
-S lift_coefficient_clean(const Vehicle& v, const S& alpha, const S& sigma) {
+template <class S, class P>
+S lift_coefficient_clean(const BasicVehicle<P>& v, const S& alpha, const S& sigma) {
   using std::cos;
   using std::sin;
   const double sgn = internal::value(alpha) > 0 ? 1.0 : (internal::value(alpha) < 0 ? -1.0 : 0.0);
@@ -33,8 +33,8 @@ S lift_coefficient_clean(const Vehicle& v, const S& alpha, const S& sigma) {
 }
 
 /// Drag coefficient (eq. 3.3) with the smoothed |alpha| (eps = 1e-3 rad).
-template <class S>
-S drag_coefficient(const Vehicle& v, const S& alpha, const S& sigma) {
+template <class S, class P>
+S drag_coefficient(const BasicVehicle<P>& v, const S& alpha, const S& sigma) {
   using std::sin;
   using std::sqrt;
   constexpr double kEps = 1e-3;
@@ -65,8 +65,8 @@ struct AeroLoads {
 
 /// Loads for body velocities u, w (m/s), pitch rate q (rad/s), acting total
 /// thrust `thrust` (N, both propellers, >= 0) and elevon `de` (rad).
-template <class S>
-AeroLoads<S> aero_loads(const Vehicle& v, const S& u, const S& w, const S& q, const S& thrust,
+template <class S, class P>
+AeroLoads<S> aero_loads(const BasicVehicle<P>& v, const S& u, const S& w, const S& q, const S& thrust,
                         const S& de) {
   using internal::angle_of;
   using internal::safe_sqrt;
@@ -82,7 +82,7 @@ AeroLoads<S> aero_loads(const Vehicle& v, const S& u, const S& w, const S& q, co
   r.out.alpha = angle_of(u_a, w_a);
 
   // Momentum theory, each propeller T/2 on disc area pi D^2 / 4 (eq. 2.2).
-  const double disc_area = std::numbers::pi * v.D * v.D / 4.0;
+  const P disc_area = std::numbers::pi * v.D * v.D / 4.0;
   const S v_i = -0.5 * u_a + safe_sqrt(S(0.25 * u_a * u_a + (0.5 * thrust) / (2.0 * v.rho * disc_area)));
   const S u_in = u_a + 2.0 * v.k_w * v_i;
   r.in.speed_sq = u_in * u_in + w_a * w_a;
@@ -93,7 +93,7 @@ AeroLoads<S> aero_loads(const Vehicle& v, const S& u, const S& w, const S& q, co
   r.Z_a = S(0.0);
   r.M_a = S(0.0);
   r.M_q = S(0.0);
-  const double area[2] = {(1.0 - v.f_in) * v.S, v.f_in * v.S};
+  const P area[2] = {(1.0 - v.f_in) * v.S, v.f_in * v.S};
   const RegionFlow<S>* flow[2] = {&r.out, &r.in};
   for (int k = 0; k < 2; ++k) {
     const RegionFlow<S>& f = *flow[k];

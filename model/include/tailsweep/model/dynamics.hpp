@@ -20,8 +20,9 @@ using State = std::array<S, kStateSize>;
 
 /// Time derivative of the state for realised thrust `thrust` (N, total; the
 /// thrust that acts is clipped to [0, thrust_limit]) and elevon `de` (rad).
-template <class S>
-State<S> state_rates(const Vehicle& v, const State<S>& x, const S& thrust, const S& de) {
+/// P: the scalar of the vehicle's parameters (double, or S).
+template <class S, class P>
+State<S> state_rates(const BasicVehicle<P>& v, const State<S>& x, const S& thrust, const S& de) {
   using std::cos;
   using std::sin;
   const S& u = x[kU];

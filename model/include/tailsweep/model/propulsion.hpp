@@ -11,18 +11,21 @@
 namespace tailsweep::model {
 
 /// Total thrust limit of both propellers without inflow (u_a <= 0), N: the
-/// largest thrust the vehicle ever has.
-inline double static_thrust_limit(const Vehicle& v) { return 2.0 * std::min(v.T_cap, v.T_static); }
+/// largest thrust the vehicle ever has. P: the scalar of the parameters.
+template <class P>
+P static_thrust_limit(const BasicVehicle<P>& v) {
+  return internal::value(v.T_cap) < internal::value(v.T_static) ? P(2.0 * v.T_cap) : P(2.0 * v.T_static);
+}
 
 /// Total thrust limit of both propellers, N, for axial inflow `u_a` (m/s,
 /// along the thrust line, positive into the disc):
 /// 2 min(T_cap, max(0, T_static (1 - (max(u_a, 0) / V_zero)^p_T))).
-template <class S>
-S thrust_limit(const Vehicle& v, const S& u_a) {
-  using std::pow;
+/// The parameters' scalar P is double or S.
+template <class S, class P>
+S thrust_limit(const BasicVehicle<P>& v, const S& u_a) {
   if (internal::value(u_a) <= 0.0) return S(static_thrust_limit(v));
-  const S t = v.T_static * (S(1.0) - S(pow(S(u_a / v.V_zero), v.p_T)));
-  if (internal::value(t) >= v.T_cap) return S(2.0 * v.T_cap);
+  const S t = v.T_static * (S(1.0) - internal::power(S(u_a / v.V_zero), v.p_T));
+  if (internal::value(t) >= internal::value(v.T_cap)) return S(2.0 * v.T_cap);
   if (internal::value(t) <= 0.0) return S(0.0);
   return S(2.0 * t);
 }

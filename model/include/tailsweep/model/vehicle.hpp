@@ -13,36 +13,58 @@
 
 namespace tailsweep::model {
 
-/// Parameters of one vehicle. Defaults are the calibrated reference vehicle.
-struct Vehicle {
-  double m = 0.87;          ///< mass, kg
-  double Iyy = 0.012;       ///< pitch inertia, kg m^2
-  double S = 0.16;          ///< wing area, m^2
-  double c = 0.20;          ///< mean chord, m
-  double f_in = 0.45;       ///< wing fraction washed by the slipstreams, -
-  double D = 0.254;         ///< propeller diameter (each of two), m
-  double k_w = 1.0;         ///< slipstream development at the wing, -
-  double rho = 1.225;       ///< air density, kg/m^3
-  double CL0 = 0.0;         ///< zero-alpha lift coefficient, -
-  double CLa = 3.5;         ///< lift slope, 1/rad
-  double alpha_0 = 0.2617993877991494;  ///< stall angle, rad (15 deg)
-  double M_s = 40.0;        ///< stall blending sharpness, 1/rad
-  double CD0 = 0.02;        ///< zero-lift drag coefficient, -
-  double CDa = 0.15;        ///< drag slope, 1/rad
-  double CD90 = 1.2;        ///< flat-plate drag coefficient, -
-  double Cm0 = 0.0;         ///< zero-alpha moment coefficient, -
-  double Cma = -0.3;        ///< moment slope, 1/rad
-  double Cmq = -8.0;        ///< pitch damping, - (nondimensional)
-  double CLde = 0.4;        ///< elevon lift effectiveness, 1/rad
-  double Cmde = -0.45;      ///< elevon moment effectiveness, 1/rad
-  double T_static = 7.1;    ///< static thrust per propeller, N
-  double T_cap = 6.25;      ///< motor cap per propeller, N
-  double V_zero = 26.5;     ///< axial inflow of zero thrust, m/s
-  double p_T = 1.3;         ///< thrust fall-off exponent, -
-  double w_T = 15.0;        ///< motor bandwidth, rad/s
-  double w_de = 25.0;       ///< elevon bandwidth, rad/s
-  double tau = 0.025;       ///< input delay of the `delay` actuator mode, s
+/// Parameters of one vehicle, as values of the scalar T: double, or a
+/// forward-mode AD scalar where derivatives with respect to the parameters
+/// are taken (see parameter_seeded). Defaults are the calibrated reference
+/// vehicle.
+template <class T>
+struct BasicVehicle {
+  T m = 0.87;          ///< mass, kg
+  T Iyy = 0.012;       ///< pitch inertia, kg m^2
+  T S = 0.16;          ///< wing area, m^2
+  T c = 0.20;          ///< mean chord, m
+  T f_in = 0.45;       ///< wing fraction washed by the slipstreams, -
+  T D = 0.254;         ///< propeller diameter (each of two), m
+  T k_w = 1.0;         ///< slipstream development at the wing, -
+  T rho = 1.225;       ///< air density, kg/m^3
+  T CL0 = 0.0;         ///< zero-alpha lift coefficient, -
+  T CLa = 3.5;         ///< lift slope, 1/rad
+  T alpha_0 = 0.2617993877991494;  ///< stall angle, rad (15 deg)
+  T M_s = 40.0;        ///< stall blending sharpness, 1/rad
+  T CD0 = 0.02;        ///< zero-lift drag coefficient, -
+  T CDa = 0.15;        ///< drag slope, 1/rad
+  T CD90 = 1.2;        ///< flat-plate drag coefficient, -
+  T Cm0 = 0.0;         ///< zero-alpha moment coefficient, -
+  T Cma = -0.3;        ///< moment slope, 1/rad
+  T Cmq = -8.0;        ///< pitch damping, - (nondimensional)
+  T CLde = 0.4;        ///< elevon lift effectiveness, 1/rad
+  T Cmde = -0.45;      ///< elevon moment effectiveness, 1/rad
+  T T_static = 7.1;    ///< static thrust per propeller, N
+  T T_cap = 6.25;      ///< motor cap per propeller, N
+  T V_zero = 26.5;     ///< axial inflow of zero thrust, m/s
+  T p_T = 1.3;         ///< thrust fall-off exponent, -
+  T w_T = 15.0;        ///< motor bandwidth, rad/s
+  T w_de = 25.0;       ///< elevon bandwidth, rad/s
+  T tau = 0.025;       ///< input delay of the `delay` actuator mode, s
 };
+
+/// The vehicle of the plain (double) model.
+using Vehicle = BasicVehicle<double>;
+
+/// Number of vehicle parameters (the rows of parameter_table()).
+inline constexpr int kParameterCount = 27;
+
+/// Calls f(i, parameter) for every parameter of `v` (a BasicVehicle, const
+/// or not), i = 0 .. kParameterCount-1 in the order of parameter_table();
+/// values in the struct's units (angles in rad).
+template <class V, class F>
+constexpr void for_each_parameter(V& v, F&& f) {
+  int i = 0;
+  for (auto* p : {&v.m,    &v.Iyy,     &v.S,    &v.c,    &v.f_in,   &v.D,        &v.k_w,   &v.rho,    &v.CL0,
+                  &v.CLa,  &v.alpha_0, &v.M_s,  &v.CD0,  &v.CDa,    &v.CD90,     &v.Cm0,   &v.Cma,    &v.Cmq,
+                  &v.CLde, &v.Cmde,    &v.T_static, &v.T_cap, &v.V_zero, &v.p_T, &v.w_T,   &v.w_de,   &v.tau})
+    f(i++, *p);
+}
 
 /// One row of the parameter table: JSON key (the model symbol), unit as
 /// written in files, accepted range (in file units) and where it lives.
