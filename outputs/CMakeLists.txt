@@ -4,5 +4,5 @@
 tailsweep_layer(outputs
   SOURCES src/h5.cpp src/chunk_codec.cpp src/sweep_file.cpp src/designs.cpp src/static_group.cpp
           src/trajectories.cpp src/transition_groups.cpp src/comparison_group.cpp src/provenance.cpp
-          src/file_info.cpp src/schema.cpp
+          src/file_info.cpp src/schema.cpp src/sensitivity_group.cpp
   DEPS tailsweep::engine tailsweep::hdf5 TBB::tbb ZLIB::ZLIB)

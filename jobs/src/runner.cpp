@@ -27,6 +27,7 @@
 
 #include "output_lock.hpp"
 #include "run_info.hpp"
+#include "sensitivities.hpp"
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/corridor.hpp"
 #include "tailsweep/engine/envelope.hpp"
@@ -221,9 +222,12 @@ class Execution {
     // The corridor: every pitch row's trimmable intervals, ends solved exactly (rows in parallel).
     std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows;
     if (grid && complete) {
-      rows = corridor_rows(threads);
+      internal::CorridorEnds ends;
+      const bool sensitivities = !spec_.sensitivity_parameters.empty();
+      rows = corridor_rows(threads, sensitivities ? &ends : nullptr);
       for (std::size_t d = 0; d < spec_.design_count(); ++d)
         writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
+      if (sensitivities) writer_.submit_sensitivities(internal::corridor_sensitivities(spec_, vehicles_, ends, threads));
     }
     // Samples within half an airspeed step of an interval of their nearest
     // pitch row count as inside: the grid resolves the envelope no finer.
@@ -252,8 +256,10 @@ class Execution {
  private:
   /// The trimmable intervals of every design's pitch rows ([design][pitch])
   /// from the tally's classified grid and trims, refined to exact ends in
-  /// parallel on `threads` workers. Airspeeds in increasing order.
-  std::vector<std::vector<std::vector<engine::AirspeedInterval>>> corridor_rows(int threads) const {
+  /// parallel on `threads` workers. Airspeeds in increasing order. With
+  /// `ends`, also each interval's end points ([design][pitch][interval]).
+  std::vector<std::vector<std::vector<engine::AirspeedInterval>>> corridor_rows(int threads,
+                                                                               internal::CorridorEnds* ends) const {
     const std::size_t n_air = spec_.airspeed_mps.size();
     const std::size_t n_pitch = spec_.pitch_rad.size();
     const std::size_t n_design = spec_.design_count();
@@ -262,6 +268,7 @@ class Execution {
     if (!ascending) std::reverse(airspeed.begin(), airspeed.end());
     std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows(
         n_design, std::vector<std::vector<engine::AirspeedInterval>>(n_pitch));
+    if (ends) ends->assign(n_design, std::vector<std::vector<engine::IntervalEndPoints>>(n_pitch));
     tbb::task_arena arena(threads);
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, n_design * n_pitch, [&](std::size_t job) {
@@ -274,7 +281,8 @@ class Execution {
           std::reverse(row.begin(), row.end());
           std::reverse(row_roots.begin(), row_roots.end());
         }
-        rows[d][p] = engine::row_intervals(vehicles_[d], spec_.trim, spec_.pitch_rad[p], airspeed, row, row_roots);
+        rows[d][p] = engine::row_intervals(vehicles_[d], spec_.trim, spec_.pitch_rad[p], airspeed, row, row_roots,
+                                           ends ? &(*ends)[d][p] : nullptr);
       });
     });
     return rows;

@@ -10,6 +10,7 @@
 
 #include "comparison_records.hpp"
 #include "design_records.hpp"
+#include "sensitivity_records.hpp"
 #include "static_records.hpp"
 #include "trajectory_records.hpp"
 #include "transition_records.hpp"
@@ -67,6 +68,7 @@ std::vector<VariableSchema> build() {
   add_group(out, "trajectories", internal::trajectory_records::kAll);
   add_group(out, "messages", internal::transition_records::kMessages);
   add_group(out, "comparison", internal::comparison_records::kAll);
+  add_group(out, "sensitivities", internal::sensitivity_records::kAll);
   return out;
 }
 

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "comparison_group.hpp"
+#include "sensitivity_group.hpp"
 #include "designs.hpp"
 #include "provenance.hpp"
 #include "static_group.hpp"
@@ -78,10 +79,11 @@ struct SweepWriter::Impl {
 
   tbb::concurrent_bounded_queue<std::optional<std::variant<EncodedBlock, EncodedTrajectory>>>
       queue_;  // nullopt: stop
-  std::mutex mutex_;  // guards error_, envelopes_, cases_, comparisons_, row_sizes_
+  std::mutex mutex_;  // guards error_, envelopes_, cases_, comparisons_, sensitivities_, row_sizes_
   std::exception_ptr error_;
   std::vector<std::optional<engine::Envelope>> envelopes_;
   std::vector<std::optional<engine::Comparison>> comparisons_;  // rows of /comparison
+  std::optional<Sensitivities> sensitivities_;                  // /sensitivities, when submitted
   std::vector<std::optional<TransitionCase>> cases_;  // rows of /transitions, trajectories cleared
   std::vector<std::int32_t> row_sizes_;               // samples of each case's trajectory
   std::atomic<bool> accepting_{true};  // until finish() or the destructor begins
@@ -292,6 +294,13 @@ void SweepWriter::submit_comparison(std::size_t case_index, const engine::Compar
   impl_->comparisons_[case_index] = c;
 }
 
+void SweepWriter::submit_sensitivities(Sensitivities s) {
+  internal::validate_sensitivities(s);
+  impl_->check_accepting("submit_sensitivities");
+  const std::lock_guard lock(impl_->mutex_);
+  impl_->sensitivities_ = std::move(s);
+}
+
 void SweepWriter::finish(const RunInfo& info) {
   internal::validate_run_info(info);
   if (!impl_->accepting_.exchange(false)) throw std::logic_error("SweepWriter::finish called twice");
@@ -303,6 +312,7 @@ void SweepWriter::finish(const RunInfo& info) {
       impl_->static_->write_envelopes(impl_->envelopes_);
     }
     impl_->write_transition_groups();
+    if (impl_->sensitivities_) internal::write_sensitivities(impl_->file_.id(), *impl_->sensitivities_);
     internal::write_provenance(impl_->provenance_.id(), info);
     internal::write_root_attributes(impl_->file_.id(), info, impl_->n_cases_ > 0);
     impl_->close_objects();

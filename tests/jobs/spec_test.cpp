@@ -324,3 +324,41 @@ TEST(Spec, LoadRefusesDuplicateKeysInTheFile) {
 
 }  // namespace
 }  // namespace tailsweep::jobs
+
+namespace tailsweep::jobs {
+namespace {
+
+TEST(Spec, SensitivitiesAreOffByDefaultAndTrueAsksForEveryParameter) {
+  EXPECT_TRUE(parse_spec(minimal()).sensitivity_parameters.empty());
+  Json j = minimal();
+  j["sensitivities"] = false;
+  EXPECT_TRUE(parse_spec(j).sensitivity_parameters.empty());
+  j["sensitivities"] = true;
+  const Spec s = parse_spec(j);
+  ASSERT_EQ(s.sensitivity_parameters.size(), model::parameter_table().size());
+  for (std::size_t i = 0; i < s.sensitivity_parameters.size(); ++i) EXPECT_EQ(s.sensitivity_parameters[i], i);
+}
+
+TEST(Spec, SensitivitiesListKeepsItsOrderAndRejectsUnknownOrRepeatedSymbols) {
+  Json j = minimal();
+  j["sensitivities"] = Json::array({"T_cap", "m"});
+  const Spec s = parse_spec(j);
+  ASSERT_EQ(s.sensitivity_parameters.size(), 2u);
+  EXPECT_EQ(model::parameter_table()[s.sensitivity_parameters[0]].key, "T_cap");
+  EXPECT_EQ(model::parameter_table()[s.sensitivity_parameters[1]].key, "m");
+  j["sensitivities"] = Json::array({"m", "T_cpa"});
+  EXPECT_NE(rejection(j).find("sensitivities[1]: \"T_cpa\" is not a vehicle parameter"), std::string::npos)
+      << rejection(j);
+  EXPECT_NE(rejection(j).find("did you mean \"T_cap\""), std::string::npos);
+  j["sensitivities"] = Json::array({"m", "m"});
+  EXPECT_NE(rejection(j).find("sensitivities[1]: \"m\" is listed twice"), std::string::npos) << rejection(j);
+  j["sensitivities"] = Json::array();
+  EXPECT_NE(rejection(j).find("sensitivities: []: must be true, false or a non-empty list"), std::string::npos)
+      << rejection(j);
+  j["sensitivities"] = Json::array({3});
+  EXPECT_NE(rejection(j).find("sensitivities[0]: 3: must be a parameter symbol"), std::string::npos)
+      << rejection(j);
+}
+
+}  // namespace
+}  // namespace tailsweep::jobs

@@ -37,6 +37,16 @@ set_tests_properties(tools.python_reads_engine_file tools.compare_envelopes_find
 set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPERTIES
                      PASS_REGULAR_EXPRESSION "classified differently: 0 ")
 
+# Corridor sensitivities end to end: the spec switch, /sensitivities and its layout.
+set(_sens ${CMAKE_CURRENT_BINARY_DIR}/sensitivity.h5)
+add_test(NAME tools.run_writes_sensitivities
+         COMMAND tailsweep run ${_data}/sensitivity-envelope.json -o ${_sens} --overwrite --threads 2)
+set_tests_properties(tools.run_writes_sensitivities PROPERTIES FIXTURES_SETUP tools_sensitivity_file
+                     PASS_REGULAR_EXPRESSION "wrote .*sensitivity.h5: 28 jobs")
+add_test(NAME tools.python_reads_sensitivity_file
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_sens})
+set_tests_properties(tools.python_reads_sensitivity_file PROPERTIES FIXTURES_REQUIRED tools_sensitivity_file)
+
 # The conceptual study end to end: one-at-a-time designs, transitions, figure.
 set(_examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
 file(MAKE_DIRECTORY ${_examples})  # an explicit -o never creates its folder
@@ -190,7 +200,7 @@ add_test(NAME tools.layout_docs_match_the_schema
 set_tests_properties(tools.layout_docs_match_the_schema PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")
 add_test(NAME tools.schema_lists_every_group COMMAND tailsweep schema)
 set_tests_properties(tools.schema_lists_every_group PROPERTIES
-                     PASS_REGULAR_EXPRESSION "/designs\n.*/static\n.*/transitions\n.*/trajectories\n.*/messages\n.*/comparison\n")
+                     PASS_REGULAR_EXPRESSION "/designs\n.*/static\n.*/transitions\n.*/trajectories\n.*/messages\n.*/comparison\n.*/sensitivities\n")
 add_test(NAME tools.python_tools_read_schema_variables
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_reads.py $<TARGET_FILE:tailsweep>
                  ${PROJECT_SOURCE_DIR}/tools/tailsweep_figures.py ${PROJECT_SOURCE_DIR}/tools/tailsweep_report.py

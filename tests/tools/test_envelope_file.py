@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Checks that a tailsweep sweep file has the layout of docs/hdf5-layout.md
 (groups /, /provenance, /designs, /static and, when the sweep has
-transition cases, /transitions, /trajectories, /messages) and opens without
+transition cases, /transitions, /trajectories, /messages; with design
+sensitivities, /sensitivities) and opens without
 a custom reader in h5py, h5netcdf and xarray (and so pandas through
 to_dataframe()).
 
@@ -35,6 +36,8 @@ GROUPS = ("/", "provenance", "designs", "static")
 # Groups of the transition work, in creation order: present only in sweeps
 # with transition cases (/comparison only where they have a static grid too).
 TRANSITION_GROUPS = ("transitions", "trajectories", "messages", "comparison")
+# Written last, only for specs that ask for design sensitivities.
+SENSITIVITY_GROUP = "sensitivities"
 PARAMETER = "{parameter}"  # the schema's name for the swept parameters of /designs
 DTYPES = {"uint8": "u1", "int8": "i1", "int32": "i4", "int64": "i8", "float64": "f8"}
 
@@ -76,8 +79,8 @@ def has_transitions():
 
 def variable_groups(file):
     """The groups holding variables: designs, static and those of the
-    transition work that the file has."""
-    return ("designs", "static") + tuple(g for g in TRANSITION_GROUPS if g in file)
+    transition work and the sensitivities that the file has."""
+    return ("designs", "static") + tuple(g for g in TRANSITION_GROUPS + (SENSITIVITY_GROUP,) if g in file)
 
 
 def is_scale(dataset):
@@ -152,7 +155,9 @@ class Hdf5Layout(unittest.TestCase):
                     continue
                 with self.subTest(coordinate=f"{group}/{name}"):
                     values = dataset[()]
-                    if values.size > 1:
+                    if h5py.check_string_dtype(dataset.dtype) is not None:  # labels: distinct
+                        self.assertEqual(len(set(values)), len(values))
+                    elif values.size > 1:
                         steps = np.diff(values)
                         self.assertTrue(np.all(steps > 0) or np.all(steps < 0))
                     self.assertNotIn("_FillValue", dataset.attrs)
@@ -245,6 +250,36 @@ class Hdf5Layout(unittest.TestCase):
             with self.subTest(name=name):
                 self.assertEqual(provenance[name].shape, ())
                 self.assertIsNotNone(h5py.check_string_dtype(provenance[name].dtype))
+
+
+class SensitivityGroup(unittest.TestCase):
+    """/sensitivities: derivatives per vehicle parameter, ragged like /static's intervals."""
+
+    def setUp(self):
+        with h5py.File(PATH, "r") as f:
+            if SENSITIVITY_GROUP not in f:
+                self.skipTest("the file has no design sensitivities")
+
+    def test_interval_derivatives_follow_the_static_intervals_per_parameter(self):
+        with open_group(SENSITIVITY_GROUP) as ds, open_group("static") as static:
+            self.assertEqual(set(ds.dims), {"parameter", "interval"})
+            self.assertEqual(ds.dims["interval"], static.dims["interval"])
+            self.assertEqual(len(ds["parameter_units"]), ds.dims["parameter"])
+            for name, v in schema_variables(SENSITIVITY_GROUP).items():
+                if v["type"] == "text":
+                    continue
+                with self.subTest(variable=name):
+                    self.assertEqual(ds[name].dims, tuple(v["dims"]))
+                    self.assertEqual(ds[name].attrs["units"], v["units"])
+            # An end clipped to the airspeed axis has no derivative; every other has one.
+            axis = static["airspeed"].values
+            for end in ("lo", "hi"):
+                clipped = np.isin(static[f"interval_{end}"].values, [axis.min(), axis.max()])
+                d = ds[f"d_interval_{end}"].values
+                self.assertTrue(np.all(np.isnan(d[clipped])))
+                self.assertTrue(np.all(np.isfinite(d[~clipped])))
+            table = ds[["d_interval_lo", "d_interval_hi"]].to_dataframe()
+            self.assertEqual(list(table.index.names), ["interval", "parameter"])
 
 
 class ComparisonGroup(unittest.TestCase):

@@ -58,6 +58,17 @@ struct TransitionCase {
   engine::TransitionResult result;            ///< commands, trajectory and summary
 };
 
+/// Design sensitivities of the sweep (/sensitivities): derivatives per file
+/// unit of each parameter, rows of parameters.size() values.
+struct Sensitivities {
+  std::vector<std::string> parameters;  ///< symbols of docs/model.md section 7, the last dimension
+  std::vector<std::string> units;       ///< their file units (UDUNITS)
+  /// d interval_lo / d p and d interval_hi / d p (m/s per parameter unit),
+  /// [interval][parameter] row-major, over the intervals of /static in their
+  /// order; NaN where an end is clipped to the airspeed axis.
+  std::vector<double> d_interval_lo, d_interval_hi;
+};
+
 /// Provenance and root attributes written when the file is finished.
 struct RunInfo {
   std::string title;          ///< root :title
@@ -119,6 +130,10 @@ class SweepWriter {
   /// exists when any case has one). Throws std::invalid_argument for a bad
   /// index.
   void submit_comparison(std::size_t case_index, const engine::Comparison& c);
+
+  /// Records the design sensitivities (written to /sensitivities at
+  /// finish()). Throws std::invalid_argument for inconsistent sizes.
+  void submit_sensitivities(Sensitivities s);
 
   /// Drains the queue, writes envelopes, transition cases, provenance and
   /// root attributes, closes the file. Rethrows the first error of the writer thread.
