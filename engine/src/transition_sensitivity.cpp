@@ -1,0 +1,188 @@
+// Sensitivities of a converged transition to the vehicle parameters
+// (sensitivity.hpp), from the problem's functions at the stored answer.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <Eigen/Dense>
+
+#include "tailsweep/engine/sensitivity.hpp"
+#include "tailsweep/model/parameter_ad.hpp"
+#include "transition_problem.hpp"
+
+namespace tailsweep::engine {
+namespace {
+
+using internal::Evaluation;
+using internal::Problem;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+constexpr double kActive = 1e-6;     // scaled constraint value above which a path constraint is active
+constexpr double kAtBound = 1e-9;    // scaled units: a variable this close to a bound sits on it
+constexpr double kHessianStep = 1e-6;  // scaled units: central differences of the exact gradients
+constexpr double kParameterStep = 1e-5;  // relative step of the parameter partials
+constexpr double kStrict = 1e-7;     // multipliers below this (relative to max(1, |J|)) are not strictly active
+
+/// A problem for a vehicle it owns (Problem keeps a pointer to its vehicle).
+struct OwnedProblem {
+  std::unique_ptr<model::Vehicle> vehicle;
+  std::unique_ptr<Problem> problem;
+};
+
+OwnedProblem make_problem(const model::Vehicle& v, const TransitionOptions& o) {
+  OwnedProblem p{std::make_unique<model::Vehicle>(v), nullptr};
+  p.problem = std::make_unique<Problem>(*p.vehicle, o, transition_setup(*p.vehicle, o));
+  return p;
+}
+
+/// An active row: a path constraint (index >= 0) or a bound of variable j
+/// (-1 - j), with its sign (+1: x_j <= ub, -1: x_j >= lb).
+struct Active {
+  int row;
+  double sign = 1.0;
+};
+
+/// The gradients of the active rows at e, as the rows of a matrix.
+MatrixXd active_jacobian(const Evaluation& e, const std::vector<Active>& active, int n) {
+  MatrixXd a = MatrixXd::Zero(static_cast<Eigen::Index>(active.size()), n);
+  for (std::size_t i = 0; i < active.size(); ++i) {
+    if (active[i].row >= 0)
+      for (int c = 0; c < n; ++c) a(i, c) = e.constraint_jac[static_cast<std::size_t>(active[i].row) * n + c];
+    else
+      a(i, -1 - active[i].row) = active[i].sign;
+  }
+  return a;
+}
+
+VectorXd lagrangian_gradient(const Evaluation& e, const std::vector<Active>& active, const VectorXd& lambda, int n) {
+  const VectorXd g = Eigen::Map<const VectorXd>(e.cost_grad.data(), n);
+  return g + active_jacobian(e, active, n).transpose() * lambda;
+}
+
+/// h(t_f) - h(0) and max_t h(0) - h(t) of the trajectory of x, m.
+std::array<double, 2> altitudes(const Problem& p, const std::vector<double>& x) {
+  const Trajectory t = internal::simulate(p, x);
+  const double z0 = t.state.front()[model::kZ];
+  double loss = 0;
+  for (const auto& s : t.state) loss = std::max(loss, s[model::kZ] - z0);
+  return {-(t.state.back()[model::kZ] - z0), loss};
+}
+
+}  // namespace
+
+TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const TransitionOptions& o,
+                                             const TransitionResult& r, std::span<const std::size_t> parameters) {
+  const std::size_t np = parameters.size();
+  TransitionSensitivity out;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (auto* d : {&out.d_objective, &out.d_t_final, &out.d_dh_final, &out.d_dh_max_loss}) d->assign(np, nan);
+  if (r.status != TransitionStatus::kConverged || o.barrier || o.hard_terminal) return out;
+
+  const OwnedProblem base = make_problem(v, o);
+  const Problem& p = *base.problem;
+  const int n = p.layout.size();
+  const std::vector<double> x = p.pack(r.commands);
+  Evaluation e;
+  internal::evaluate(p, x, true, e);
+  if (!e.finite) return out;
+  const double scale = std::max(1.0, std::abs(e.cost));
+
+  // Candidate active set, then least-squares multipliers; rows whose
+  // multiplier has the wrong sign leave the set (they are not binding).
+  std::vector<Active> active;
+  for (std::size_t i = 0; i < e.constraints.size(); ++i)
+    if (e.constraints[i] > -kActive) active.push_back({static_cast<int>(i)});
+  const std::vector<double> lb = p.lower_bounds(), ub = p.upper_bounds();
+  for (int j = 0; j < n; ++j) {
+    if (x[j] - lb[j] <= kAtBound) active.push_back({-1 - j, -1.0});
+    else if (ub[j] - x[j] <= kAtBound) active.push_back({-1 - j, 1.0});
+  }
+  const VectorXd grad = Eigen::Map<const VectorXd>(e.cost_grad.data(), n);
+  VectorXd lambda;
+  bool weak = false;
+  for (int pass = 0; pass <= n; ++pass) {
+    const MatrixXd a = active_jacobian(e, active, n);
+    lambda = active.empty() ? VectorXd() : VectorXd(a.transpose().colPivHouseholderQr().solve(-grad));
+    std::vector<Active> kept;
+    for (std::size_t i = 0; i < active.size(); ++i)
+      if (lambda[i] > 0) kept.push_back(active[i]);
+    if (kept.size() == active.size()) break;
+    weak = true;  // a near-active row without a binding multiplier
+    active = std::move(kept);
+  }
+  const int m = static_cast<int>(active.size());
+  out.active = m;
+  const MatrixXd a = active_jacobian(e, active, n);
+  const double stationarity = lagrangian_gradient(e, active, lambda, n).lpNorm<Eigen::Infinity>();
+  const bool strict = m == 0 || lambda.minCoeff() > kStrict * scale;
+
+  // Hessian of the Lagrangian: central differences of its exact gradient.
+  MatrixXd h(n, n);
+  for (int j = 0; j < n; ++j) {
+    std::vector<double> xp = x, xm = x;
+    xp[j] += kHessianStep;
+    xm[j] -= kHessianStep;
+    Evaluation ep, em;
+    internal::evaluate(p, xp, true, ep);
+    internal::evaluate(p, xm, true, em);
+    h.col(j) = (lagrangian_gradient(ep, active, lambda, n) - lagrangian_gradient(em, active, lambda, n)) /
+               (2 * kHessianStep);
+  }
+  h = 0.5 * (h + h.transpose()).eval();
+  MatrixXd kkt = MatrixXd::Zero(n + m, n + m);
+  kkt.topLeftCorner(n, n) = h;
+  kkt.topRightCorner(n, m) = a.transpose();
+  kkt.bottomLeftCorner(m, n) = a;
+  const Eigen::FullPivLU<MatrixXd> lu(kkt);
+  const bool regular = lu.rank() == n + m;
+
+  // Parameter partials at the same scaled x: f, the active rows and the
+  // Lagrangian's gradient, by central differences of whole problems.
+  const auto table = model::parameter_table();
+  MatrixXd rhs(n + m, static_cast<Eigen::Index>(np));
+  std::vector<OwnedProblem> plus(np), minus(np);
+  std::vector<double> step(np);
+  for (std::size_t k = 0; k < np; ++k) {
+    const model::ParameterInfo& info = table[parameters[k]];
+    const double p0 = model::get_file_value(v, info);
+    step[k] = kParameterStep * std::max(std::abs(p0), 1e-2);
+    model::Vehicle vp = v, vm = v;
+    model::set_file_value(vp, info, p0 + step[k]);
+    model::set_file_value(vm, info, p0 - step[k]);
+    plus[k] = make_problem(vp, o);
+    minus[k] = make_problem(vm, o);
+    Evaluation ep, em;
+    internal::evaluate(*plus[k].problem, x, true, ep);
+    internal::evaluate(*minus[k].problem, x, true, em);
+    double dg_lambda = 0;
+    for (int i = 0; i < m; ++i) {
+      const double dg = active[i].row >= 0 ? (ep.constraints[active[i].row] - em.constraints[active[i].row]) / (2 * step[k])
+                                          : 0.0;  // bounds do not move with the vehicle
+      rhs(n + i, k) = -dg;
+      dg_lambda += lambda[i] * dg;
+    }
+    rhs.col(k).head(n) =
+        -(lagrangian_gradient(ep, active, lambda, n) - lagrangian_gradient(em, active, lambda, n)) / (2 * step[k]);
+    out.d_objective[k] = (ep.cost - em.cost) / (2 * step[k]) + dg_lambda;
+  }
+  if (!regular) return out;
+  const MatrixXd dz = lu.solve(rhs);
+  for (std::size_t k = 0; k < np; ++k) {
+    out.d_t_final[k] = dz(n - 1, k);
+    // Altitudes: the total derivative along (dx/dp, p) in one central difference.
+    std::vector<double> xp = x, xm = x;
+    for (int j = 0; j < n; ++j) {
+      xp[j] += step[k] * dz(j, k);
+      xm[j] -= step[k] * dz(j, k);
+    }
+    const auto hp = altitudes(*plus[k].problem, xp), hm = altitudes(*minus[k].problem, xm);
+    out.d_dh_final[k] = (hp[0] - hm[0]) / (2 * step[k]);
+    out.d_dh_max_loss[k] = (hp[1] - hm[1]) / (2 * step[k]);
+  }
+  out.valid = !weak && strict && stationarity <= 10 * o.optimality_tolerance * scale;
+  return out;
+}
+
+}  // namespace tailsweep::engine
