@@ -23,6 +23,7 @@ constexpr double kActive = 1e-6;     // scaled constraint value above which a pa
 constexpr double kAtBound = 1e-9;    // scaled units: a variable this close to a bound sits on it
 constexpr double kHessianStep = 1e-6;  // scaled units: central differences of the exact gradients
 constexpr double kParameterStep = 1e-5;  // relative step of the parameter partials
+constexpr double kWeak = 1e-9;       // scaled: a candidate this close to its constraint without a multiplier is weakly active
 constexpr double kStrict = 1e-7;     // multipliers below this (relative to max(1, |J|)) are not strictly active
 
 /// A problem for a vehicle it owns (Problem keeps a pointer to its vehicle).
@@ -35,6 +36,43 @@ OwnedProblem make_problem(const model::Vehicle& v, const TransitionOptions& o) {
   OwnedProblem p{std::make_unique<model::Vehicle>(v), nullptr};
   p.problem = std::make_unique<Problem>(*p.vehicle, o, transition_setup(*p.vehicle, o));
   return p;
+}
+
+/// min |C l - d| over l >= 0 (Lawson and Hanson's active-set method).
+VectorXd nonnegative_least_squares(const MatrixXd& c, const VectorXd& d) {
+  const Eigen::Index m = c.cols();
+  VectorXd l = VectorXd::Zero(m);
+  std::vector<bool> in(static_cast<std::size_t>(m), false);
+  const double tol = 1e-12 * std::max(1.0, c.norm() * d.norm());
+  for (int outer = 0; outer < 3 * m + 3; ++outer) {
+    const VectorXd w = c.transpose() * (d - c * l);
+    Eigen::Index t = -1;
+    for (Eigen::Index j = 0; j < m; ++j)
+      if (!in[j] && w[j] > tol && (t < 0 || w[j] > w[t])) t = j;
+    if (t < 0) break;
+    in[t] = true;
+    for (int inner = 0; inner < 3 * m + 3; ++inner) {
+      std::vector<Eigen::Index> cols;
+      for (Eigen::Index j = 0; j < m; ++j)
+        if (in[j]) cols.push_back(j);
+      MatrixXd cp(c.rows(), static_cast<Eigen::Index>(cols.size()));
+      for (std::size_t k = 0; k < cols.size(); ++k) cp.col(k) = c.col(cols[k]);
+      const VectorXd sp = cp.colPivHouseholderQr().solve(d);
+      VectorXd s = VectorXd::Zero(m);
+      for (std::size_t k = 0; k < cols.size(); ++k) s[cols[k]] = sp[k];
+      double alpha = 1.0;
+      for (const Eigen::Index j : cols)
+        if (s[j] <= 0) alpha = std::min(alpha, l[j] / (l[j] - s[j]));
+      l += alpha * (s - l);
+      if (alpha == 1.0) break;
+      for (const Eigen::Index j : cols)
+        if (l[j] <= tol) {
+          in[j] = false;
+          l[j] = 0;
+        }
+    }
+  }
+  return l;
 }
 
 /// An active row: a path constraint (index >= 0) or a bound of variable j
@@ -99,19 +137,24 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
     if (x[j] - lb[j] <= kAtBound) active.push_back({-1 - j, -1.0});
     else if (ub[j] - x[j] <= kAtBound) active.push_back({-1 - j, 1.0});
   }
+  // Multipliers: non-negative least squares on the stationarity condition;
+  // candidates left without a multiplier are not binding, unless they sit
+  // on their constraint (weakly active: the active set may change).
   const VectorXd grad = Eigen::Map<const VectorXd>(e.cost_grad.data(), n);
-  VectorXd lambda;
+  const VectorXd all = nonnegative_least_squares(active_jacobian(e, active, n).transpose(), -grad);
+  std::vector<Active> binding;
+  std::vector<double> kept;
   bool weak = false;
-  for (int pass = 0; pass <= n; ++pass) {
-    const MatrixXd a = active_jacobian(e, active, n);
-    lambda = active.empty() ? VectorXd() : VectorXd(a.transpose().colPivHouseholderQr().solve(-grad));
-    std::vector<Active> kept;
-    for (std::size_t i = 0; i < active.size(); ++i)
-      if (lambda[i] > 0) kept.push_back(active[i]);
-    if (kept.size() == active.size()) break;
-    weak = true;  // a near-active row without a binding multiplier
-    active = std::move(kept);
+  for (std::size_t i = 0; i < active.size(); ++i) {
+    if (all[i] > 0) {
+      binding.push_back(active[i]);
+      kept.push_back(all[i]);
+    } else {
+      weak = weak || (active[i].row < 0 || e.constraints[active[i].row] > -kWeak);
+    }
   }
+  active = std::move(binding);
+  const VectorXd lambda = Eigen::Map<const VectorXd>(kept.data(), static_cast<Eigen::Index>(kept.size()));
   const int m = static_cast<int>(active.size());
   out.active = m;
   const MatrixXd a = active_jacobian(e, active, n);

@@ -152,6 +152,7 @@ class Execution {
         writer_(part, internal::output_designs(spec), axes_, outputs::TransitionAxes{jobs_.cases().size()}),
         journal_(journal),
         tally_(spec, jobs_),
+        case_sensitivities_(jobs_.cases().size()),
         finished_(jobs_.size(), 0) {
     for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles_.push_back(spec.design_vehicle(d));
     if (options.progress) start_progress(options, threads);
@@ -221,14 +222,15 @@ class Execution {
     const bool grid = !jobs_.columns().empty();
     // The corridor: every pitch row's trimmable intervals, ends solved exactly (rows in parallel).
     std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows;
+    const bool sensitivities = !spec_.sensitivity_parameters.empty() && complete;
+    internal::CorridorEnds ends;
     if (grid && complete) {
-      internal::CorridorEnds ends;
-      const bool sensitivities = !spec_.sensitivity_parameters.empty();
       rows = corridor_rows(threads, sensitivities ? &ends : nullptr);
       for (std::size_t d = 0; d < spec_.design_count(); ++d)
         writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
-      if (sensitivities) writer_.submit_sensitivities(internal::corridor_sensitivities(spec_, vehicles_, ends, threads));
     }
+    if (sensitivities)
+      writer_.submit_sensitivities(internal::sweep_sensitivities(spec_, vehicles_, ends, case_sensitivities_, threads));
     // Samples within half an airspeed step of an interval of their nearest
     // pitch row count as inside: the grid resolves the envelope no finer.
     double half_step = std::numeric_limits<double>::infinity();
@@ -303,6 +305,10 @@ class Execution {
 
   void record_case(std::size_t c, const outputs::TransitionCase& out, bool fresh, double busy_s) {
     tally_.record_case(c, out);
+    if (!spec_.sensitivity_parameters.empty()) {  // from the stored answer: the same on a resume
+      const CaseRow row = jobs_.cases()[c];
+      case_sensitivities_[c] = internal::case_sensitivity(spec_, vehicles_[row.design], row.transition, out.result);
+    }
     if (fresh) journal_.append_transition(jobs_.case_job(c), out);
     writer_.submit_transition(c, out);
     if (progress_) {
@@ -370,6 +376,9 @@ class Execution {
   Journal& journal_;
   Tally tally_;
   std::vector<model::Vehicle> vehicles_;
+  /// Each case's design sensitivities (when the spec asks), written by the
+  /// job owning the case only.
+  std::vector<engine::TransitionSensitivity> case_sensitivities_;
   std::optional<Progress> progress_;
   std::vector<char> finished_;  // by job: reloaded from the journal
   std::atomic<std::size_t> done_{0};

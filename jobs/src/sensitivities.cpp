@@ -11,8 +11,20 @@
 
 namespace tailsweep::jobs::internal {
 
-outputs::Sensitivities corridor_sensitivities(const Spec& spec, const std::vector<model::Vehicle>& vehicles,
-                                              const CorridorEnds& ends, int threads) {
+engine::TransitionSensitivity case_sensitivity(const Spec& spec, const model::Vehicle& vehicle,
+                                               std::size_t transition, const engine::TransitionResult& result) {
+  try {
+    return engine::transition_sensitivity(vehicle, spec.transitions[transition].options, result,
+                                          spec.sensitivity_parameters);
+  } catch (const std::exception&) {  // a perturbed vehicle without its target trim
+    return engine::transition_sensitivity(vehicle, spec.transitions[transition].options, engine::TransitionResult{},
+                                          spec.sensitivity_parameters);
+  }
+}
+
+outputs::Sensitivities sweep_sensitivities(const Spec& spec, const std::vector<model::Vehicle>& vehicles,
+                                           const CorridorEnds& ends,
+                                           const std::vector<engine::TransitionSensitivity>& cases, int threads) {
   const auto table = model::parameter_table();
   outputs::Sensitivities out;
   for (const std::size_t j : spec.sensitivity_parameters) {
@@ -43,6 +55,16 @@ outputs::Sensitivities corridor_sensitivities(const Spec& spec, const std::vecto
       }
     });
   });
+  for (const engine::TransitionSensitivity& c : cases) {
+    const auto append = [&](std::vector<double>& to, const std::vector<double>& from) {
+      to.insert(to.end(), from.begin(), from.end());
+    };
+    append(out.d_objective, c.d_objective);
+    append(out.d_t_final, c.d_t_final);
+    append(out.d_dh_final, c.d_dh_final);
+    append(out.d_dh_max_loss, c.d_dh_max_loss);
+    out.sensitivity_valid.push_back(c.valid ? 1 : 0);
+  }
   return out;
 }
 

@@ -1,10 +1,12 @@
 // Design sensitivities of a run (private to the jobs layer): the corridor's
-// interval ends differentiated with respect to the spec's parameters.
+// interval ends and the transition cases differentiated with respect to
+// the spec's parameters.
 #pragma once
 
 #include <vector>
 
 #include "tailsweep/engine/corridor.hpp"
+#include "tailsweep/engine/sensitivity.hpp"
 #include "tailsweep/jobs/spec.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
 
@@ -13,11 +15,19 @@ namespace tailsweep::jobs::internal {
 /// The end points of every interval, [design][pitch][interval].
 using CorridorEnds = std::vector<std::vector<std::vector<engine::IntervalEndPoints>>>;
 
-/// d interval_lo / d p and d interval_hi / d p of every interval (in the
-/// order of /static: design, pitch row, increasing airspeed) for the
-/// parameters spec.sensitivity_parameters, per file unit; ends computed on
-/// `threads` workers. `vehicles[d]` is design d's vehicle.
-outputs::Sensitivities corridor_sensitivities(const Spec& spec, const std::vector<model::Vehicle>& vehicles,
-                                              const CorridorEnds& ends, int threads);
+/// The sensitivities of one case (transition `transition` of the spec, on
+/// `vehicle`) from its stored result; none (NaN, invalid) where the case did
+/// not converge or a perturbed vehicle has no target trim.
+engine::TransitionSensitivity case_sensitivity(const Spec& spec, const model::Vehicle& vehicle,
+                                               std::size_t transition, const engine::TransitionResult& result);
+
+/// /sensitivities for the parameters spec.sensitivity_parameters, per file
+/// unit: d interval_lo / d p and d interval_hi / d p of every interval (in
+/// the order of /static: design, pitch row, increasing airspeed; none
+/// without `ends`), ends computed on `threads` workers, `vehicles[d]` design
+/// d's vehicle; and the cases' derivatives (`cases`, one per case).
+outputs::Sensitivities sweep_sensitivities(const Spec& spec, const std::vector<model::Vehicle>& vehicles,
+                                           const CorridorEnds& ends,
+                                           const std::vector<engine::TransitionSensitivity>& cases, int threads);
 
 }  // namespace tailsweep::jobs::internal

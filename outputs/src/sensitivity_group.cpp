@@ -1,6 +1,7 @@
 // The /sensitivities group, written from the table of sensitivity_records.hpp.
 #include "sensitivity_group.hpp"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,11 @@ void validate_sensitivities(const Sensitivities& s) {
     if (d->size() % n != 0 || d->size() != s.d_interval_lo.size())
       throw std::invalid_argument("Sensitivities: d_interval_lo and d_interval_hi must hold the same number of "
                                   "rows of " + std::to_string(n) + " parameters");
+  const std::size_t cases = s.sensitivity_valid.size();
+  for (const auto* d : {&s.d_objective, &s.d_t_final, &s.d_dh_final, &s.d_dh_max_loss})
+    if (d->size() != cases * n)
+      throw std::invalid_argument("Sensitivities: the per-case derivatives must hold one row of " + std::to_string(n) +
+                                  " parameters per entry of sensitivity_valid");
 }
 
 void write_sensitivities(hid_t file, const Sensitivities& s) {
@@ -33,6 +39,15 @@ void write_sensitivities(hid_t file, const Sensitivities& s) {
     Handle d = create_variable<double>(group.id(), *field, {interval.id(), parameter.id()});
     write_dataset<double>(d.id(), *values);
   }
+  Handle cases = create_coordinate<std::int32_t>(group.id(), r::kCase, indices(s.sensitivity_valid.size()));
+  const std::array<const std::vector<double>*, 4> per_case{&s.d_objective, &s.d_t_final, &s.d_dh_final,
+                                                          &s.d_dh_max_loss};
+  for (std::size_t k = 0; k < per_case.size(); ++k) {
+    Handle d = create_variable<double>(group.id(), r::kCaseDerivatives[k], {cases.id(), parameter.id()});
+    write_dataset<double>(d.id(), *per_case[k]);
+  }
+  Handle valid = create_variable<std::uint8_t>(group.id(), r::kSensitivityValid, {cases.id()});
+  write_dataset<std::uint8_t>(valid.id(), s.sensitivity_valid);
 }
 
 }  // namespace tailsweep::outputs::internal

@@ -42,7 +42,7 @@ set(_sens ${CMAKE_CURRENT_BINARY_DIR}/sensitivity.h5)
 add_test(NAME tools.run_writes_sensitivities
          COMMAND tailsweep run ${_data}/sensitivity-envelope.json -o ${_sens} --overwrite --threads 2)
 set_tests_properties(tools.run_writes_sensitivities PROPERTIES FIXTURES_SETUP tools_sensitivity_file
-                     PASS_REGULAR_EXPRESSION "wrote .*sensitivity.h5: 28 jobs")
+                     PASS_REGULAR_EXPRESSION "wrote .*sensitivity.h5: 30 jobs.*transitions: converged 2")
 add_test(NAME tools.python_reads_sensitivity_file
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_sens})
 set_tests_properties(tools.python_reads_sensitivity_file PROPERTIES FIXTURES_REQUIRED tools_sensitivity_file)
@@ -78,6 +78,11 @@ add_test(NAME tools.kill_9_then_resume_gives_identical_datasets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
                  ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/kill-resume)
 set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIES TIMEOUT 300)
+# Design sensitivities are recomputed from the journaled answers on a resume.
+add_test(NAME tools.kill_9_then_resume_keeps_the_sensitivities
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
+                 ${_data}/sensitivity-envelope.json ${CMAKE_CURRENT_BINARY_DIR}/kill-resume-sensitivities)
+set_tests_properties(tools.kill_9_then_resume_keeps_the_sensitivities PROPERTIES TIMEOUT 300)
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")

@@ -262,8 +262,15 @@ class SensitivityGroup(unittest.TestCase):
 
     def test_interval_derivatives_follow_the_static_intervals_per_parameter(self):
         with open_group(SENSITIVITY_GROUP) as ds, open_group("static") as static:
-            self.assertEqual(set(ds.dims), {"parameter", "interval"})
+            self.assertEqual(set(ds.dims), {"parameter", "interval", "case"})
             self.assertEqual(ds.dims["interval"], static.dims["interval"])
+            if has_transitions():
+                with open_group("transitions") as cases:
+                    self.assertEqual(ds.dims["case"], cases.dims["case"])
+                    # Cases that did not converge have no derivatives.
+                    failed = cases["status"].values != flags("transitions", "status").index("converged")
+                    self.assertTrue(np.all(np.isnan(ds["d_t_final"].values[failed])))
+                    self.assertTrue(np.all(ds["sensitivity_valid"].values[failed] == 0))
             self.assertEqual(len(ds["parameter_units"]), ds.dims["parameter"])
             for name, v in schema_variables(SENSITIVITY_GROUP).items():
                 if v["type"] == "text":

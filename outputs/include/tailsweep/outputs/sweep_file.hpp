@@ -67,6 +67,12 @@ struct Sensitivities {
   /// [interval][parameter] row-major, over the intervals of /static in their
   /// order; NaN where an end is clipped to the airspeed axis.
   std::vector<double> d_interval_lo, d_interval_hi;
+  /// Per transition case ([case][parameter] row-major, as many cases as
+  /// /transitions or none): derivatives of the optimal objective (its units
+  /// per parameter unit), t_f (s), h(t_f) - h(0) and the largest altitude
+  /// loss (m); NaN where a case has none (not converged).
+  std::vector<double> d_objective, d_t_final, d_dh_final, d_dh_max_loss;
+  std::vector<std::uint8_t> sensitivity_valid;  ///< per case: 1 where the active set is stable
 };
 
 /// Provenance and root attributes written when the file is finished.
