@@ -1,4 +1,4 @@
-foreach(_bench trim transition)
+foreach(_bench trim transition sensitivity)
   add_executable(tailsweep_bench_${_bench} ${_bench}_bench.cpp)
   target_link_libraries(tailsweep_bench_${_bench} PRIVATE tailsweep::engine benchmark::benchmark_main tailsweep_settings)
 endforeach()

@@ -191,9 +191,14 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
     const model::ParameterInfo& info = table[parameters[k]];
     const double p0 = model::get_file_value(v, info);
     step[k] = kParameterStep * std::max(std::abs(p0), 1e-2);
+    // At an end of the parameter's range (k_w = 1, say) the pair of
+    // values moves inside it: a difference quotient one step off centre.
+    double up = p0 + step[k], down = p0 - step[k];
+    if (up > info.upper || (info.upper_open && up >= info.upper)) up = p0, down = p0 - 2 * step[k];
+    if (down < info.lower || (info.lower_open && down <= info.lower)) down = p0, up = p0 + 2 * step[k];
     model::Vehicle vp = v, vm = v;
-    model::set_file_value(vp, info, p0 + step[k]);
-    model::set_file_value(vm, info, p0 - step[k]);
+    model::set_file_value(vp, info, up);
+    model::set_file_value(vm, info, down);
     plus[k] = make_problem(vp, o);
     minus[k] = make_problem(vm, o);
     Evaluation ep, em;
