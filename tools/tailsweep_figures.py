@@ -15,7 +15,7 @@ import re
 import sys
 
 import tailsweep_io
-from tsfigures import common, comparison, conceptual, model, static, transition
+from tsfigures import common, comparison, conceptual, model, sensitivity, static, transition
 from tsfigures.common import Skip, Sweep
 
 
@@ -41,10 +41,11 @@ FIGURES = (
     ("fig21-23-backward-J1-J3", (21, 22, 23), transition.objectives("backward", "Figs. 21-23")),
     ("fig24-conceptual", (24,), conceptual.conceptual),
     ("fig25-static-dynamic", (25,), comparison.comparison),
+    ("sensitivity-tornado", (), sensitivity.tornado),
 )
 
 
-MODULES = (common, comparison, conceptual, model, static, transition)
+MODULES = (common, comparison, conceptual, model, sensitivity, static, transition)
 # Every variable the figures read by name (tests/tools/check_tool_reads.py).
 READS = tailsweep_io.merge_reads(tailsweep_io.READS, *(m.READS for m in MODULES))
 

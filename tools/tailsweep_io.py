@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-GROUPS = ("provenance", "designs", "static", "transitions", "trajectories", "messages", "comparison")
+GROUPS = ("provenance", "designs", "static", "transitions", "trajectories", "messages", "comparison", "sensitivities")
 # The variables this module names (the tables' keys and joins); every other
 # variable is taken from the file as it comes.
 READS = {"designs": ("design", "design_id"), "static": ("design", "pitch", "airspeed"),

@@ -153,6 +153,12 @@ foreach(_example small-envelope paper-envelope paper-forward paper-backward pape
                    ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/figures-${_example} ${_figures_${_example}})
   set_tests_properties(tools.figures_of_${_example} PROPERTIES FIXTURES_REQUIRED ${tools_${_example}_fixture})
 endforeach()
+# The tornado chart of the design sensitivities, from the small spec with them on.
+add_test(NAME tools.figures_of_sensitivities
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py $<TARGET_FILE:tailsweep>
+                 ${_sens} ${CMAKE_CURRENT_BINARY_DIR}/figures-sensitivities ${_model} fig07-envelope
+                 fig07-envelopes-by-design fig17-forward-J1 fig24-conceptual fig25-static-dynamic sensitivity-tornado)
+set_tests_properties(tools.figures_of_sensitivities PROPERTIES FIXTURES_REQUIRED tools_sensitivity_file)
 
 # What a file cannot support fails in one line, without a traceback.
 set(_one_line ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_one_line_failure.py)
@@ -164,6 +170,10 @@ add_test(NAME tools.figures_of_a_study_without_designs_fail_in_one_line
          COMMAND ${_one_line} "skipped fig24-conceptual: needs several designs \\(a design study\\); this file has 1"
                  $<TARGET_FILE:tailsweep> figures ${tools_paper-forward_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
                  --only fig24)
+add_test(NAME tools.figures_without_sensitivities_skip_the_tornado_in_one_line
+         COMMAND ${_one_line} "skipped sensitivity-tornado: needs /sensitivities, which this file does not have"
+                 $<TARGET_FILE:tailsweep> figures ${tools_paper-envelope_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
+                 --only sensitivity-tornado)
 add_test(NAME tools.export_without_the_group_fails_in_one_line
          COMMAND ${_one_line} "tailsweep export: .*paper-envelope.h5 has no /transitions group"
                  $<TARGET_FILE:tailsweep> export ${tools_paper-envelope_h5} --group transitions --format csv)
@@ -171,6 +181,7 @@ add_test(NAME tools.report_of_a_file_that_is_not_hdf5_fails_in_one_line
          COMMAND ${_one_line} "tailsweep report: .*bad-spec.json: cannot be read as an HDF5 sweep file"
                  $<TARGET_FILE:tailsweep> report ${_data}/bad-spec.json -o ${CMAKE_CURRENT_BINARY_DIR}/none.html)
 set_tests_properties(tools.figures_without_the_group_fail_in_one_line tools.export_without_the_group_fails_in_one_line
+                     tools.figures_without_sensitivities_skip_the_tornado_in_one_line
                      PROPERTIES FIXTURES_REQUIRED tools_example_paper-envelope)
 set_tests_properties(tools.figures_of_a_study_without_designs_fail_in_one_line
                      PROPERTIES FIXTURES_REQUIRED tools_example_paper-forward)

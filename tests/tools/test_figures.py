@@ -15,6 +15,7 @@ import xml.etree.ElementTree as ET
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
 from tailsweep_figures import FIGURES  # noqa: E402
 from tsfigures.common import ALPHA_OUT_MIN_AIRSPEED, Sweep  # noqa: E402
+from tsfigures.sensitivity import parameter_values, transition  # noqa: E402
 
 import numpy as np  # noqa: E402
 
@@ -47,6 +48,15 @@ def main(tailsweep, path, directory, *expected):
         d = sweep.samples(0)
         slow = d["V"] < ALPHA_OUT_MIN_AIRSPEED
         assert np.all(np.isnan(d["alpha_out"][slow])) and np.all(np.isfinite(d["alpha_out"][~slow]))
+    if sweep.has("sensitivities"):  # the tornado never draws a transition whose sensitivities are not valid
+        sens = sweep.group("sensitivities")
+        symbols = [str(s) for s in sens["parameter"].values.astype(str)]
+        values = parameter_values(sweep, symbols)
+        for design in range(values.shape[0]):
+            for title, drawn_values, _ in transition(sweep, sens, design, values[design]):
+                if drawn_values is not None:
+                    case = int(title.split()[title.split().index("case") + 1].rstrip(","))
+                    assert sens["sensitivity_valid"].values[case] == 1, f"{title} drawn from invalid sensitivities"
     print(f"{path}: drew {len(drawn)} figures, skipped {len(skipped)}")
     return 0
 
