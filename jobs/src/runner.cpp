@@ -27,6 +27,7 @@
 
 #include "output_lock.hpp"
 #include "run_info.hpp"
+#include "sensitivities.hpp"
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/corridor.hpp"
 #include "tailsweep/engine/envelope.hpp"
@@ -151,6 +152,7 @@ class Execution {
         writer_(part, internal::output_designs(spec), axes_, outputs::TransitionAxes{jobs_.cases().size()}),
         journal_(journal),
         tally_(spec, jobs_),
+        case_sensitivities_(jobs_.cases().size()),
         finished_(jobs_.size(), 0) {
     for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles_.push_back(spec.design_vehicle(d));
     if (options.progress) start_progress(options, threads);
@@ -220,11 +222,15 @@ class Execution {
     const bool grid = !jobs_.columns().empty();
     // The corridor: every pitch row's trimmable intervals, ends solved exactly (rows in parallel).
     std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows;
+    const bool sensitivities = !spec_.sensitivity_parameters.empty() && complete;
+    internal::CorridorEnds ends;
     if (grid && complete) {
-      rows = corridor_rows(threads);
+      rows = corridor_rows(threads, sensitivities ? &ends : nullptr);
       for (std::size_t d = 0; d < spec_.design_count(); ++d)
         writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
     }
+    if (sensitivities)
+      writer_.submit_sensitivities(internal::sweep_sensitivities(spec_, vehicles_, ends, case_sensitivities_, threads));
     // Samples within half an airspeed step of an interval of their nearest
     // pitch row count as inside: the grid resolves the envelope no finer.
     double half_step = std::numeric_limits<double>::infinity();
@@ -252,8 +258,10 @@ class Execution {
  private:
   /// The trimmable intervals of every design's pitch rows ([design][pitch])
   /// from the tally's classified grid and trims, refined to exact ends in
-  /// parallel on `threads` workers. Airspeeds in increasing order.
-  std::vector<std::vector<std::vector<engine::AirspeedInterval>>> corridor_rows(int threads) const {
+  /// parallel on `threads` workers. Airspeeds in increasing order. With
+  /// `ends`, also each interval's end points ([design][pitch][interval]).
+  std::vector<std::vector<std::vector<engine::AirspeedInterval>>> corridor_rows(int threads,
+                                                                               internal::CorridorEnds* ends) const {
     const std::size_t n_air = spec_.airspeed_mps.size();
     const std::size_t n_pitch = spec_.pitch_rad.size();
     const std::size_t n_design = spec_.design_count();
@@ -262,6 +270,7 @@ class Execution {
     if (!ascending) std::reverse(airspeed.begin(), airspeed.end());
     std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows(
         n_design, std::vector<std::vector<engine::AirspeedInterval>>(n_pitch));
+    if (ends) ends->assign(n_design, std::vector<std::vector<engine::IntervalEndPoints>>(n_pitch));
     tbb::task_arena arena(threads);
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, n_design * n_pitch, [&](std::size_t job) {
@@ -274,7 +283,8 @@ class Execution {
           std::reverse(row.begin(), row.end());
           std::reverse(row_roots.begin(), row_roots.end());
         }
-        rows[d][p] = engine::row_intervals(vehicles_[d], spec_.trim, spec_.pitch_rad[p], airspeed, row, row_roots);
+        rows[d][p] = engine::row_intervals(vehicles_[d], spec_.trim, spec_.pitch_rad[p], airspeed, row, row_roots,
+                                           ends ? &(*ends)[d][p] : nullptr);
       });
     });
     return rows;
@@ -295,6 +305,10 @@ class Execution {
 
   void record_case(std::size_t c, const outputs::TransitionCase& out, bool fresh, double busy_s) {
     tally_.record_case(c, out);
+    if (!spec_.sensitivity_parameters.empty()) {  // from the stored answer: the same on a resume
+      const CaseRow row = jobs_.cases()[c];
+      case_sensitivities_[c] = internal::case_sensitivity(spec_, vehicles_[row.design], row.transition, out.result);
+    }
     if (fresh) journal_.append_transition(jobs_.case_job(c), out);
     writer_.submit_transition(c, out);
     if (progress_) {
@@ -362,6 +376,9 @@ class Execution {
   Journal& journal_;
   Tally tally_;
   std::vector<model::Vehicle> vehicles_;
+  /// Each case's design sensitivities (when the spec asks), written by the
+  /// job owning the case only.
+  std::vector<engine::TransitionSensitivity> case_sensitivities_;
   std::optional<Progress> progress_;
   std::vector<char> finished_;  // by job: reloaded from the journal
   std::atomic<std::size_t> done_{0};

@@ -37,6 +37,16 @@ set_tests_properties(tools.python_reads_engine_file tools.compare_envelopes_find
 set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPERTIES
                      PASS_REGULAR_EXPRESSION "classified differently: 0 ")
 
+# Corridor sensitivities end to end: the spec switch, /sensitivities and its layout.
+set(_sens ${CMAKE_CURRENT_BINARY_DIR}/sensitivity.h5)
+add_test(NAME tools.run_writes_sensitivities
+         COMMAND tailsweep run ${_data}/sensitivity-envelope.json -o ${_sens} --overwrite --threads 2)
+set_tests_properties(tools.run_writes_sensitivities PROPERTIES FIXTURES_SETUP tools_sensitivity_file
+                     PASS_REGULAR_EXPRESSION "wrote .*sensitivity.h5: 30 jobs.*transitions: converged 2")
+add_test(NAME tools.python_reads_sensitivity_file
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_sens})
+set_tests_properties(tools.python_reads_sensitivity_file PROPERTIES FIXTURES_REQUIRED tools_sensitivity_file)
+
 # The conceptual study end to end: one-at-a-time designs, transitions, figure.
 set(_examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
 file(MAKE_DIRECTORY ${_examples})  # an explicit -o never creates its folder
@@ -68,6 +78,11 @@ add_test(NAME tools.kill_9_then_resume_gives_identical_datasets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
                  ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/kill-resume)
 set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIES TIMEOUT 300)
+# Design sensitivities are recomputed from the journaled answers on a resume.
+add_test(NAME tools.kill_9_then_resume_keeps_the_sensitivities
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
+                 ${_data}/sensitivity-envelope.json ${CMAKE_CURRENT_BINARY_DIR}/kill-resume-sensitivities)
+set_tests_properties(tools.kill_9_then_resume_keeps_the_sensitivities PROPERTIES TIMEOUT 300)
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")
@@ -138,6 +153,12 @@ foreach(_example small-envelope paper-envelope paper-forward paper-backward pape
                    ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/figures-${_example} ${_figures_${_example}})
   set_tests_properties(tools.figures_of_${_example} PROPERTIES FIXTURES_REQUIRED ${tools_${_example}_fixture})
 endforeach()
+# The tornado chart of the design sensitivities, from the small spec with them on.
+add_test(NAME tools.figures_of_sensitivities
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py $<TARGET_FILE:tailsweep>
+                 ${_sens} ${CMAKE_CURRENT_BINARY_DIR}/figures-sensitivities ${_model} fig07-envelope
+                 fig07-envelopes-by-design fig17-forward-J1 fig24-conceptual fig25-static-dynamic sensitivity-tornado)
+set_tests_properties(tools.figures_of_sensitivities PROPERTIES FIXTURES_REQUIRED tools_sensitivity_file)
 
 # What a file cannot support fails in one line, without a traceback.
 set(_one_line ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_one_line_failure.py)
@@ -149,6 +170,10 @@ add_test(NAME tools.figures_of_a_study_without_designs_fail_in_one_line
          COMMAND ${_one_line} "skipped fig24-conceptual: needs several designs \\(a design study\\); this file has 1"
                  $<TARGET_FILE:tailsweep> figures ${tools_paper-forward_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
                  --only fig24)
+add_test(NAME tools.figures_without_sensitivities_skip_the_tornado_in_one_line
+         COMMAND ${_one_line} "skipped sensitivity-tornado: needs /sensitivities, which this file does not have"
+                 $<TARGET_FILE:tailsweep> figures ${tools_paper-envelope_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
+                 --only sensitivity-tornado)
 add_test(NAME tools.export_without_the_group_fails_in_one_line
          COMMAND ${_one_line} "tailsweep export: .*paper-envelope.h5 has no /transitions group"
                  $<TARGET_FILE:tailsweep> export ${tools_paper-envelope_h5} --group transitions --format csv)
@@ -156,6 +181,7 @@ add_test(NAME tools.report_of_a_file_that_is_not_hdf5_fails_in_one_line
          COMMAND ${_one_line} "tailsweep report: .*bad-spec.json: cannot be read as an HDF5 sweep file"
                  $<TARGET_FILE:tailsweep> report ${_data}/bad-spec.json -o ${CMAKE_CURRENT_BINARY_DIR}/none.html)
 set_tests_properties(tools.figures_without_the_group_fail_in_one_line tools.export_without_the_group_fails_in_one_line
+                     tools.figures_without_sensitivities_skip_the_tornado_in_one_line
                      PROPERTIES FIXTURES_REQUIRED tools_example_paper-envelope)
 set_tests_properties(tools.figures_of_a_study_without_designs_fail_in_one_line
                      PROPERTIES FIXTURES_REQUIRED tools_example_paper-forward)
@@ -190,7 +216,7 @@ add_test(NAME tools.layout_docs_match_the_schema
 set_tests_properties(tools.layout_docs_match_the_schema PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")
 add_test(NAME tools.schema_lists_every_group COMMAND tailsweep schema)
 set_tests_properties(tools.schema_lists_every_group PROPERTIES
-                     PASS_REGULAR_EXPRESSION "/designs\n.*/static\n.*/transitions\n.*/trajectories\n.*/messages\n.*/comparison\n")
+                     PASS_REGULAR_EXPRESSION "/designs\n.*/static\n.*/transitions\n.*/trajectories\n.*/messages\n.*/comparison\n.*/sensitivities\n")
 add_test(NAME tools.python_tools_read_schema_variables
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_reads.py $<TARGET_FILE:tailsweep>
                  ${PROJECT_SOURCE_DIR}/tools/tailsweep_figures.py ${PROJECT_SOURCE_DIR}/tools/tailsweep_report.py
