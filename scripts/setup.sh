@@ -12,6 +12,7 @@ PACKAGES=(
   python3 python3-numpy python3-h5py python3-h5netcdf python3-xarray
   python3-pandas python3-matplotlib netcdf-bin
   clang libclang-rt-14-dev
+  openmpi-bin libopenmpi-dev
 )
 
 missing=()

@@ -26,6 +26,7 @@
 
 #include <zlib.h>
 
+#include "tailsweep/engine/result_version.hpp"
 #include "tailsweep/jobs/build.hpp"
 
 namespace tailsweep::jobs {
@@ -196,6 +197,18 @@ const unsigned char* next_record(const unsigned char* from, const unsigned char*
   return end;
 }
 
+/// The job identity that ends a column or transition record.
+void put_id(Bytes& b, const JobId& id) {
+  b.put(id.hi);
+  b.put(id.lo);
+}
+JobId get_id(Reader& in) {
+  JobId id;
+  id.hi = in.get<std::uint64_t>();
+  id.lo = in.get<std::uint64_t>();
+  return id;
+}
+
 /// Stores one intact record in `out` (`header`: whether the header was
 /// read; `foreign_layout` set by a header of another layout). Throws
 /// std::runtime_error for content out of range.
@@ -209,6 +222,10 @@ void store_record(std::uint8_t kind, std::uint64_t job, Reader record, bool& hea
     out.build_id = record.get_string();
     out.spec_source = record.get_string();
     out.spec_resolved = record.get_string();
+    out.result_version = record.get<std::uint32_t>();
+    out.shard.index = record.get<std::uint32_t>();
+    out.shard.count = record.get<std::uint32_t>();
+    if (out.shard.count == 0 || out.shard.index >= out.shard.count) throw std::runtime_error("journal header: bad shard");
     header = true;
   } else if (kind == kColumn && header) {
     JournalColumn c;
@@ -217,20 +234,24 @@ void store_record(std::uint8_t kind, std::uint64_t job, Reader record, bool& hea
     c.points.resize(n);
     for (engine::TrimPoint& p : c.points) internal::visit_fields(p, Decoder{record});
     c.message = record.get_string();
+    const JobId id = get_id(record);
     if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
     out.columns[job] = std::move(c);
+    out.ids[job] = id;
   } else if (kind == kTransition && header) {
     outputs::TransitionCase c = decode<outputs::TransitionCase>(record);
+    const JobId id = get_id(record);
     if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
     check_transition(c);
     out.transitions[job] = std::move(c);
+    out.ids[job] = id;
   } else {
     throw std::runtime_error("journal record of unknown kind " + std::to_string(kind));
   }
 }
 
 /// Parses `bytes`; returns the offset after the last intact record.
-std::uint64_t parse(const std::vector<unsigned char>& bytes, const std::string& path, JournalContents& out) {
+std::uint64_t parse_bytes(const std::vector<unsigned char>& bytes, const std::string& path, JournalContents& out) {
   Reader in{bytes.data(), bytes.data() + bytes.size()};
   const std::uint32_t magic = bytes.size() < 4 ? 0 : in.get<std::uint32_t>();
   if (magic == kOldFileMagic)
@@ -290,14 +311,15 @@ std::uint32_t journal_layout_version() {
     const outputs::TransitionCase transition{};
     internal::visit_fields(point, Describer{text});
     internal::visit_fields(transition, Describer{text});
-    text += "header:layout;build_id:s;spec_source:s;spec_resolved:s;";
+    text += "job_id:16;header:layout;build_id:s;spec_source:s;spec_resolved:s;result_version:4;shard:8;";
     return static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(text.data()),
                                             static_cast<uInt>(text.size())));
   }();
   return version;
 }
 
-Journal::Journal(const std::string& path, const std::string& spec_source, const std::string& spec_resolved)
+Journal::Journal(const std::string& path, const std::string& spec_source, const std::string& spec_resolved,
+                 Shard shard)
     : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot create journal '" + path + "': " + std::strerror(errno));
@@ -308,13 +330,16 @@ Journal::Journal(const std::string& path, const std::string& spec_source, const 
   header.put_string(build_id());
   header.put_string(spec_source);
   header.put_string(spec_resolved);
+  header.put(engine::kResultVersion);
+  header.put(shard.index);
+  header.put(shard.count);
   append(kHeader, 0, header.data);
   sync();
 }
 
 Journal::Journal(const std::string& path) : path_(path) {
   JournalContents ignored;
-  const std::uint64_t valid = parse(slurp(path), path, ignored);
+  const std::uint64_t valid = parse_bytes(slurp(path), path, ignored);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error("cannot open journal '" + path + "': " + std::strerror(errno));
   if (::ftruncate(fd_, static_cast<off_t>(valid)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0)
@@ -337,16 +362,20 @@ void Journal::append(std::uint8_t kind, std::uint64_t job, const std::string& pa
   write_all(fd_, r.data.data(), r.data.size(), path_);  // one write: the record is whole or torn at the end
 }
 
-void Journal::append_column(std::uint64_t job, std::span<const engine::TrimPoint> column, const std::string& message) {
+void Journal::append_column(std::uint64_t job, const JobId& id, std::span<const engine::TrimPoint> column,
+                            const std::string& message) {
   Bytes b;
   b.put<std::uint64_t>(column.size());
   for (const engine::TrimPoint& p : column) internal::visit_fields(p, Encoder{b});
   b.put_string(message);
+  put_id(b, id);
   append(kColumn, job, b.data);
 }
 
-void Journal::append_transition(std::uint64_t job, const outputs::TransitionCase& c) {
-  append(kTransition, job, encode(c));
+void Journal::append_transition(std::uint64_t job, const JobId& id, const outputs::TransitionCase& c) {
+  Bytes b{encode(c)};
+  put_id(b, id);
+  append(kTransition, job, b.data);
 }
 
 void Journal::sync() {
@@ -356,7 +385,13 @@ void Journal::sync() {
 
 JournalContents Journal::read(const std::string& path) {
   JournalContents c;
-  parse(slurp(path), path, c);
+  parse_bytes(slurp(path), path, c);
+  return c;
+}
+
+JournalContents Journal::parse(const std::vector<unsigned char>& bytes, const std::string& name) {
+  JournalContents c;
+  parse_bytes(bytes, name, c);
   return c;
 }
 

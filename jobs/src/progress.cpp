@@ -90,6 +90,8 @@ std::string Progress::line() const {
   if (const double eta = eta_s(); done < total && eta >= 0) parts.push_back("ETA " + human_duration(eta));
   if (const std::uint64_t failed = failed_.load(std::memory_order_relaxed); failed > 0)
     parts.push_back(std::to_string(failed) + " failed");
+  if (const std::uint64_t reused = reused_.load(std::memory_order_relaxed); reused > 0)
+    parts.push_back(std::to_string(reused) + " reused");
   if (kinds_.size() > 1) {
     std::string detail;
     for (std::size_t k = 0; k < kinds_.size(); ++k)

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -26,16 +27,21 @@
 #include <tbb/task_group.h>
 
 #include "output_lock.hpp"
+#include "reuse.hpp"
 #include "run_info.hpp"
+#include "shards.hpp"
+#include "tailsweep/engine/result_version.hpp"
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/corridor.hpp"
 #include "tailsweep/engine/envelope.hpp"
 #include "tailsweep/engine/transition.hpp"
+#include "tailsweep/jobs/job_identity.hpp"
 #include "tailsweep/jobs/job_list.hpp"
 #include "tailsweep/jobs/build.hpp"
 #include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/progress.hpp"
 #include "tailsweep/model/units.hpp"
+#include "tailsweep/outputs/file_info.hpp"
 #include "tailsweep/outputs/h5.hpp"
 #include "tailsweep/outputs/schema.hpp"
 #include "tailsweep/outputs/sweep_file.hpp"
@@ -132,6 +138,31 @@ std::string resolved_spec(const Spec& spec) {
   return j.dump();
 }
 
+/// The identity of a spec: the hash of its resolved text.
+std::string spec_hash(const std::string& spec_resolved) { return fnv1a_128(spec_resolved).hex(); }
+
+/// Where a finished job's result came from.
+enum class Source { kComputed, kReloaded, kReused };
+
+/// The bytes of a file (the journal, embedded in the output at finish).
+std::vector<unsigned char> file_bytes(const std::string& path) {
+  std::vector<unsigned char> bytes(std::filesystem::file_size(path));
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot open '" + path + "': " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t r = ::read(fd, bytes.data() + done, bytes.size() - done);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) {
+      ::close(fd);
+      throw std::runtime_error("cannot read '" + path + "'");
+    }
+    done += static_cast<std::size_t>(r);
+  }
+  ::close(fd);
+  return bytes;
+}
+
 outputs::StaticAxes static_axes(const Spec& spec) {
   outputs::StaticAxes axes;
   axes.airspeed_mps = spec.airspeed_mps;
@@ -147,13 +178,54 @@ class Execution {
   Execution(const Spec& spec, const std::string& part, const RunOptions& options, int threads, Journal& journal)
       : spec_(spec),
         jobs_(spec),
+        ids_(job_ids(spec, jobs_)),
         axes_(static_axes(spec)),
         writer_(part, internal::output_designs(spec), axes_, outputs::TransitionAxes{jobs_.cases().size()}),
         journal_(journal),
         tally_(spec, jobs_),
+        shard_(options.shard),
+        in_shard_(jobs_.size(), 1),
         finished_(jobs_.size(), 0) {
     for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles_.push_back(spec.design_vehicle(d));
+    if (shard_.count > 1) {
+      const std::vector<std::uint32_t> shard_of = internal::assign_shards(spec, jobs_, shard_.count);
+      for (std::size_t j = 0; j < jobs_.size(); ++j) in_shard_[j] = shard_of[j] == shard_.index;
+    }
+    shard_jobs_ = static_cast<std::size_t>(std::count(in_shard_.begin(), in_shard_.end(), 1));
+    outputs::JobIds ids;
+    for (std::size_t k = 0; k < jobs_.columns().size(); ++k) ids.columns.push_back(ids_[jobs_.column_job(k)].hex());
+    for (std::size_t c = 0; c < jobs_.cases().size(); ++c) ids.cases.push_back(ids_[jobs_.case_job(c)].hex());
+    writer_.set_job_ids(std::move(ids));
     if (options.progress) start_progress(options, threads);
+  }
+
+  /// Jobs this run computes (its shard's).
+  std::size_t shard_jobs() const { return shard_jobs_; }
+
+  /// Copies every unfinished job of the shard found in `pool` by identity
+  /// (journalled, as if computed now); returns how many.
+  std::size_t reuse(const internal::ReusePool& pool) {
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < jobs_.size(); ++j) {
+      if (finished_[j] || !in_shard_[j]) continue;
+      const Job job = jobs_[j];
+      if (job.kind == JobKind::kTransition) {
+        const outputs::TransitionCase* found = pool.transition(ids_[j]);
+        if (!found) continue;
+        outputs::TransitionCase c = *found;
+        c.design = jobs_.cases()[job.index].design;  // the same inputs, maybe another place in the sweep
+        record_case(job.index, c, Source::kReused, 0);
+      } else {
+        const JournalColumn* found = pool.column(ids_[j]);
+        if (!found) continue;
+        record_column(job.index, found->points, found->message, Source::kReused, 0);
+      }
+      finished_[j] = 1;
+      ++n;
+    }
+    done_ += n;
+    reused_ = n;
+    return n;
   }
 
   /// Records the jobs of a journal; returns how many. A record must fit
@@ -162,34 +234,42 @@ class Execution {
   /// with a notice on `notices`.
   std::size_t reload(JournalContents& preloaded, std::ostream& notices) {
     std::size_t n = 0, misfits = 0;
+    const auto fits = [&](std::uint64_t job, JobKind kind) {
+      const auto id = preloaded.ids.find(job);
+      return job < jobs_.size() && jobs_[job].kind == kind && in_shard_[job] && !finished_[job] &&
+             id != preloaded.ids.end() && id->second == ids_[job];
+    };
     for (auto& [job, c] : preloaded.transitions)
-      if (job < jobs_.size() && jobs_[job].kind == JobKind::kTransition &&
-          c.design == jobs_.cases()[jobs_[job].index].design && !finished_[job]) {
-        record_case(jobs_[job].index, c, false, 0);
+      if (fits(job, JobKind::kTransition) && c.design == jobs_.cases()[jobs_[job].index].design) {
+        record_case(jobs_[job].index, c, Source::kReloaded, 0);
         finished_[job] = 1;
         ++n;
       } else {
         ++misfits;
       }
     for (auto& [job, column] : preloaded.columns)
-      if (job < jobs_.size() && jobs_[job].kind == JobKind::kStaticColumn &&
-          column.points.size() == spec_.pitch_rad.size() && !finished_[job]) {
-        record_column(jobs_[job].index, std::move(column.points), std::move(column.message), false, 0);
+      if (fits(job, JobKind::kStaticColumn) && column.points.size() == spec_.pitch_rad.size()) {
+        record_column(jobs_[job].index, std::move(column.points), std::move(column.message), Source::kReloaded, 0);
         finished_[job] = 1;
         ++n;
       } else {
         ++misfits;
       }
     if (misfits > 0)
-      notices << "tailsweep: " << misfits << " journal record(s) do not fit the spec (job, design or size out of "
-              << "range): dropped, their jobs run again\n";
+      notices << "tailsweep: " << misfits << " journal record(s) do not fit the spec (job, identity, design or "
+              << "size out of range): dropped, their jobs run again\n";
     done_ = n;
     return n;
   }
 
   /// Runs the jobs not finished on `threads` threads, until done or
   /// `stop`; returns whether every job finished.
-  bool run(int threads, const std::atomic<bool>* stop) {
+  bool run(int threads, const std::atomic<bool>* stop, bool compute = true) {
+    if (!compute) {
+      progress_.reset();
+      journal_.sync();
+      return done_.load() == shard_jobs_;
+    }
     tbb::task_arena arena(threads);
     // Self-scheduling in job order: every worker task takes the next job, so
     // the long transition jobs (first in the order) start first and the short
@@ -201,7 +281,7 @@ class Execution {
         workers.run([&] {
           for (std::size_t j = next++; j < jobs_.size(); j = next++) {
             if (stop && stop->load()) return;
-            if (finished_[j]) continue;
+            if (finished_[j] || !in_shard_[j]) continue;
             const Job job = jobs_[j];
             if (job.kind == JobKind::kTransition) run_case(job.index);
             else run_column(job.index);
@@ -212,11 +292,13 @@ class Execution {
     });
     progress_.reset();
     journal_.sync();
-    return done_.load() == jobs_.size();
+    return done_.load() == shard_jobs_;
   }
 
   /// Envelopes and comparisons (of a complete run), provenance; closes the file.
-  RunSummary finish(bool complete, const std::string& started, double wall_s, int threads) {
+  RunSummary finish(bool shard_complete, const std::string& started, double wall_s, int threads,
+                    const std::string& spec_hash) {
+    const bool complete = shard_complete && shard_.count == 1;  // a shard's file is one part of the sweep
     const bool grid = !jobs_.columns().empty();
     // The corridor: every pitch row's trimmable intervals, ends solved exactly (rows in parallel).
     std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows;
@@ -241,11 +323,20 @@ class Execution {
     RunSummary summary;
     summary.jobs = jobs_.size();
     summary.jobs_done = done_.load();
-    summary.complete = complete;
+    summary.jobs_in_shard = shard_jobs_;
+    summary.jobs_reused = reused_;
+    summary.complete = shard_complete;
     summary.point_counts = tally_.point_counts();
     summary.case_counts = tally_.case_counts();
     summary.wall_s = wall_s;
-    writer_.finish(internal::run_info(spec_, tally_, started, wall_s, threads, complete));
+    outputs::RunInfo info = internal::run_info(spec_, tally_, started, wall_s, threads, complete);
+    info.spec_hash = spec_hash;
+    info.result_version = engine::kResultVersion;
+    if (shard_.count > 1) info.shard = std::to_string(shard_.index + 1) + "/" + std::to_string(shard_.count);
+    info.jobs_reused = static_cast<std::int64_t>(reused_);
+    journal_.sync();
+    info.job_records = file_bytes(journal_.path());
+    writer_.finish(info);
     return summary;
   }
 
@@ -283,37 +374,44 @@ class Execution {
   void start_progress(const RunOptions& options, int threads) {
     std::ostream& err = options.progress_stream ? *options.progress_stream : std::cerr;
     const bool tty = options.progress_stream == nullptr && is_terminal(2);
-    const std::size_t n_cases = jobs_.cases().size(), n_columns = jobs_.columns().size();
+    std::size_t n_cases = 0, n_columns = 0;
+    for (std::size_t j = 0; j < jobs_.size(); ++j)
+      if (in_shard_[j]) ++(jobs_[j].kind == JobKind::kTransition ? n_cases : n_columns);
     // Static-only sweeps count trim points, mixed ones jobs of each kind
     // (the ETA weights each kind by its measured cost).
     std::vector<ProgressKind> kinds;
     if (n_cases) kinds.push_back({"transitions", n_cases});
-    if (n_columns) kinds.push_back({n_cases ? "static" : "points", n_cases ? n_columns : spec_.point_count()});
+    if (n_columns)
+      kinds.push_back({n_cases ? "static" : "points", n_cases ? n_columns : n_columns * spec_.pitch_rad.size()});
     progress_.emplace(err, n_cases ? "jobs" : "points", std::move(kinds), threads, tty,
                       std::chrono::milliseconds(tty ? 200 : 5000));
   }
 
-  void record_case(std::size_t c, const outputs::TransitionCase& out, bool fresh, double busy_s) {
+  void record_case(std::size_t c, const outputs::TransitionCase& out, Source source, double busy_s) {
     tally_.record_case(c, out);
-    if (fresh) journal_.append_transition(jobs_.case_job(c), out);
+    const std::size_t j = jobs_.case_job(c);
+    if (source != Source::kReloaded) journal_.append_transition(j, ids_[j], out);
     writer_.submit_transition(c, out);
     if (progress_) {
-      if (fresh) progress_->add(0, 1, busy_s);
+      if (source == Source::kComputed) progress_->add(0, 1, busy_s);
+      else if (source == Source::kReused) progress_->add_reused(0, 1);
       else progress_->add_reloaded(0, 1);
       if (out.result.status != engine::TransitionStatus::kConverged) progress_->add_failed(1);
     }
   }
 
-  void record_column(std::size_t k, std::vector<engine::TrimPoint> column, std::string message, bool fresh,
+  void record_column(std::size_t k, std::vector<engine::TrimPoint> column, std::string message, Source source,
                      double busy_s) {
-    if (fresh) journal_.append_column(jobs_.column_job(k), column, message);
+    const std::size_t j = jobs_.column_job(k);
+    if (source != Source::kReloaded) journal_.append_column(j, ids_[j], column, message);
     const std::int64_t errors = tally_.record_column(k, column, std::move(message));
     const ColumnRow row = jobs_.columns()[k];
     writer_.submit_static_column(row.design, row.airspeed, std::move(column));
     if (progress_) {
       const std::size_t kind = jobs_.cases().empty() ? 0 : 1;
       const std::uint64_t units = jobs_.cases().empty() ? spec_.pitch_rad.size() : 1;
-      if (fresh) progress_->add(kind, units, busy_s);
+      if (source == Source::kComputed) progress_->add(kind, units, busy_s);
+      else if (source == Source::kReused) progress_->add_reused(kind, units);
       else progress_->add_reloaded(kind, units);
       if (errors > 0) progress_->add_failed(static_cast<std::uint64_t>(errors));
     }
@@ -331,7 +429,7 @@ class Execution {
       out.result.status = engine::TransitionStatus::kError;
       out.result.message = e.what();
     }
-    record_case(c, out, true, seconds_since(t_job));
+    record_case(c, out, Source::kComputed, seconds_since(t_job));
   }
 
   void run_column(std::size_t k) {
@@ -352,25 +450,31 @@ class Execution {
       column = failed_column(n_pitch);
       message = where + e.what();
     }
-    record_column(k, std::move(column), std::move(message), true, seconds_since(t_job));
+    record_column(k, std::move(column), std::move(message), Source::kComputed, seconds_since(t_job));
   }
 
   const Spec& spec_;
   const JobList jobs_;
+  const std::vector<JobId> ids_;  // by job
   const outputs::StaticAxes axes_;
   outputs::SweepWriter writer_;
   Journal& journal_;
   Tally tally_;
   std::vector<model::Vehicle> vehicles_;
   std::optional<Progress> progress_;
+  const Shard shard_;
+  std::vector<char> in_shard_;  // by job: computed by this run
+  std::size_t shard_jobs_ = 0;
   std::vector<char> finished_;  // by job: reloaded from the journal
   std::atomic<std::size_t> done_{0};
+  std::size_t reused_ = 0;
 };
 
 /// Runs every job of `spec` not in `preloaded` (which a resume reloaded from
 /// the journal), journals each finished one, writes the file.
 RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptions& options,
-                   JournalContents preloaded, Journal& journal) {
+                   JournalContents preloaded, Journal& journal, const std::string& hash,
+                   const internal::ReusePool* pool = nullptr, bool compute = true) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string started = internal::iso_utc_now();
   const std::string part = out_path + ".part";
@@ -378,10 +482,12 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
   Execution execution(spec, part, options, threads, journal);
   const std::size_t reloaded =
       execution.reload(preloaded, options.notice_stream ? *options.notice_stream : std::cerr);
-  const bool complete = execution.run(threads, options.stop);
+  if (pool) execution.reuse(*pool);
+  const bool complete = execution.run(threads, options.stop, compute);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  RunSummary summary = execution.finish(complete, started, wall_s, threads);
+  RunSummary summary = execution.finish(complete, started, wall_s, threads, hash);
   summary.jobs_reloaded = reloaded;
+  if (pool) summary.jobs_skipped = pool->skipped();
   summary.path = complete ? out_path : part;
   if (complete) {
     namespace fs = std::filesystem;
@@ -397,33 +503,142 @@ RunSummary execute(const Spec& spec, const std::string& out_path, const RunOptio
 
 std::string journal_path(const std::string& out_path) { return out_path + ".journal"; }
 
-RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options) {
-  check_output_path(out_path, options.create_directory);
-  const internal::OutputLock lock(out_path);
+namespace {
+
+/// Refuses to replace an existing output or the journal of an interrupted
+/// run unless options.overwrite (then says what it discards).
+void refuse_existing(const std::string& out_path, const RunOptions& options) {
   if (std::filesystem::exists(out_path) && !options.overwrite)
     throw std::invalid_argument("output '" + out_path + "' exists; pass --overwrite to replace it");
   const std::string jpath = journal_path(out_path);
-  if (std::filesystem::exists(jpath)) {
-    std::string held;
-    try {
-      const JournalContents old = Journal::read(jpath);
-      held = std::to_string(old.columns.size() + old.transitions.size()) + " finished job(s)";
-    } catch (const std::runtime_error&) {
-      held = "no readable job";
-    }
-    if (!options.overwrite)
-      throw std::invalid_argument("'" + jpath + "' holds " + held + " of an interrupted run; continue it with: " +
-                                  "tailsweep resume " + out_path + " (or pass --overwrite to discard them)");
-    (options.notice_stream ? *options.notice_stream : std::cerr)
-        << "tailsweep: --overwrite: discarding '" << jpath << "' (" << held << " of an interrupted run)\n";
+  if (!std::filesystem::exists(jpath)) return;
+  std::string held;
+  try {
+    const JournalContents old = Journal::read(jpath);
+    held = std::to_string(old.columns.size() + old.transitions.size()) + " finished job(s)";
+  } catch (const std::runtime_error&) {
+    held = "no readable job";
   }
+  if (!options.overwrite)
+    throw std::invalid_argument("'" + jpath + "' holds " + held + " of an interrupted run; continue it with: " +
+                                "tailsweep resume " + out_path + " (or pass --overwrite to discard them)");
+  (options.notice_stream ? *options.notice_stream : std::cerr)
+      << "tailsweep: --overwrite: discarding '" << jpath << "' (" << held << " of an interrupted run)\n";
+}
+
+/// A new run of `spec` (as written: `source`; resolved: `resolved`) into
+/// the locked, checked `out_path`; the journal removed when complete.
+RunSummary run_new(const Spec& spec, const std::string& source, const std::string& resolved,
+                   const std::string& out_path, const RunOptions& options, const internal::ReusePool* pool,
+                   bool compute) {
   RunSummary s;
   {
-    Journal journal(jpath, spec.source.dump(), resolved_spec(spec));
-    s = naming_the_file(out_path, [&] { return execute(spec, out_path, options, {}, journal); });
+    Journal journal(journal_path(out_path), source, resolved, options.shard);
+    s = naming_the_file(out_path, [&] {
+      return execute(spec, out_path, options, {}, journal, spec_hash(resolved), pool, compute);
+    });
   }
   if (s.complete) std::filesystem::remove(journal_path(out_path));
   return s;
+}
+
+std::optional<internal::ReusePool> reuse_pool(const std::vector<std::string>& files, std::ostream& notices) {
+  if (files.empty()) return std::nullopt;
+  std::vector<internal::FileJobs> jobs;
+  for (const std::string& f : files) jobs.push_back(internal::read_file_jobs(f));
+  return std::optional<internal::ReusePool>(std::in_place, std::move(jobs), notices);
+}
+
+}  // namespace
+
+RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOptions& options) {
+  check_output_path(out_path, options.create_directory);
+  if (options.shard.count == 0 || options.shard.index >= options.shard.count)
+    throw std::invalid_argument("shard " + std::to_string(options.shard.index + 1) + "/" +
+                                std::to_string(options.shard.count) + ": K/N needs 1 <= K <= N");
+  const internal::OutputLock lock(out_path);
+  refuse_existing(out_path, options);
+  std::ostream& notices = options.notice_stream ? *options.notice_stream : std::cerr;
+  const std::optional<internal::ReusePool> pool = reuse_pool(options.reuse, notices);
+  return run_new(spec, spec.source.dump(), resolved_spec(spec), out_path, options, pool ? &*pool : nullptr, true);
+}
+
+ReuseCount count_reusable(const Spec& spec, const std::vector<std::string>& files, std::ostream& notices) {
+  const std::optional<internal::ReusePool> pool = reuse_pool(files, notices);
+  const JobList jobs(spec);
+  ReuseCount out;
+  out.jobs = jobs.size();
+  if (!pool) return out;
+  out.skipped = pool->skipped();
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const JobId id = job_id(spec, jobs, j);
+    if (jobs[j].kind == JobKind::kTransition ? pool->transition(id) != nullptr : pool->column(id) != nullptr)
+      ++out.reusable;
+  }
+  return out;
+}
+
+RunSummary merge_sweeps(const std::vector<std::string>& parts, const std::string& out_path,
+                        const MergeOptions& options) {
+  if (parts.empty()) throw std::invalid_argument("merge: no part files given");
+  check_output_path(out_path, false);
+  // Every part: of one spec, one result version, one shard count, each shard once.
+  std::vector<internal::FileJobs> files;
+  std::map<std::uint32_t, std::string> shard_files;
+  for (const std::string& part : parts) {
+    internal::FileJobs f = internal::read_file_jobs(part);
+    const JournalContents& c = f.contents;
+    const internal::FileJobs* first = files.empty() ? &f : &files.front();
+    if (spec_hash(c.spec_resolved) != spec_hash(first->contents.spec_resolved))
+      throw std::invalid_argument("merge: '" + part + "' holds a shard of another spec than '" + first->path +
+                                  "' (spec_hash differs)");
+    if (c.result_version != engine::kResultVersion)
+      throw std::invalid_argument("merge: '" + part + "' was computed by engine result version " +
+                                  std::to_string(c.result_version) + ", this build computes version " +
+                                  std::to_string(engine::kResultVersion) + ": rerun that shard");
+    if (c.shard.count != first->contents.shard.count)
+      throw std::invalid_argument("merge: '" + part + "' is shard " + std::to_string(c.shard.index + 1) + "/" +
+                                  std::to_string(c.shard.count) + ", '" + first->path + "' one of " +
+                                  std::to_string(first->contents.shard.count));
+    if (const auto [it, fresh] = shard_files.emplace(c.shard.index, part); !fresh)
+      throw std::invalid_argument("merge: shard " + std::to_string(c.shard.index + 1) + "/" +
+                                  std::to_string(c.shard.count) + " given twice: '" + it->second + "' and '" +
+                                  part + "'");
+    files.push_back(std::move(f));
+  }
+  const JournalContents& head = files.front().contents;
+  Spec spec = parse_spec(nlohmann::ordered_json::parse(head.spec_resolved), SpecOptions{.allow_large = true});
+  spec.source = nlohmann::ordered_json::parse(head.spec_source);
+  const std::string source = head.spec_source, resolved = head.spec_resolved;
+  // Missing shards, unfinished parts.
+  std::vector<std::string> gaps;
+  for (std::uint32_t k = 0; k < head.shard.count; ++k)
+    if (!shard_files.count(k))
+      gaps.push_back("shard " + std::to_string(k + 1) + "/" + std::to_string(head.shard.count) +
+                     " is missing (none of the parts holds it)");
+  {
+    const JobList jobs(spec);
+    const std::vector<std::uint32_t> shard_of = internal::assign_shards(spec, jobs, head.shard.count);
+    for (const internal::FileJobs& f : files) {
+      const std::size_t want =
+          static_cast<std::size_t>(std::count(shard_of.begin(), shard_of.end(), f.contents.shard.index));
+      if (f.contents.ids.size() < want)
+        gaps.push_back("'" + f.path + "' (shard " + std::to_string(f.contents.shard.index + 1) + "/" +
+                       std::to_string(head.shard.count) + ") holds " + std::to_string(f.contents.ids.size()) +
+                       " of its " + std::to_string(want) + " jobs: finish it with tailsweep resume");
+    }
+  }
+  if (!gaps.empty() && !options.allow_partial)
+    throw std::invalid_argument("merge: " + gaps.front() + (gaps.size() > 1 ? " (and " + std::to_string(gaps.size() - 1) +
+                                " more)" : "") + "; pass --allow-partial to write what there is");
+  std::ostream& notices = options.run.notice_stream ? *options.run.notice_stream : std::cerr;
+  for (const std::string& g : gaps) notices << "tailsweep: merge --allow-partial: " << g << "\n";
+  const internal::OutputLock lock(out_path);
+  refuse_existing(out_path, options.run);
+  const internal::ReusePool pool(std::move(files), notices);
+  RunOptions o = options.run;
+  o.shard = {};
+  return run_new(spec, source, resolved, out_path, o, &pool, false);
 }
 
 RunSummary resume_sweep(const std::string& out_path, const RunOptions& options) {
@@ -448,10 +663,13 @@ RunSummary resume_sweep(const std::string& out_path, const RunOptions& options) 
             << build_id() << "\n";
   Spec spec = parse_spec(nlohmann::ordered_json::parse(contents.spec_resolved), SpecOptions{.allow_large = true});
   spec.source = nlohmann::ordered_json::parse(contents.spec_source);
+  RunOptions o = options;
+  o.shard = contents.shard;  // a shard's run resumes as that shard
+  const std::string hash = spec_hash(contents.spec_resolved);
   RunSummary s;
   {
     Journal journal(jpath);  // appends after the last intact record
-    s = naming_the_file(out_path, [&] { return execute(spec, out_path, options, std::move(contents), journal); });
+    s = naming_the_file(out_path, [&] { return execute(spec, out_path, o, std::move(contents), journal, hash); });
   }
   if (s.complete) std::filesystem::remove(jpath);
   return s;

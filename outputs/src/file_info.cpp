@@ -49,6 +49,10 @@ FileInfo read_file_info(const std::string& path) {
       throw std::runtime_error("'" + path + "' lacks the root attribute '" + key + "': not a tailsweep file");
     info.attributes[key] = read_string_attribute(file.id(), key);
   }
+  for (const char* key : {"spec_hash", "shard"})
+    if (has_attribute(file.id(), key)) info.attributes[key] = read_string_attribute(file.id(), key);
+  if (has_attribute(file.id(), "result_version"))
+    info.attributes["result_version"] = std::to_string(read_attribute<std::int64_t>(file.id(), "result_version").at(0));
   info.groups = link_names(file.id());
   const auto has = [&](std::string_view g) { return std::find(info.groups.begin(), info.groups.end(), g) != info.groups.end(); };
   // What each group of the schema holds: its dimensions' extents, the
@@ -80,6 +84,10 @@ FileInfo read_file_info(const std::string& path) {
     for (const std::string& name : link_names(g.id())) {
       if (name == "spec_json" || name == "vehicle_json" || name == "failure") continue;
       const Handle d = open_dataset(g.id(), name);
+      if (name == "job_records") {
+        info.provenance[name] = std::to_string(dataset_dims(d.id()).at(0)) + " bytes";
+        continue;
+      }
       if (name == "failure_message") {  // one text per failed static job
         const std::vector<std::string> texts = read_string_array(d.id());
         info.provenance["failed static jobs"] =
@@ -97,6 +105,17 @@ FileInfo read_file_info(const std::string& path) {
     }
   }
   return info;
+}
+
+std::vector<unsigned char> read_job_records(const std::string& path) {
+  internal::silence_automatic_printing();
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error("'" + path + "' is not an HDF5 file");
+  const Handle file = open_file(path);
+  if (!H5Lexists(file.id(), "provenance", H5P_DEFAULT)) return {};
+  const Handle g = open_group(file.id(), "provenance");
+  if (!H5Lexists(g.id(), "job_records", H5P_DEFAULT)) return {};
+  const std::vector<std::uint8_t> bytes = read_dataset<std::uint8_t>(open_dataset(g.id(), "job_records").id());
+  return {bytes.begin(), bytes.end()};
 }
 
 }  // namespace tailsweep::outputs

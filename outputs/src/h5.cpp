@@ -402,9 +402,19 @@ Handle write_string_dataset(hid_t location, const std::string& name, std::string
 }
 
 Handle write_string_array(hid_t location, const std::string& name, std::span<const std::string> texts) {
-  Handle type = vlen_string_type();
   const hsize_t size = texts.size();
-  Handle dataset = create_dataset(location, name, type.id(), {&size, 1}, nullptr);
+  return write_string_array(location, name, texts, {&size, 1});
+}
+
+Handle write_string_array(hid_t location, const std::string& name, std::span<const std::string> texts,
+                          std::span<const hsize_t> dims) {
+  std::size_t elements = 1;
+  for (hsize_t d : dims) elements *= d;
+  if (elements != texts.size())
+    throw std::invalid_argument("write_string_array " + name + ": " + std::to_string(texts.size()) +
+                                " texts for " + std::to_string(elements) + " elements");
+  Handle type = vlen_string_type();
+  Handle dataset = create_dataset(location, name, type.id(), dims, nullptr);
   if (texts.empty()) return dataset;
   std::vector<const char*> pointers;
   for (const std::string& text : texts) pointers.push_back(text.c_str());

@@ -56,6 +56,19 @@ void write_provenance(hid_t group, const RunInfo& info) {
   write_text_variable(group, "started", info.started, "start of the run, ISO 8601 UTC");
   write_text_variable(group, "finished", info.finished, "end of the run, ISO 8601 UTC");
   write_scalar_variable<double>(group, "wall_s", info.wall_s, {"s", "wall-clock time of the run"});
+  write_scalar_variable<std::int64_t>(group, "jobs_reused", info.jobs_reused,
+                                      {"1", "jobs copied from earlier files by identity, not computed"});
+  {
+    const hsize_t size = info.job_records.size();
+    DatasetOptions options;
+    options.deflate_level = 4;
+    Handle records = create_dataset<std::uint8_t>(group, "job_records", {&size, 1}, std::nullopt, options);
+    write_dataset<std::uint8_t>(records.id(), info.job_records);
+    set_dimension_scale(records.id(), "job_records");  // its own dimension: netCDF readers need one
+    set_attribute(records.id(), "units", "1");
+    set_attribute(records.id(), "long_name",
+                  "every finished job exactly as computed, in the journal's encoding (read by run --reuse, merge)");
+  }
   for (const auto& [status, count] : info.job_counts) {
     const std::string long_name = "number of jobs that ended with status " + status;
     write_scalar_variable<std::int64_t>(group, "jobs_" + status, count, {"1", long_name});
@@ -84,6 +97,9 @@ void write_root_attributes(hid_t file, const RunInfo& info, bool has_trajectorie
   set_attribute(file, "created", info.started);
   set_attribute<std::uint64_t>(file, "seed", info.seed);
   set_attribute(file, "run_status", info.complete ? "complete" : "partial");
+  set_attribute(file, "spec_hash", info.spec_hash);
+  set_attribute<std::uint32_t>(file, "result_version", info.result_version);
+  if (!info.shard.empty()) set_attribute(file, "shard", info.shard);
 }
 
 }  // namespace tailsweep::outputs::internal

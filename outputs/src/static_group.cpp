@@ -114,13 +114,14 @@ StaticGroup::StaticGroup(hid_t file, std::size_t n_designs, const StaticAxes& ax
   group_ = create_group(file, "static");
   design_ = create_coordinate<std::int32_t>(group_.id(), r::kDesign, indices(n_designs_));
   Handle pitch = create_coordinate<double>(group_.id(), r::kPitch, axes.pitch_deg);
-  Handle airspeed = create_coordinate<double>(group_.id(), r::kAirspeed, axes.airspeed_mps);
+  airspeed_ = create_coordinate<double>(group_.id(), r::kAirspeed, axes.airspeed_mps);
+  const hid_t airspeed = airspeed_.id();
 
   DatasetOptions options;
   options.chunk_dims = {1, std::max<hsize_t>(n_pitch_, 1), block_width_};
   options.deflate_level = kDeflateLevel;
   const auto grid_variable = [&](const auto& variable) {
-    return create_variable(group_.id(), variable, {design_.id(), pitch.id(), airspeed.id()}, options);
+    return create_variable(group_.id(), variable, {design_.id(), pitch.id(), airspeed}, options);
   };
   trimmed_ = grid_variable(kTrimmed);
   status_ = grid_variable(kStatus);
@@ -236,6 +237,10 @@ void StaticGroup::write_envelopes(
   write_dataset<std::int32_t>(owner.id(), ring_design);
   Handle hole = create_variable<std::uint8_t>(group_.id(), r::kBoundaryRingHole, {ring.id()});
   write_dataset<std::uint8_t>(hole.id(), ring_hole);
+}
+
+void StaticGroup::write_job_ids(std::span<const std::string> ids) {
+  create_text_variable(group_.id(), static_records::kJobId, ids, {design_.id(), airspeed_.id()});
 }
 
 }  // namespace tailsweep::outputs::internal

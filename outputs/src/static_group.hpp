@@ -64,6 +64,8 @@ class StaticGroup {
   /// boundaries as boundary_pitch, boundary_airspeed, made of closed rings
   /// (boundary_ring_size, boundary_ring_design, boundary_ring_hole).
   void write_envelopes(const std::vector<std::optional<engine::Envelope>>& envelopes);
+  /// At finish(): job_id[design, airspeed], `ids` design-major.
+  void write_job_ids(std::span<const std::string> ids);
 
  private:
   /// Calls fn(k, dataset, GridVariable) for the k-th [design, pitch,
@@ -87,7 +89,8 @@ class StaticGroup {
   std::map<std::pair<std::size_t, std::size_t>, Block> pending_;  // (design, block index)
 
   Handle group_;
-  Handle design_;  // the design coordinate of /static
+  Handle design_;    // the design coordinate of /static
+  Handle airspeed_;  // its airspeed coordinate
   Handle trimmed_;
   Handle status_;
   std::array<Handle, kGridVariables - 4> float_grid_;

@@ -120,12 +120,19 @@ inline constexpr Field<std::uint8_t> kBoundaryRingHole{
     "boundary_ring_hole", {"1", "the ring bounds an untrimmable hole of its region (1)"}, std::nullopt,
     kBoundaryRingDim, kRingFlags};
 
+/// The identity of each static job (the column of a design and airspeed,
+/// every pitch of it): tailsweep/jobs/job_identity.hpp.
+inline constexpr std::array<std::string_view, 2> kColumnDims{"design", "airspeed"};
+inline constexpr Field<Text> kJobId{
+    "job_id", {"", "identity of the static job of the column: 128-bit hash of its inputs, hex"}, std::nullopt,
+    kColumnDims};
+
 /// Every variable of /static, in the order written.
 inline constexpr std::tuple kAll{&kDesign,         &kPitch,          &kAirspeed,      &kTrimmed,
                                  &kStatus,         &kFloatGrid,      &kIterations,    &kRoots,
                                  &kVMin,           &kVMax,           &kIntervals,     &kInterval,
                                  &kIntervalLo,     &kIntervalHi,     &kBoundaryRowSize, &kBoundaryPoint,
                                  &kBoundaryPitch,  &kBoundaryAirspeed, &kBoundaryRing, &kBoundaryRingSize,
-                                 &kBoundaryRingDesign, &kBoundaryRingHole};
+                                 &kBoundaryRingDesign, &kBoundaryRingHole, &kJobId};
 
 }  // namespace tailsweep::outputs::internal::static_records

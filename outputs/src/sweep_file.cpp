@@ -84,6 +84,7 @@ struct SweepWriter::Impl {
   std::vector<std::optional<engine::Comparison>> comparisons_;  // rows of /comparison
   std::vector<std::optional<TransitionCase>> cases_;  // rows of /transitions, trajectories cleared
   std::vector<std::int32_t> row_sizes_;               // samples of each case's trajectory
+  JobIds job_ids_;                                    // "" until set_job_ids
   std::atomic<bool> accepting_{true};  // until finish() or the destructor begins
   std::thread writer_;                 // started last: nothing after it may throw
 };
@@ -107,6 +108,8 @@ SweepWriter::Impl::Impl(const std::string& path, const DesignTable& designs,
   cases_.resize(n_cases_);
   comparisons_.resize(n_cases_);
   row_sizes_.assign(n_cases_, 0);
+  job_ids_.columns.assign(n_designs_ * n_airspeed_, "");
+  job_ids_.cases.assign(n_cases_, "");
 
   file_ = create_file(path);
   provenance_ = create_group(file_.id(), "provenance");
@@ -155,7 +158,7 @@ void SweepWriter::Impl::add_column(Column column) {
 void SweepWriter::Impl::write_transition_groups() {
   if (!trajectories_) return;  // no transition cases, or closed already
   trajectories_->finish(row_sizes_);
-  internal::write_transition_rows(file_.id(), transitions_.id(), cases_);
+  internal::write_transition_rows(file_.id(), transitions_.id(), cases_, job_ids_.cases);
   if (std::any_of(comparisons_.begin(), comparisons_.end(), [](const auto& c) { return c.has_value(); }))
     internal::write_comparison(file_.id(), comparisons_);
 }
@@ -185,7 +188,10 @@ void SweepWriter::Impl::close_objects() noexcept {
 void SweepWriter::Impl::abandon() noexcept {
   try {
     if (!error_) {  // keep what finished
-      if (static_) static_->flush_incomplete_blocks();
+      if (static_) {
+        static_->flush_incomplete_blocks();
+        static_->write_job_ids(job_ids_.columns);
+      }
       write_transition_groups();
     }
   } catch (...) {
@@ -292,6 +298,18 @@ void SweepWriter::submit_comparison(std::size_t case_index, const engine::Compar
   impl_->comparisons_[case_index] = c;
 }
 
+void SweepWriter::set_job_ids(JobIds ids) {
+  if ((impl_->static_ ? ids.columns.size() != impl_->job_ids_.columns.size() : !ids.columns.empty()) ||
+      ids.cases.size() != impl_->n_cases_)
+    throw std::invalid_argument("set_job_ids: " + std::to_string(ids.columns.size()) + " column and " +
+                                std::to_string(ids.cases.size()) + " case identities for " +
+                                std::to_string(impl_->job_ids_.columns.size()) + " columns and " +
+                                std::to_string(impl_->n_cases_) + " cases");
+  impl_->check_accepting("set_job_ids");
+  const std::lock_guard lock(impl_->mutex_);
+  impl_->job_ids_ = std::move(ids);
+}
+
 void SweepWriter::finish(const RunInfo& info) {
   internal::validate_run_info(info);
   if (!impl_->accepting_.exchange(false)) throw std::logic_error("SweepWriter::finish called twice");
@@ -301,6 +319,7 @@ void SweepWriter::finish(const RunInfo& info) {
     if (impl_->static_) {
       impl_->static_->flush_incomplete_blocks();
       impl_->static_->write_envelopes(impl_->envelopes_);
+      impl_->static_->write_job_ids(impl_->job_ids_.columns);
     }
     impl_->write_transition_groups();
     internal::write_provenance(impl_->provenance_.id(), info);

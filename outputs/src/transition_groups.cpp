@@ -42,7 +42,8 @@ std::vector<std::int32_t> write_messages(hid_t file,
 }  // namespace
 
 void write_transition_rows(hid_t file, hid_t group,
-                           const std::vector<std::optional<TransitionCase>>& rows) {
+                           const std::vector<std::optional<TransitionCase>>& rows,
+                           std::span<const std::string> job_ids) {
   const std::vector<std::int32_t> message_ids = write_messages(file, rows);
   const std::size_t n_cases = rows.size();
   Handle cases = create_coordinate<std::int32_t>(group, r::kCase, indices(n_cases));
@@ -84,6 +85,7 @@ void write_transition_rows(hid_t file, hid_t group,
     return degrees;
   });
   write_commands(r::kThrustCommands, [](const engine::Commands& commands) { return commands.thrust; });
+  create_text_variable(group, r::kJobId, job_ids, c);
 }
 
 }  // namespace tailsweep::outputs::internal

@@ -15,8 +15,10 @@ namespace tailsweep::outputs::internal {
 /// `cases` (in order of first appearance by case index), then fills the
 /// (empty) /transitions `group`: one [case] variable per column, message_id
 /// (-1: none) and the [case, interval] commands (degree, N). Cases never
-/// submitted (nullopt) get the fill values.
+/// submitted (nullopt) get the fill values; job_id[k] is the identity of
+/// case k's job ("" unknown).
 void write_transition_rows(hid_t file, hid_t group,
-                           const std::vector<std::optional<TransitionCase>>& cases);
+                           const std::vector<std::optional<TransitionCase>>& cases,
+                           std::span<const std::string> job_ids);
 
 }  // namespace tailsweep::outputs::internal

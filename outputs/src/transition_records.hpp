@@ -148,11 +148,16 @@ inline constexpr Field<double> kElevonCommands{
 inline constexpr Field<double> kThrustCommands{
     "thrust_cmd_k", {"N", "total thrust command of each interval"}, kNaN, kCommandDims};
 
+/// The identity of each case's job: tailsweep/jobs/job_identity.hpp.
+inline constexpr Field<Text> kJobId{
+    "job_id", {"", "identity of the transition job of the case: 128-bit hash of its inputs, hex"}, std::nullopt,
+    kCaseDim};
+
 /// Every variable of /transitions, in the order written.
 inline constexpr std::tuple kAll{&kCase,     &kDesign, &kObjective, &kActuator, &kInitial, &kTarget,
                                  &kSummary,  &kFeasible, &kTailFirst, &kStatus, &kMessageId,
                                  &kCounts,   &kBestStart, &kCost,  &kInterval,  &kElevonCommands,
-                                 &kThrustCommands};
+                                 &kThrustCommands, &kJobId};
 
 /// /messages: the distinct non-empty messages of the cases.
 inline constexpr Field<std::int32_t> kMessage =

@@ -143,6 +143,19 @@ inline Handle create_text_variable(hid_t group, const Field<Text>& field, std::s
   return text;
 }
 
+/// Creates the text variable `field` over the coordinates `scales` (one
+/// per axis), `texts` in C order.
+inline Handle create_text_variable(hid_t group, const Field<Text>& field, std::span<const std::string> texts,
+                                   std::initializer_list<hid_t> scales) {
+  std::vector<hsize_t> dims;
+  for (hid_t scale : scales) dims.push_back(dataset_dims(scale).at(0));
+  Handle text = write_string_array(group, field.name, texts, dims);
+  set_attribute(text.id(), "long_name", field.metadata.long_name);
+  unsigned axis = 0;
+  for (hid_t scale : scales) attach_dimension_scale(text.id(), scale, axis++);
+  return text;
+}
+
 /// Creates the variable of `variable` over the 1-D coordinate `scale` and
 /// writes it: the value of each recorded row, the fill value (or 0) where a
 /// row was never submitted.

@@ -1,6 +1,8 @@
 // The run journal: records round-trip, a torn or corrupt tail is dropped.
 #include "tailsweep/jobs/journal.hpp"
 
+#include "tailsweep/engine/result_version.hpp"
+
 #include "tailsweep/jobs/build.hpp"
 
 #include <zlib.h>
@@ -16,6 +18,9 @@
 
 namespace tailsweep::jobs {
 namespace {
+
+/// An identity for the records of these tests.
+const JobId kId{0x0123456789abcdefULL, 0xfedcba9876543210ULL};
 
 namespace fs = std::filesystem;
 
@@ -89,8 +94,8 @@ TEST(Journal, RecordsRoundTrip) {
   const fs::path p = journal_file();
   {
     Journal j(p.string(), "{\"a\": 1}", "{\"a\": 1, \"vehicle\": {}}");
-    j.append_column(7, column(5.5), "why");
-    j.append_transition(2, transition());
+    j.append_column(7, kId, column(5.5), "why");
+    j.append_transition(2, kId, transition());
   }
   const JournalContents c = Journal::read(p.string());
   EXPECT_EQ(c.spec_source, "{\"a\": 1}");
@@ -102,15 +107,40 @@ TEST(Journal, RecordsRoundTrip) {
   EXPECT_EQ(t.result.message, "a message");
   EXPECT_EQ(t.result.trajectory.state[1][5], 6.0);
   EXPECT_EQ(t.result.commands.thrust[1], 10.0);
+  EXPECT_EQ(c.ids.at(7), kId);
+  EXPECT_EQ(c.ids.at(2), kId);
+  EXPECT_EQ(c.shard, Shard{});
   EXPECT_EQ(c.discarded_bytes, 0u);
+}
+
+TEST(Journal, TheHeaderKeepsTheShardAndResultVersion) {
+  const fs::path p = journal_file();
+  { Journal j(p.string(), "{}", "{}", Shard{2, 5}); }
+  const JournalContents c = Journal::read(p.string());
+  EXPECT_EQ(c.shard, (Shard{2, 5}));
+  EXPECT_EQ(c.result_version, engine::kResultVersion);
+}
+
+TEST(Journal, ParsesTheSameBytesInMemory) {
+  const fs::path p = journal_file();
+  {
+    Journal j(p.string(), "{}", "{}");
+    j.append_column(3, kId, column(2.5), "");
+  }
+  std::ifstream in(p, std::ios::binary);
+  const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const JournalContents c = Journal::parse(bytes, "memory");
+  ASSERT_EQ(c.columns.count(3), 1u);
+  EXPECT_DOUBLE_EQ(c.columns.at(3).points[0].thrust, 2.5);
+  EXPECT_EQ(c.ids.at(3), kId);
 }
 
 TEST(Journal, ATornLastRecordIsDroppedAndAppendingContinuesAfterTheIntactOnes) {
   const fs::path p = journal_file();
   {
     Journal j(p.string(), "{}", "{}");
-    j.append_column(0, column(1), "");
-    j.append_column(1, column(2), "");
+    j.append_column(0, kId, column(1), "");
+    j.append_column(1, kId, column(2), "");
   }
   fs::resize_file(p, fs::file_size(p) - 5);  // a kill -9 in the middle of the last write
   JournalContents c = Journal::read(p.string());
@@ -118,7 +148,7 @@ TEST(Journal, ATornLastRecordIsDroppedAndAppendingContinuesAfterTheIntactOnes) {
   EXPECT_GT(c.discarded_bytes, 0u);
   {
     Journal j(p.string());  // cuts the tail, appends after record 0
-    j.append_column(1, column(3), "");
+    j.append_column(1, kId, column(3), "");
   }
   c = Journal::read(p.string());
   ASSERT_EQ(c.columns.size(), 2u);
@@ -131,11 +161,11 @@ TEST(Journal, ADamagedRecordIsDroppedAndCountedAndTheRecordsAfterItKept) {
   std::uint64_t second = 0;
   {
     Journal j(p.string(), "{}", "{}");
-    j.append_column(0, column(1), "");
+    j.append_column(0, kId, column(1), "");
     j.sync();
     second = fs::file_size(p);
-    j.append_column(1, column(2), "");
-    j.append_column(2, column(3), "");
+    j.append_column(1, kId, column(2), "");
+    j.append_column(2, kId, column(3), "");
   }
   poke(p, second + 40, 0x5a);  // a flipped payload byte of record 1: its checksum fails
   const JournalContents c = Journal::read(p.string());
@@ -157,7 +187,7 @@ TEST(Journal, AValidChecksumOverAnOutOfRangeValueIsDroppedNotTrusted) {
       Journal j(p.string(), "{}", "{}");
       j.sync();
       start = fs::file_size(p);
-      j.append_column(4, column(1), "");
+      j.append_column(4, kId, column(1), "");
     }
     // Payload: u64 count, then TrimPoints; status is the last byte but padding.
     rewrite_last_record(p, start, 8 + offsetof(engine::TrimPoint, status), status);
@@ -173,7 +203,7 @@ TEST(Journal, AValidChecksumOverAnOutOfRangeValueIsDroppedNotTrusted) {
       Journal j(p.string(), "{}", "{}");
       j.sync();
       start = fs::file_size(p);
-      j.append_transition(3, transition());
+      j.append_transition(3, kId, transition());
     }
     rewrite_last_record(p, start, 8, objective);  // after the u64 design
     EXPECT_TRUE(Journal::read(p.string()).transitions.empty()) << static_cast<int>(objective);
@@ -214,7 +244,7 @@ TEST(Journal, AJournalOfAnotherRecordLayoutIsRefusedWithAMessage) {
   const fs::path p = journal_file();
   {
     Journal j(p.string(), "{}", "{}");
-    j.append_column(0, column(1), "");
+    j.append_column(0, kId, column(1), "");
   }
   ASSERT_EQ(Journal::read(p.string()).columns.size(), 1u);  // the rewrite below is what changes
   set_header_layout(p, journal_layout_version());

@@ -204,13 +204,16 @@ TEST(SweepWriter, AttachesADimensionScaleToEveryAxisOfEveryVariable) {
       {"boundary_ring_hole", {"boundary_ring"}},     {"roots", {"design", "pitch", "airspeed"}},
       {"design_id", {"design"}},                     {"m", {"design"}},
       {"T_cap", {"design"}},                         {"CDa", {"design"}},
+      {"job_id", {"design", "airspeed"}},
   };
   for (const char* group_name : {"static", "designs"}) {
     Handle group = open_group(h5.id(), group_name);
     for (const std::string& name : links_in_creation_order(group.id())) {
       SCOPED_TRACE(std::string(group_name) + "/" + name);
       Handle dataset = open_dataset(group.id(), name);
-      EXPECT_TRUE(has_attribute(dataset.id(), "units"));
+      if (name != "job_id") {  // texts have no units
+        EXPECT_TRUE(has_attribute(dataset.id(), "units"));
+      }
       EXPECT_TRUE(has_attribute(dataset.id(), "long_name"));
       if (is_dimension_scale(dataset.id())) {
         const std::vector<double> values = read_dataset<double>(dataset.id());

@@ -424,7 +424,7 @@ TEST(TransitionFile, AttachesTheDimensionScalesOfItsOwnGroupToEveryAxis) {
       const bool coordinate = std::ranges::find(g.coordinates, name) != g.coordinates.end();
       EXPECT_EQ(is_dimension_scale(dataset.id()), coordinate);
       EXPECT_TRUE(has_attribute(dataset.id(), "long_name"));
-      if (std::string(name) != "text") {
+      if (std::string(name) != "text" && std::string(name) != "job_id") {  // texts have no units
         EXPECT_TRUE(has_attribute(dataset.id(), "units"));
       }
       if (coordinate) {

@@ -68,6 +68,11 @@ add_test(NAME tools.kill_9_then_resume_gives_identical_datasets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
                  ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/kill-resume)
 set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIES TIMEOUT 300)
+# Job identity: --reuse of an extended spec, shards + merge, identical to a fresh run.
+add_test(NAME tools.reuse_shards_and_merge_give_identical_datasets
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reuse_shard_merge_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
+                 ${_data}/reuse-small.json ${_data}/reuse-extended.json ${CMAKE_CURRENT_BINARY_DIR}/reuse-shard-merge)
+set_tests_properties(tools.reuse_shards_and_merge_give_identical_datasets PROPERTIES TIMEOUT 120)
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")

@@ -11,7 +11,7 @@ import re
 import subprocess
 import sys
 
-DOC_TYPES = {"double": "float64", "uint8": "uint8", "int8": "int8", "int32": "int32", "int64": "int64"}
+DOC_TYPES = {"double": "float64", "uint8": "uint8", "int8": "int8", "int32": "int32", "int64": "int64", "text": "text"}
 
 
 def doc_tables(markdown):

@@ -22,7 +22,8 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 RUN_ONLY = {"/provenance/started", "/provenance/finished", "/provenance/wall_s", "/provenance/host",
-            "/provenance/threads", "/provenance/build", "/transitions/wall_s"}
+            "/provenance/threads", "/provenance/build", "/transitions/wall_s",
+            "/provenance/job_records", "/provenance/jobs_reused"}
 RUN_ONLY_ROOT_ATTRIBUTES = {"created", "source", "history"}
 REFERENCE_ATTRIBUTES = {"DIMENSION_LIST", "REFERENCE_LIST"}
 

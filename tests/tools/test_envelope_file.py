@@ -286,7 +286,8 @@ class TransitionGroups(unittest.TestCase):
             for name, v in {**per_case, **commands}.items():
                 with self.subTest(variable=name):
                     self.assertEqual(ds[name].dims, tuple(v["dims"]))
-                    self.assertEqual(ds[name].attrs["units"], v["units"])
+                    if v["type"] != "text":  # texts have no units
+                        self.assertEqual(ds[name].attrs["units"], v["units"])
                     self.assertIn("long_name", ds[name].attrs)
             cases = ds.drop_dims("interval").to_dataframe()
             self.assertEqual(list(cases.index.names), ["case"])
@@ -367,7 +368,8 @@ class XarrayAccess(unittest.TestCase):
             for name, v in schema_variables("static").items():
                 with self.subTest(variable=name):
                     self.assertEqual(ds[name].dims, tuple(v["dims"]))
-                    self.assertEqual(ds[name].attrs["units"], v["units"])
+                    if v["type"] != "text":  # texts have no units
+                        self.assertEqual(ds[name].attrs["units"], v["units"])
                     self.assertIn("long_name", ds[name].attrs)
             np.testing.assert_array_equal(ds["boundary_point"].values, np.arange(ds.dims["boundary_point"]))
 

@@ -54,6 +54,8 @@ void print_info(const std::string& path, const outputs::FileInfo& f) {
             << "\n";
   for (const char* key : {"title", "source", "created", "format_version"})
     std::cout << "  " << key << ": " << f.attributes.at(key) << "\n";
+  for (const char* key : {"spec_hash", "result_version", "shard"})
+    if (f.attributes.count(key)) std::cout << "  " << key << ": " << f.attributes.at(key) << "\n";
   std::cout << "  groups:";
   for (const auto& g : f.groups) std::cout << " /" << g;
   std::cout << "\n";
@@ -150,6 +152,23 @@ void check_not_spec(const std::string& out, const std::string& spec_file) {
     throw std::invalid_argument("output '" + out + "' is the spec file itself; give another -o");
 }
 
+/// "K/N" (1 <= K <= N) as the 0-based shard; throws naming the option.
+jobs::Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  std::size_t used_k = 0, used_n = 0;
+  long k = 0, n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    k = std::stol(text.substr(0, slash), &used_k);
+    n = std::stol(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    used_k = 0;
+  }
+  if (used_k == 0 || used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 1 || k > n || n > 1000000)
+    throw std::invalid_argument("--shard '" + text + "': give K/N with 1 <= K <= N (shard K of N), e.g. 2/8");
+  return {static_cast<std::uint32_t>(k - 1), static_cast<std::uint32_t>(n)};
+}
+
 std::string default_output(const std::string& spec_file) {
   const std::string stem = spec_file.empty() ? "paper-envelope" : std::filesystem::path(spec_file).stem().string();
   return "out/" + stem + ".h5";
@@ -174,6 +193,12 @@ int main(int argc, char** argv) {
   run->add_flag("--overwrite", overwrite, "replace an existing output file");
   run->add_flag("--allow-large", allow_large, "allow grids of more than 10^8 points");
   run->add_flag("-q,--quiet", quiet, "no progress line");
+  std::vector<std::string> reuse_files;
+  std::string shard_text;
+  run->add_option("--reuse", reuse_files,
+                  "earlier sweep file (repeatable): copy every job found there by identity instead of computing it")
+      ->check(CLI::ExistingFile);
+  run->add_option("--shard", shard_text, "compute only shard K of N (K/N, 1-based; jobs balanced by expected cost)");
 
   std::string resume_file;
   CLI::App* resume = app.add_subcommand("resume", "finish an interrupted or killed run from its journal");
@@ -184,6 +209,20 @@ int main(int argc, char** argv) {
   CLI::App* validate = app.add_subcommand("validate", "check a spec and print its job count");
   validate->add_option("SPEC", spec_file, "sweep spec (JSON)")->required()->check(CLI::ExistingFile);
   validate->add_flag("--allow-large", allow_large, "allow grids of more than 10^8 points");
+  validate->add_option("--reuse", reuse_files, "earlier sweep file (repeatable): count the jobs found there")
+      ->check(CLI::ExistingFile);
+
+  std::vector<std::string> merge_parts;
+  std::string merge_out;
+  bool allow_partial = false;
+  CLI::App* merge = app.add_subcommand("merge", "assemble the shard files of one spec into the file of a whole run");
+  merge->add_option("PARTS", merge_parts, "the shard files (run --shard K/N)")->required()->check(CLI::ExistingFile);
+  merge->add_option("-o,--output", merge_out, "output HDF5 file")->required();
+  merge->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  merge->add_flag("--overwrite", overwrite, "replace an existing output file");
+  merge->add_flag("--allow-partial", allow_partial,
+                  "write what the parts hold when shards are missing, marked partial, for tailsweep resume to finish");
+  merge->add_flag("-q,--quiet", quiet, "no progress line");
 
   std::string info_file;
   CLI::App* info = app.add_subcommand("info", "summarise what a sweep file holds and whether it is complete");
@@ -247,7 +286,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run || *resume) {
+    if (*run || *resume || *merge) {
       jobs::RunOptions o;
       o.threads = threads;
       o.overwrite = overwrite;
@@ -256,25 +295,36 @@ int main(int argc, char** argv) {
       std::signal(SIGINT, request_stop);
       std::signal(SIGTERM, request_stop);
       std::signal(SIGHUP, request_stop);  // an ssh session dropping
-      std::string out = resume_file;
+      std::string out = *merge ? merge_out : resume_file;
       jobs::RunSummary s;
       if (*run) {
         const jobs::Spec spec = read_spec(spec_file, allow_large);
         out = out_file.empty() ? default_output(spec_file) : out_file;
         o.create_directory = out_file.empty();
+        o.reuse = reuse_files;
+        if (!shard_text.empty()) o.shard = parse_shard(shard_text);
         check_not_spec(out, spec_file);
         s = jobs::run_sweep(spec, out, o);
+      } else if (*merge) {
+        s = jobs::merge_sweeps(merge_parts, out, {o, allow_partial});
       } else {
         s = jobs::resume_sweep(out, o);
       }
+      if (!s.complete && *merge) {
+        std::cerr << "tailsweep: merged " << s.jobs_done << " of " << s.jobs << " jobs into " << s.path
+                  << " (marked partial, with its journal); compute the rest with: tailsweep resume " << out << "\n";
+        return 0;
+      }
       if (!s.complete) {
-        std::cerr << "tailsweep: interrupted after " << s.jobs_done << " of " << s.jobs
+        std::cerr << "tailsweep: interrupted after " << s.jobs_done << " of " << s.jobs_in_shard
                   << " jobs; the finished ones are kept (" << s.path << ", marked partial, and its journal); "
                   << "continue with: tailsweep resume " << out << "\n";
         return 130;
       }
       std::cerr << "wrote " << out << ": " << s.jobs << " jobs";
+      if (s.jobs_in_shard != s.jobs) std::cerr << ", " << s.jobs_in_shard << " of them in shard " << shard_text;
       if (s.jobs_reloaded) std::cerr << " (" << s.jobs_reloaded << " reloaded from the journal)";
+      if (s.jobs_reused) std::cerr << " (" << s.jobs_reused << (*merge ? " from the parts)" : " reused)");
       std::cerr << " in " << s.wall_s << " s";
       if (!s.point_counts.empty()) std::cerr << "; trims:";
       for (const auto& [status, n] : s.point_counts) std::cerr << " " << status << " " << n;
@@ -291,6 +341,13 @@ int main(int argc, char** argv) {
                 << "  transition jobs: " << spec.transition_count() << " (" << spec.transitions.size()
                 << " per design)\n"
                 << "  output: about " << jobs::estimated_output_bytes(spec) / 1e6 << " MB uncompressed\n";
+      if (!reuse_files.empty()) {
+        const jobs::ReuseCount r = jobs::count_reusable(spec, reuse_files, std::cerr);
+        std::cout << "  reusable: " << r.reusable << " of " << r.jobs << " jobs found by identity in "
+                  << reuse_files.size() << " file(s), " << r.jobs - r.reusable << " to compute";
+        if (r.skipped) std::cout << " (" << r.skipped << " job(s) of another engine result version skipped)";
+        std::cout << "\n";
+      }
     } else if (*info) {
       print_info(info_file, outputs::read_file_info(info_file));
     } else if (*schema) {
@@ -306,9 +363,9 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::string what = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : one_line(e.what());
-    const std::string out = *resume ? resume_file : out_file.empty() ? default_output(spec_file) : out_file;
+    const std::string out = *resume ? resume_file : *merge ? merge_out : out_file.empty() ? default_output(spec_file) : out_file;
     std::error_code ec;
-    if ((*run || *resume) && std::filesystem::file_size(jobs::journal_path(out), ec) > 0 && !ec &&
+    if ((*run || *resume || *merge) && std::filesystem::file_size(jobs::journal_path(out), ec) > 0 && !ec &&
         what.find("another tailsweep process") == std::string::npos && what.find("tailsweep resume") == std::string::npos)
       what += "; the finished jobs are kept in its journal: fix that, then tailsweep resume " + out;
     std::cerr << "tailsweep: error: " << what << "\n";

@@ -45,6 +45,12 @@ class Progress {
   /// `n` units of kind `kind` done before (reloaded by a resume): counted,
   /// but not in the mean cost. Thread-safe, lock-free.
   void add_reloaded(std::size_t kind, std::uint64_t n) { done_[kind].fetch_add(n, std::memory_order_relaxed); }
+  /// `n` units of kind `kind` copied from an earlier file (run --reuse):
+  /// counted and shown as "N reused", not in the mean cost. Thread-safe.
+  void add_reused(std::size_t kind, std::uint64_t n) {
+    done_[kind].fetch_add(n, std::memory_order_relaxed);
+    reused_.fetch_add(n, std::memory_order_relaxed);
+  }
   /// Counts failed units (shown as "N failed"); thread-safe, lock-free.
   void add_failed(std::uint64_t n) { failed_.fetch_add(n, std::memory_order_relaxed); }
 
@@ -66,6 +72,7 @@ class Progress {
   std::unique_ptr<std::atomic<std::uint64_t>[]> timed_;    // per kind: units that add() timed
   std::unique_ptr<std::atomic<std::uint64_t>[]> busy_ns_;  // per kind: their worker time
   std::atomic<std::uint64_t> failed_{0};
+  std::atomic<std::uint64_t> reused_{0};
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;

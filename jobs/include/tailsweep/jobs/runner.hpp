@@ -10,6 +10,7 @@
 #include <ostream>
 #include <string>
 
+#include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/spec.hpp"
 
 namespace tailsweep::jobs {
@@ -28,6 +29,12 @@ struct RunOptions {
   /// When set (e.g. from a SIGINT handler), no further job starts; the jobs
   /// in flight finish and the file is closed as a partial run.
   const std::atomic<bool>* stop = nullptr;
+  /// Compute only this shard of the jobs (balanced by expected cost); the
+  /// file says which shard of which spec it holds.
+  Shard shard{};
+  /// Earlier sweep files: every job whose identity is found in one is
+  /// copied from there, not computed (run --reuse).
+  std::vector<std::string> reuse{};
 };
 
 struct RunSummary {
@@ -36,6 +43,9 @@ struct RunSummary {
   std::size_t jobs = 0;
   std::size_t jobs_done = 0;     ///< < jobs when stopped early
   std::size_t jobs_reloaded = 0; ///< finished jobs a resume took from the journal
+  std::size_t jobs_reused = 0;   ///< jobs copied from RunOptions::reuse files (or merged parts)
+  std::size_t jobs_skipped = 0;  ///< jobs of those files skipped for another engine result version
+  std::size_t jobs_in_shard = 0; ///< jobs this run computes (all of them without a shard)
   bool complete = true;          ///< false: stopped early, the file is OUT.part, marked partial
   std::string path;              ///< the file written
   double wall_s = 0;
@@ -66,6 +76,27 @@ RunSummary run_sweep(const Spec& spec, const std::string& out_path, const RunOpt
 /// there is nothing to resume, std::runtime_error for a corrupt journal or
 /// when another process holds the output's lock.
 RunSummary resume_sweep(const std::string& out_path, const RunOptions& options = {});
+
+/// How many jobs of `spec` the sweep files `files` hold by identity
+/// (validate --reuse); notices of skipped files on `notices`.
+struct ReuseCount {
+  std::size_t reusable = 0, jobs = 0, skipped = 0;
+};
+ReuseCount count_reusable(const Spec& spec, const std::vector<std::string>& files, std::ostream& notices);
+
+struct MergeOptions {
+  RunOptions run;              ///< threads, overwrite, progress, notices of the assembling run
+  bool allow_partial = false;  ///< write what the parts hold, marked partial, for resume to finish
+};
+
+/// Assembles the shard files `parts` of one spec into `out_path`, the file
+/// a single run of the spec writes (wall times aside). Throws
+/// std::invalid_argument naming the part when the parts are of different
+/// specs or engine result versions, a shard is given twice or (without
+/// allow_partial) a shard is missing or unfinished. With allow_partial,
+/// the missing jobs are left to `tailsweep resume out_path`.
+RunSummary merge_sweeps(const std::vector<std::string>& parts, const std::string& out_path,
+                        const MergeOptions& options);
 
 /// The journal of a run writing `out_path`.
 std::string journal_path(const std::string& out_path);

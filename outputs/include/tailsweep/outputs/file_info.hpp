@@ -27,4 +27,9 @@ struct FileInfo {
 /// root attributes of this layout, std::runtime_error naming what is missing.
 FileInfo read_file_info(const std::string& path);
 
+/// The finished jobs of a sweep file (/provenance/job_records), in the
+/// journal's encoding; empty for a file without them (an older layout).
+/// Throws as read_file_info.
+std::vector<unsigned char> read_job_records(const std::string& path);
+
 }  // namespace tailsweep::outputs

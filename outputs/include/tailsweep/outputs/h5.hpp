@@ -182,6 +182,9 @@ Handle write_string_dataset(hid_t location, const std::string& name, std::string
 /// Creates the 1-D variable-length UTF-8 string dataset `name` (netCDF-4
 /// NC_STRING) holding `texts`, one element each; returns it (for attributes).
 Handle write_string_array(hid_t location, const std::string& name, std::span<const std::string> texts);
+/// As above, of extent `dims` (C order; one text per element).
+Handle write_string_array(hid_t location, const std::string& name, std::span<const std::string> texts,
+                          std::span<const hsize_t> dims);
 
 // ---------------------------------------------------------------- attributes
 

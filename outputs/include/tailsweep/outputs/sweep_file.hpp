@@ -75,6 +75,20 @@ struct RunInfo {
   std::map<std::string, std::int64_t> job_counts;  ///< by status name
   bool complete = true;       ///< root :run_status "complete" | "partial"
   std::vector<std::string> failures;  ///< why static jobs failed, in job order (/provenance/failure_message)
+  std::string spec_hash;      ///< root :spec_hash, identity of the spec (32 hex digits)
+  std::uint32_t result_version = 0;  ///< root :result_version, the engine's (engine/result_version.hpp)
+  std::string shard;          ///< root :shard "K/N" of a shard's file (1-based); empty: the whole spec
+  std::int64_t jobs_reused = 0;      ///< jobs copied from earlier files, not computed (/provenance/jobs_reused)
+  /// The finished jobs exactly as computed, in the journal's encoding
+  /// (/provenance/job_records): what run --reuse and merge read back.
+  std::vector<unsigned char> job_records;
+};
+
+/// The identity of every job of the file (tailsweep/jobs/job_identity.hpp),
+/// 32 hex digits each; "" where unknown.
+struct JobIds {
+  std::vector<std::string> columns;  ///< static jobs, [design * airspeeds + airspeed]
+  std::vector<std::string> cases;    ///< transition jobs, by case
 };
 
 /// Writes one sweep file. Not copyable; the destructor of an unfinished
@@ -119,6 +133,11 @@ class SweepWriter {
   /// exists when any case has one). Throws std::invalid_argument for a bad
   /// index.
   void submit_comparison(std::size_t case_index, const engine::Comparison& c);
+
+  /// Sets the identities written at finish() (/static/job_id,
+  /// /transitions/job_id; "" until set). Throws std::invalid_argument
+  /// unless there is one per column and one per case.
+  void set_job_ids(JobIds ids);
 
   /// Drains the queue, writes envelopes, transition cases, provenance and
   /// root attributes, closes the file. Rethrows the first error of the writer thread.
