@@ -35,6 +35,13 @@ find_package(ZLIB REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# One run over several processes (mpirun, srun): on where MPI is found;
+# without it the build is complete, one process per run.
+find_package(MPI COMPONENTS C QUIET)
+option(TAILSWEEP_WITH_MPI "Run sweeps over MPI ranks (needs an MPI, e.g. libopenmpi-dev)" ${MPI_C_FOUND})
+if(TAILSWEEP_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+endif()
 if(TAILSWEEP_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

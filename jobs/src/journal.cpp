@@ -209,6 +209,25 @@ JobId get_id(Reader& in) {
   return id;
 }
 
+/// A column record's payload, all of it; throws std::runtime_error if damaged.
+void read_column(Reader& record, JobId& id, JournalColumn& c) {
+  const auto n = record.get<std::uint64_t>();
+  if (n == 0 || n > static_cast<std::uint64_t>(record.end - record.p)) throw std::runtime_error("journal record: bad column");
+  c.points.resize(n);
+  for (engine::TrimPoint& p : c.points) internal::visit_fields(p, Decoder{record});
+  c.message = record.get_string();
+  id = get_id(record);
+  if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
+}
+
+/// A transition record's payload, all of it; throws std::runtime_error if damaged.
+void read_transition(Reader& record, JobId& id, outputs::TransitionCase& c) {
+  c = decode<outputs::TransitionCase>(record);
+  id = get_id(record);
+  if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
+  check_transition(c);
+}
+
 /// Stores one intact record in `out` (`header`: whether the header was
 /// read; `foreign_layout` set by a header of another layout). Throws
 /// std::runtime_error for content out of range.
@@ -228,21 +247,15 @@ void store_record(std::uint8_t kind, std::uint64_t job, Reader record, bool& hea
     if (out.shard.count == 0 || out.shard.index >= out.shard.count) throw std::runtime_error("journal header: bad shard");
     header = true;
   } else if (kind == kColumn && header) {
+    JobId id;
     JournalColumn c;
-    const auto n = record.get<std::uint64_t>();
-    if (n == 0 || n > static_cast<std::uint64_t>(record.end - record.p)) throw std::runtime_error("journal record: bad column");
-    c.points.resize(n);
-    for (engine::TrimPoint& p : c.points) internal::visit_fields(p, Decoder{record});
-    c.message = record.get_string();
-    const JobId id = get_id(record);
-    if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
+    read_column(record, id, c);
     out.columns[job] = std::move(c);
     out.ids[job] = id;
   } else if (kind == kTransition && header) {
-    outputs::TransitionCase c = decode<outputs::TransitionCase>(record);
-    const JobId id = get_id(record);
-    if (record.p != record.end) throw std::runtime_error("journal record: trailing bytes");
-    check_transition(c);
+    JobId id;
+    outputs::TransitionCase c;
+    read_transition(record, id, c);
     out.transitions[job] = std::move(c);
     out.ids[job] = id;
   } else {
@@ -362,20 +375,41 @@ void Journal::append(std::uint8_t kind, std::uint64_t job, const std::string& pa
   write_all(fd_, r.data.data(), r.data.size(), path_);  // one write: the record is whole or torn at the end
 }
 
-void Journal::append_column(std::uint64_t job, const JobId& id, std::span<const engine::TrimPoint> column,
-                            const std::string& message) {
+std::string encode_column_record(const JobId& id, std::span<const engine::TrimPoint> column,
+                                 const std::string& message) {
   Bytes b;
   b.put<std::uint64_t>(column.size());
   for (const engine::TrimPoint& p : column) internal::visit_fields(p, Encoder{b});
   b.put_string(message);
   put_id(b, id);
-  append(kColumn, job, b.data);
+  return std::move(b.data);
+}
+
+std::string encode_transition_record(const JobId& id, const outputs::TransitionCase& c) {
+  Bytes b{encode(c)};
+  put_id(b, id);
+  return std::move(b.data);
+}
+
+void decode_column_record(std::string_view payload, JobId& id, JournalColumn& column) {
+  Reader in{reinterpret_cast<const unsigned char*>(payload.data()),
+            reinterpret_cast<const unsigned char*>(payload.data()) + payload.size()};
+  read_column(in, id, column);
+}
+
+void decode_transition_record(std::string_view payload, JobId& id, outputs::TransitionCase& transition) {
+  Reader in{reinterpret_cast<const unsigned char*>(payload.data()),
+            reinterpret_cast<const unsigned char*>(payload.data()) + payload.size()};
+  read_transition(in, id, transition);
+}
+
+void Journal::append_column(std::uint64_t job, const JobId& id, std::span<const engine::TrimPoint> column,
+                            const std::string& message) {
+  append(kColumn, job, encode_column_record(id, column, message));
 }
 
 void Journal::append_transition(std::uint64_t job, const JobId& id, const outputs::TransitionCase& c) {
-  Bytes b{encode(c)};
-  put_id(b, id);
-  append(kTransition, job, b.data);
+  append(kTransition, job, encode_transition_record(id, c));
 }
 
 void Journal::sync() {

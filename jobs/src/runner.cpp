@@ -26,6 +26,8 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include "compute.hpp"
+#include "distribute.hpp"
 #include "output_lock.hpp"
 #include "reuse.hpp"
 #include "run_info.hpp"
@@ -39,6 +41,7 @@
 #include "tailsweep/jobs/job_list.hpp"
 #include "tailsweep/jobs/build.hpp"
 #include "tailsweep/jobs/journal.hpp"
+#include "tailsweep/jobs/mpi.hpp"
 #include "tailsweep/jobs/progress.hpp"
 #include "tailsweep/model/units.hpp"
 #include "tailsweep/outputs/file_info.hpp"
@@ -119,15 +122,6 @@ RunSummary naming_the_file(const std::string& out_path, const std::function<RunS
   } catch (const outputs::Error& e) {
     throw std::runtime_error("cannot write '" + out_path + ".part': " + e.what());
   }
-}
-
-/// A column of `error` points, for a job that threw.
-std::vector<engine::TrimPoint> failed_column(std::size_t n) {
-  engine::TrimPoint p;
-  p.status = engine::TrimStatus::kError;
-  p.alpha_out = p.alpha_in = p.elevon = p.thrust = p.flight_path = p.residual =
-      std::numeric_limits<double>::quiet_NaN();
-  return std::vector<engine::TrimPoint>(n, p);
 }
 
 /// The spec with its vehicle resolved to every parameter, so that a resume
@@ -265,6 +259,10 @@ class Execution {
   /// Runs the jobs not finished on `threads` threads, until done or
   /// `stop`; returns whether every job finished.
   bool run(int threads, const std::atomic<bool>* stop, bool compute = true) {
+    if (mpi_ranks() > 1 && compute) {
+      run_distributed(threads, stop);
+      compute = false;
+    }
     if (!compute) {
       progress_.reset();
       journal_.sync();
@@ -334,6 +332,7 @@ class Execution {
     info.result_version = engine::kResultVersion;
     if (shard_.count > 1) info.shard = std::to_string(shard_.index + 1) + "/" + std::to_string(shard_.count);
     info.jobs_reused = static_cast<std::int64_t>(reused_);
+    info.ranks = mpi_ranks();
     journal_.sync();
     info.job_records = file_bytes(journal_.path());
     writer_.finish(info);
@@ -341,6 +340,41 @@ class Execution {
   }
 
  private:
+  /// run() over MPI ranks: the unfinished jobs of the shard, longest first,
+  /// computed here and on the other ranks; every result recorded here.
+  void run_distributed(int threads, const std::atomic<bool>* stop) {
+    std::vector<std::size_t> order;
+    for (std::size_t j : internal::longest_first(spec_, jobs_))
+      if (!finished_[j] && in_shard_[j]) order.push_back(j);
+    const auto compute_local = [&](std::size_t j) {
+      const Job job = jobs_[j];
+      if (job.kind == JobKind::kTransition) run_case(job.index);
+      else run_column(job.index);
+      done_.fetch_add(1, std::memory_order_relaxed);
+    };
+    const auto receive = [&](std::size_t j, bool transition, std::string_view payload) {
+      const JobKind kind = transition ? JobKind::kTransition : JobKind::kStaticColumn;
+      if (j >= jobs_.size() || jobs_[j].kind != kind || finished_[j] || !in_shard_[j])
+        throw std::runtime_error("MPI: a rank sent a result for job " + std::to_string(j) + ", which it was not given");
+      JobId id;
+      if (transition) {
+        outputs::TransitionCase c;
+        decode_transition_record(payload, id, c);
+        if (id != ids_[j]) throw std::runtime_error("MPI: a rank computed job " + std::to_string(j) + " of another spec");
+        record_case(jobs_[j].index, c, Source::kComputed, c.result.wall_s);
+      } else {
+        JournalColumn c;
+        decode_column_record(payload, id, c);
+        if (id != ids_[j] || c.points.size() != spec_.pitch_rad.size())
+          throw std::runtime_error("MPI: a rank computed job " + std::to_string(j) + " of another spec");
+        record_column(jobs_[j].index, std::move(c.points), std::move(c.message), Source::kComputed, 0);
+      }
+      finished_[j] = 1;
+      done_.fetch_add(1, std::memory_order_relaxed);
+    };
+    internal::distribute_jobs(spec_.source.dump(), resolved_spec(spec_), order, threads, compute_local, receive, stop);
+  }
+
   /// The trimmable intervals of every design's pitch rows ([design][pitch])
   /// from the tally's classified grid and trims, refined to exact ends in
   /// parallel on `threads` workers. Airspeeds in increasing order.
@@ -418,39 +452,15 @@ class Execution {
   }
 
   void run_case(std::size_t c) {
-    const CaseRow row = jobs_.cases()[c];
-    const TransitionCaseSpec& cs = spec_.transitions[row.transition];
-    outputs::TransitionCase out{row.design, cs.options.objective, cs.options.actuator, cs.options.initial,
-                                cs.target_value, {}};
     const auto t_job = std::chrono::steady_clock::now();
-    try {
-      out.result = engine::solve_transition(vehicles_[row.design], cs.options);
-    } catch (const std::exception& e) {
-      out.result.status = engine::TransitionStatus::kError;
-      out.result.message = e.what();
-    }
+    const outputs::TransitionCase out = internal::compute_case(spec_, jobs_, vehicles_, c);
     record_case(c, out, Source::kComputed, seconds_since(t_job));
   }
 
   void run_column(std::size_t k) {
-    const ColumnRow row = jobs_.columns()[k];
-    const std::size_t n_pitch = spec_.pitch_rad.size();
-    std::vector<engine::TrimPoint> column;
-    std::string message;
-    const std::string where = "design " + std::to_string(row.design) + ", airspeed " +
-                              std::to_string(spec_.airspeed_mps[row.airspeed]) + " m/s: ";
     const auto t_job = std::chrono::steady_clock::now();
-    try {
-      column = engine::trim_airspeed_column(vehicles_[row.design], spec_.airspeed_mps[row.airspeed], spec_.pitch_rad,
-                                            spec_.trim, static_cast<std::uint64_t>(k) * n_pitch);
-      const auto errors = std::count_if(column.begin(), column.end(),
-                                        [](const engine::TrimPoint& p) { return p.status == engine::TrimStatus::kError; });
-      if (errors > 0) message = where + std::to_string(errors) + " point(s) with a non-finite residual";
-    } catch (const std::exception& e) {
-      column = failed_column(n_pitch);
-      message = where + e.what();
-    }
-    record_column(k, std::move(column), std::move(message), Source::kComputed, seconds_since(t_job));
+    JournalColumn column = internal::compute_column(spec_, jobs_, vehicles_, k);
+    record_column(k, std::move(column.points), std::move(column.message), Source::kComputed, seconds_since(t_job));
   }
 
   const Spec& spec_;

@@ -73,6 +73,14 @@ add_test(NAME tools.reuse_shards_and_merge_give_identical_datasets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reuse_shard_merge_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
                  ${_data}/reuse-small.json ${_data}/reuse-extended.json ${CMAKE_CURRENT_BINARY_DIR}/reuse-shard-merge)
 set_tests_properties(tools.reuse_shards_and_merge_give_identical_datasets PROPERTIES TIMEOUT 120)
+# MPI: 1, 2, 3 ranks identical to the plain run; a killed rank, resume, identical.
+find_program(TAILSWEEP_MPIRUN mpirun)
+if(TAILSWEEP_WITH_MPI AND TAILSWEEP_MPIRUN)
+  add_test(NAME tools.mpi_ranks_and_a_killed_rank_give_identical_datasets
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
+                   ${_data}/reuse-extended.json ${_data}/mpi-kill.json ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+  set_tests_properties(tools.mpi_ranks_and_a_killed_rank_give_identical_datasets PROPERTIES TIMEOUT 240)
+endif()
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES
                      PASS_REGULAR_EXPRESSION "no run to resume at .*none.h5")

@@ -8,7 +8,7 @@ import h5py
 import numpy as np
 
 IGNORED = {"/provenance/started", "/provenance/finished", "/provenance/wall_s", "/provenance/host",
-           "/provenance/threads", "/transitions/wall_s",
+           "/provenance/threads", "/provenance/ranks", "/transitions/wall_s",
            # run-only: how this run got its jobs (each record carries its wall time)
            "/provenance/job_records", "/provenance/jobs_reused"}
 IGNORED_ATTRIBUTES = {"created", "history"}

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "model_curves.hpp"
 #include "python_tool.hpp"
 #include "tailsweep/jobs/build.hpp"
+#include "tailsweep/jobs/mpi.hpp"
 #include "tailsweep/jobs/runner.hpp"
 #include "tailsweep/jobs/spec.hpp"
 #include "tailsweep/jobs/suggest.hpp"
@@ -285,6 +287,29 @@ int main(int argc, char** argv) {
     return cli::exec_python_tool("tailsweep_export.py", args);
   }
 
+  // Under mpirun or srun: rank 0 runs the command; the other ranks of a
+  // run or resume compute the jobs it hands out, of any other command nothing.
+  std::optional<jobs::MpiSession> mpi;
+  try {
+    mpi.emplace(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "tailsweep: error: " << e.what() << "\n";
+    return 1;
+  }
+  if (mpi->rank() > 0) {
+    if (!*run && !*resume) return 0;
+    try {
+      jobs::serve_jobs(threads);
+    } catch (const std::exception& e) {
+      std::cerr << "tailsweep: error on MPI rank " << mpi->rank() << ": " << one_line(e.what()) << "\n";
+      jobs::abort_ranks(1);
+      return 1;
+    }
+    return 0;
+  }
+  if (mpi->size() > 1 && *merge)
+    std::cerr << "tailsweep: merge runs on rank 0 alone; the other " << mpi->size() - 1 << " rank(s) idle\n";
+
   try {
     if (*run || *resume || *merge) {
       jobs::RunOptions o;
@@ -369,6 +394,7 @@ int main(int argc, char** argv) {
         what.find("another tailsweep process") == std::string::npos && what.find("tailsweep resume") == std::string::npos)
       what += "; the finished jobs are kept in its journal: fix that, then tailsweep resume " + out;
     std::cerr << "tailsweep: error: " << what << "\n";
+    jobs::abort_ranks(1);  // the other ranks of an MPI run wait for work that will not come
     // Leave without exit handlers: HDF5's crashes on a file whose close
     // failed (a full disk), and there is nothing left to flush but stdout.
     std::cout.flush();

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tailsweep/engine/trim.hpp"
@@ -50,6 +51,16 @@ struct JournalContents {
 /// The layout version of the journal's records, derived from the names
 /// and sizes of their fields; a journal of another layout is refused.
 std::uint32_t journal_layout_version();
+
+/// A job's record payload, exactly as the journal stores it: how results
+/// travel between the ranks of an MPI run.
+std::string encode_column_record(const JobId& id, std::span<const engine::TrimPoint> column,
+                                 const std::string& message);
+std::string encode_transition_record(const JobId& id, const outputs::TransitionCase& c);
+/// Decodes what the two above encoded (into `column` or `transition`,
+/// `id`); throws std::runtime_error for a damaged payload.
+void decode_column_record(std::string_view payload, JobId& id, JournalColumn& column);
+void decode_transition_record(std::string_view payload, JobId& id, outputs::TransitionCase& transition);
 
 /// Append-only journal; thread-safe appends.
 class Journal {

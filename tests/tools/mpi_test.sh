@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# One run over MPI ranks: 1, 2 and 3 ranks write datasets identical to the
+# plain run's (tests/tools/compare_datasets.py); a worker rank killed
+# mid-run stops the run with what reached rank 0 in the journal, and
+# resume (without MPI) completes it, identical.
+# Usage: mpi_test.sh TAILSWEEP PYTHON SPEC LONG_SPEC WORKDIR
+set -euo pipefail
+bin=$1 python=$2 spec=$3 long_spec=$4 dir=$5
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+rm -rf "$dir" && mkdir -p "$dir"
+cd "$dir"
+mpi=(mpirun --oversubscribe)
+[ "$(id -u)" != 0 ] || mpi+=(--allow-run-as-root)
+compare() { "$python" "$here/compare_datasets.py" "$1" "$2"; }
+fail() { echo "FAILED: $*"; exit 1; }
+
+"$bin" run "$spec" -o plain.h5 -q --threads 2
+for ranks in 1 2 3; do
+  "${mpi[@]}" -n "$ranks" "$bin" run "$spec" -o "ranks-$ranks.h5" -q --threads 1
+  [ "$("$python" -c 'import h5py, sys; print(int(h5py.File(sys.argv[1])["provenance/ranks"][()]))' "ranks-$ranks.h5")" = "$ranks" ] ||
+    fail "/provenance/ranks is not $ranks"
+  compare plain.h5 "ranks-$ranks.h5"
+done
+
+# Kill rank 1 once some results reached rank 0's journal.
+"$bin" run "$long_spec" -o long-plain.h5 -q --threads 2
+"${mpi[@]}" -n 2 "$bin" run "$long_spec" -o killed.h5 -q --threads 1 > mpirun.txt 2>&1 &
+launcher=$!
+rank1=""
+for _ in $(seq 1 600); do
+  for pid in $(pgrep -P "$launcher" 2>/dev/null); do
+    if { tr '\0' '\n' < "/proc/$pid/environ"; } 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1"; then rank1=$pid; fi
+  done
+  [ -z "$rank1" ] || break
+  sleep 0.02
+done
+# The journal's header first (the spec), then a few records.
+while [ ! -s killed.h5.journal ] && kill -0 "$launcher" 2>/dev/null; do sleep 0.01; done
+header=$(stat -c %s killed.h5.journal 2>/dev/null || echo 0)
+while [ "$(stat -c %s killed.h5.journal 2>/dev/null || echo 0)" -lt $((header + 20000)) ] &&
+  kill -0 "$launcher" 2>/dev/null; do sleep 0.01; done
+[ -n "$rank1" ] || fail "rank 1 not found"
+kill -9 "$rank1"
+if wait "$launcher"; then fail "the run went on after rank 1 died"; fi
+cat mpirun.txt
+[ -e killed.h5.journal ] || fail "no journal after rank 1 died"
+[ ! -e killed.h5 ] || fail "a complete file after rank 1 died"
+"$bin" resume killed.h5 -q --threads 2
+compare long-plain.h5 killed.h5
+echo "MPI: 1, 2, 3 ranks and a killed rank resumed: all identical"
