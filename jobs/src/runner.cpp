@@ -661,6 +661,14 @@ RunSummary resume_sweep(const std::string& out_path, const RunOptions& options) 
     throw std::invalid_argument("no run to resume at '" + out_path + "': neither it nor '" + jpath + "' exists");
   }
   JournalContents contents = Journal::read(jpath);
+  // Nothing stale is ever mixed in: results of another engine result
+  // version may differ from what this build computes.
+  if (contents.result_version != engine::kResultVersion)
+    throw std::invalid_argument("'" + jpath + "' was written by engine result version " +
+                                std::to_string(contents.result_version) + ", this build computes version " +
+                                std::to_string(engine::kResultVersion) +
+                                " (its results may differ), so tailsweep resume cannot continue it: run the spec "
+                                "again (tailsweep run SPEC -o " + out_path + " --overwrite)");
   std::ostream& notices = options.notice_stream ? *options.notice_stream : std::cerr;
   if (contents.dropped_records > 0)
     notices << "tailsweep: '" << jpath << "': " << contents.dropped_records

@@ -2,7 +2,7 @@
 # Job identity at work: run --reuse of an extended spec, shards + merge,
 # merge --allow-partial + resume, each identical to a fresh run of the spec
 # (tests/tools/compare_datasets.py); a file of another engine result
-# version is skipped, never reused.
+# version is skipped, never reused, and never resumed.
 # Usage: reuse_shard_merge_test.sh TAILSWEEP PYTHON SMALL.json EXTENDED.json WORKDIR
 set -euo pipefail
 bin=$1 python=$2 small=$3 extended=$4 dir=$5
@@ -28,14 +28,15 @@ grep -q "26 jobs (7 reused)" reuse.txt || fail "run --reuse did not reuse exactl
 compare fresh.h5 reused.h5
 
 # Another engine result version: nothing matches, and --reuse says so.
-"$python" - small.h5 other-version.h5 <<'PY'
+# other_version.py IN OUT: a copy of a sweep file (its /provenance/job_records)
+# or of a journal whose header says result_version + 1.
+cat > other_version.py <<'PY'
 import shutil, struct, sys, zlib
 import h5py, numpy as np
-shutil.copy(sys.argv[1], sys.argv[2])
-with h5py.File(sys.argv[2], "r+") as f:
-    b = bytearray(f["provenance/job_records"][()].tobytes())
+def bump(b):
+    b = bytearray(b)
     p = 4 + 4  # file magic, record magic of the header
-    kind, job, length = b[p], b[p + 1:p + 9], struct.unpack_from("<Q", b, p + 9)[0]
+    length = struct.unpack_from("<Q", b, p + 9)[0]
     payload = p + 17
     q = payload + 4  # after the layout version: build id, spec source, resolved spec
     for _ in range(3):
@@ -43,9 +44,19 @@ with h5py.File(sys.argv[2], "r+") as f:
     struct.pack_into("<I", b, q, struct.unpack_from("<I", b, q)[0] + 1)  # result_version + 1
     crc = zlib.crc32(bytes(b[p:p + 17]) + bytes(b[payload:payload + length]))
     struct.pack_into("<I", b, payload + length, crc)
-    del f["provenance/job_records"]
-    f["provenance/job_records"] = np.frombuffer(bytes(b), dtype=np.uint8)
+    return bytes(b)
+source, target = sys.argv[1:3]
+if source.endswith(".journal"):
+    with open(source, "rb") as f, open(target, "wb") as g:
+        g.write(bump(f.read()))
+else:
+    shutil.copy(source, target)
+    with h5py.File(target, "r+") as f:
+        b = bump(f["provenance/job_records"][()].tobytes())
+        del f["provenance/job_records"]
+        f["provenance/job_records"] = np.frombuffer(b, dtype=np.uint8)
 PY
+"$python" other_version.py small.h5 other-version.h5
 "$bin" run "$extended" -o stale.h5 -q --threads 2 --reuse other-version.h5 2> stale.txt
 cat stale.txt
 grep -q "7 job(s) skipped: computed by engine result version" stale.txt || fail "--reuse did not say why it skipped"
@@ -65,6 +76,12 @@ compare fresh.h5 merged.h5
 # merge --allow-partial, then resume computes shard 2's jobs.
 "$bin" merge -o partial.h5 -q --allow-partial part-1.h5 part-3.h5
 [ -e partial.h5.part ] && [ -e partial.h5.journal ] || fail "merge --allow-partial left no partial file and journal"
+# A journal of another engine result version: resume refuses to mix it in.
+cp partial.h5.part stale-partial.h5.part
+"$python" other_version.py partial.h5.journal stale-partial.h5.journal
+if "$bin" resume stale-partial.h5 -q 2> stale-resume.txt; then fail "resume mixed in another engine version's results"; fi
+grep -q "written by engine result version .* cannot continue it" stale-resume.txt ||
+  fail "resume did not say why it refused: $(cat stale-resume.txt)"
 "$bin" resume partial.h5 -q --threads 2
 compare fresh.h5 partial.h5
 echo "reuse, shards and merge: all identical"
