@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # Scaling over MPI ranks and rank 0's writer rate (docs/cluster.md):
 #  1. SPEC (default examples/static-vs-dynamic.json) as 1 rank x 2 threads
-#     and as 2 ranks x 1 thread (mpirun), wall times, efficiency
-#     t(1x2) / t(2x1) and the load average before and after;
-#  2. rank 0's receive + write rate: `merge` of the finished file, which
-#     decodes every job record, records it (tally, writer) and writes the
-#     file as rank 0 does with results from other ranks, plus the envelope
-#     and comparison pass; static columns/s, transitions/s, bytes/s.
+#     and as 2 ranks x 1 thread (mpirun): wall and CPU times, efficiency
+#     t(1x2) / t(2x1), and the load average around each (on a shared
+#     machine other processes' load distorts the wall times);
+#  2. rank 0's receive + write rate: `merge --allow-partial` of one shard
+#     of two decodes every job record, journals it, records it (tally,
+#     writer) and writes the file, as rank 0 does with results from other
+#     ranks, without the envelope and comparison pass of a complete file.
+#     Static columns: SPEC's grid for 8 designs (shard 1/2 computed here);
+#     transitions: SPEC's cases (shard 1/2, reused from run 1); a merge of
+#     one tiny column gives the fixed cost subtracted from both. Static
+#     columns/s, transitions/s, bytes of records/s.
 # Usage: bench/run_cluster.sh [SPEC]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -16,25 +21,51 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 mpi=(mpirun -n 2)
 [ "$(id -u)" != 0 ] || mpi+=(--allow-run-as-root)
-now() { date +%s.%N; }
-echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-t0=$(now); "$bin" run "$spec" -o "$tmp/threads.h5" --threads 2 -q 2>/dev/null; t1=$(now)
-echo "load average after 1 rank x 2 threads: $(cut -d' ' -f1-3 /proc/loadavg)"
-"${mpi[@]}" "$bin" run "$spec" -o "$tmp/ranks.h5" --threads 1 -q 2>/dev/null; t2=$(now)
-echo "load average after 2 ranks x 1 thread: $(cut -d' ' -f1-3 /proc/loadavg)"
-"$bin" merge -o "$tmp/merged.h5" -q --threads 1 "$tmp/threads.h5" 2>/dev/null; t3=$(now)
-/usr/bin/python3 - "$t0" "$t1" "$t2" "$t3" "$tmp/threads.h5" "$tmp/ranks.h5" <<'PY'
-import os, sys
+load() { echo "load average $1: $(cut -d' ' -f1-3 /proc/loadavg)"; }
+timed() { local name=$1; shift; /usr/bin/time -f "%e %U %S" -o "$tmp/$name.time" "$@" 2>/dev/null; }
+
+load "before"
+timed threads "$bin" run "$spec" -o "$tmp/threads.h5" --threads 2 -q
+load "after 1 rank x 2 threads"
+timed ranks "${mpi[@]}" "$bin" run "$spec" -o "$tmp/ranks.h5" --threads 1 -q
+load "after 2 ranks x 1 thread"
+
+# The parts a writer-only merge reads: static columns, transitions, one tiny column.
+/usr/bin/python3 - "$spec" "$tmp" <<'PY'
+import json, sys
+spec, tmp = json.load(open(sys.argv[1])), sys.argv[2]
+base = {"title": "writer rate", "seed": spec.get("seed", 1)}
+grid = {k: spec["axes"][k] for k in ("airspeed", "pitch")}
+json.dump(dict(base, axes=dict(grid, m=[0.80 + 0.02 * i for i in range(8)])), open(f"{tmp}/static.json", "w"))
+json.dump(dict(base, transitions=spec["transitions"]), open(f"{tmp}/cases.json", "w"))
+json.dump(dict(base, axes={"airspeed": [0, 10], "pitch": [-90, 0]}), open(f"{tmp}/tiny.json", "w"))
+PY
+"$bin" run "$tmp/static.json" --shard 1/2 -o "$tmp/static-1.h5" --threads 2 -q 2>/dev/null
+"$bin" run "$tmp/cases.json" --shard 1/2 -o "$tmp/cases-1.h5" --reuse "$tmp/threads.h5" -q 2>/dev/null
+"$bin" run "$tmp/tiny.json" --shard 1/2 -o "$tmp/tiny-1.h5" -q 2>/dev/null
+for part in tiny static cases; do
+  timed "merge-$part" "$bin" merge -o "$tmp/merged-$part.h5" --allow-partial -q --threads 1 "$tmp/$part-1.h5"
+done
+load "after the merges"
+
+/usr/bin/python3 - "$tmp" <<'PY'
+import sys
 import h5py
-t0, t1, t2, t3 = map(float, sys.argv[1:5])
-one, two, merge = t1 - t0, t2 - t1, t3 - t2
-with h5py.File(sys.argv[5]) as f:
-    columns = f["static/job_id"].size if "static" in f else 0
-    cases = f["transitions/job_id"].size if "transitions" in f else 0
-    records = f["provenance/job_records"].size
-print(f"1 rank x 2 threads: {one:.1f} s; 2 ranks x 1 thread: {two:.1f} s; efficiency {one / two:.2f}")
-print(f"merge (rank 0 receive + write): {merge:.2f} s for {columns} static columns, {cases} transitions, "
-      f"{records / 1e6:.1f} MB of records, file {os.path.getsize(sys.argv[5]) / 1e6:.1f} MB")
-print(f"  {columns / merge:.0f} columns/s, {cases / merge:.0f} transitions/s, {records / merge / 1e6:.1f} MB/s "
-      f"(upper bounds on the time: the envelope pass is included)")
+tmp = sys.argv[1]
+def times(name):
+    wall, user, system = map(float, open(f"{tmp}/{name}.time").read().split()[-3:])
+    return wall, user + system
+def jobs(name):  # jobs the merge took from the part, bytes of their records
+    with h5py.File(f"{tmp}/merged-{name}.h5.part") as f, h5py.File(f"{tmp}/{name}-1.h5") as part:
+        return int(f["provenance/jobs_reused"][()]), part["provenance/job_records"].size
+(one, one_cpu), (two, two_cpu) = times("threads"), times("ranks")
+print(f"1 rank x 2 threads: {one:.1f} s wall, {one_cpu:.1f} s CPU; 2 ranks x 1 thread: {two:.1f} s wall, "
+      f"{two_cpu:.1f} s CPU; efficiency t(1x2)/t(2x1) = {one / two:.2f}")
+fixed = times("merge-tiny")[0]
+print(f"rank 0 receive + journal + write (merge --allow-partial, fixed cost {fixed:.2f} s subtracted):")
+for part, unit in (("static", "static columns"), ("cases", "transitions")):
+    n, size = jobs(part)
+    t = times(f"merge-{part}")[0] - fixed
+    print(f"  {n} {unit}, {size / 1e6:.2f} MB of records ({size / n / 1e3:.1f} kB each) in {t:.2f} s: "
+          f"{n / t:.0f} {unit}/s, {size / t / 1e6:.1f} MB/s")
 PY
