@@ -19,9 +19,10 @@ fail() { echo "FAILED: $*"; exit 1; }
 # found again (now design 1 of 2); the other 19 of 26 jobs are computed.
 "$bin" validate "$extended" --reuse small.h5 | tee validate.txt
 grep -q "reusable: 7 of 26 jobs" validate.txt || fail "validate --reuse does not count 7 of 26"
-"$bin" run "$extended" -o reused.h5 -q --threads 2 --reuse small.h5 2> reuse.txt
+"$bin" run "$extended" -o reused.h5 --threads 2 --reuse small.h5 2> reuse.txt  # with its progress line
 cat reuse.txt
 grep -q "26 jobs (7 reused)" reuse.txt || fail "run --reuse did not reuse exactly 7 jobs"
+grep -q "^26/26 jobs .* 7 reused" reuse.txt || fail "the progress line does not show the 7 reused jobs"
 [ "$("$python" -c 'import h5py, sys; print(int(h5py.File(sys.argv[1])["provenance/jobs_reused"][()]))' reused.h5)" = 7 ] ||
   fail "/provenance/jobs_reused is not 7"
 "$bin" info reused.h5 | grep -q "jobs_reused: 7" || fail "info does not show the reused count"
