@@ -51,6 +51,8 @@ def expected_column(f, group, name, n_rows):
         table = dict(zip(np.atleast_1d(variable.attrs["flag_values"]).tolist(),
                          text(variable.attrs["flag_meanings"]).split()))
         values = np.array([table[int(v)] for v in values], dtype=object)
+    elif values.dtype == object:  # text (job_id): h5py gives bytes
+        values = np.array([text(v) for v in values], dtype=object)
     assert values.size == n_rows, f"{group}/{name}: {values.size} values for {n_rows} rows"
     return values
 
