@@ -86,6 +86,7 @@ struct SweepWriter::Impl {
   std::optional<Sensitivities> sensitivities_;                  // /sensitivities, when submitted
   std::vector<std::optional<TransitionCase>> cases_;  // rows of /transitions, trajectories cleared
   std::vector<std::int32_t> row_sizes_;               // samples of each case's trajectory
+  JobIds job_ids_;                                    // "" until set_job_ids
   std::atomic<bool> accepting_{true};  // until finish() or the destructor begins
   std::thread writer_;                 // started last: nothing after it may throw
 };
@@ -109,6 +110,8 @@ SweepWriter::Impl::Impl(const std::string& path, const DesignTable& designs,
   cases_.resize(n_cases_);
   comparisons_.resize(n_cases_);
   row_sizes_.assign(n_cases_, 0);
+  job_ids_.columns.assign(n_designs_ * n_airspeed_, "");
+  job_ids_.cases.assign(n_cases_, "");
 
   file_ = create_file(path);
   provenance_ = create_group(file_.id(), "provenance");
@@ -157,7 +160,7 @@ void SweepWriter::Impl::add_column(Column column) {
 void SweepWriter::Impl::write_transition_groups() {
   if (!trajectories_) return;  // no transition cases, or closed already
   trajectories_->finish(row_sizes_);
-  internal::write_transition_rows(file_.id(), transitions_.id(), cases_);
+  internal::write_transition_rows(file_.id(), transitions_.id(), cases_, job_ids_.cases);
   if (std::any_of(comparisons_.begin(), comparisons_.end(), [](const auto& c) { return c.has_value(); }))
     internal::write_comparison(file_.id(), comparisons_);
 }
@@ -187,7 +190,10 @@ void SweepWriter::Impl::close_objects() noexcept {
 void SweepWriter::Impl::abandon() noexcept {
   try {
     if (!error_) {  // keep what finished
-      if (static_) static_->flush_incomplete_blocks();
+      if (static_) {
+        static_->flush_incomplete_blocks();
+        static_->write_job_ids(job_ids_.columns);
+      }
       write_transition_groups();
     }
   } catch (...) {
@@ -299,6 +305,16 @@ void SweepWriter::submit_sensitivities(Sensitivities s) {
   impl_->check_accepting("submit_sensitivities");
   const std::lock_guard lock(impl_->mutex_);
   impl_->sensitivities_ = std::move(s);
+void SweepWriter::set_job_ids(JobIds ids) {
+  if ((impl_->static_ ? ids.columns.size() != impl_->job_ids_.columns.size() : !ids.columns.empty()) ||
+      ids.cases.size() != impl_->n_cases_)
+    throw std::invalid_argument("set_job_ids: " + std::to_string(ids.columns.size()) + " column and " +
+                                std::to_string(ids.cases.size()) + " case identities for " +
+                                std::to_string(impl_->job_ids_.columns.size()) + " columns and " +
+                                std::to_string(impl_->n_cases_) + " cases");
+  impl_->check_accepting("set_job_ids");
+  const std::lock_guard lock(impl_->mutex_);
+  impl_->job_ids_ = std::move(ids);
 }
 
 void SweepWriter::finish(const RunInfo& info) {
@@ -310,6 +326,7 @@ void SweepWriter::finish(const RunInfo& info) {
     if (impl_->static_) {
       impl_->static_->flush_incomplete_blocks();
       impl_->static_->write_envelopes(impl_->envelopes_);
+      impl_->static_->write_job_ids(impl_->job_ids_.columns);
     }
     impl_->write_transition_groups();
     if (impl_->sensitivities_) internal::write_sensitivities(impl_->file_.id(), *impl_->sensitivities_);
