@@ -78,13 +78,26 @@ def merge_reads(*reads):
     return merged
 
 
+# The [design, pitch, airspeed] variables of /static, which the files of
+# boundary-only runs (/static :static_output "boundary") lack by design: the
+# schema's "grid": true variables (tests/tools/check_tool_reads.py checks).
+GRID = ("trimmed", "status", "alpha_out", "alpha_in", "elevon", "thrust", "flight_path", "residual", "iterations",
+        "roots")
+
+
 def missing(path, reads):
     """The '/group/variable' paths of `reads` that the file lacks (all of a
-    group the file does not have)."""
+    group the file does not have); the grid variables of a boundary-only
+    file are not missing, they are not part of it."""
     groups_of(path)
     with h5py.File(path, "r") as f:
-        return [f"/{group}/{name}" for group, names in reads.items() for name in names
-                if group not in f or name not in f[group]]
+        def lacks(group, name):
+            if group not in f:
+                return True
+            if name in GRID and group == "static" and text(f[group].attrs.get("static_output", "grid")) == "boundary":
+                return False
+            return name not in f[group]
+        return [f"/{group}/{name}" for group, names in reads.items() for name in names if lacks(group, name)]
 
 
 def require_variables(path, reads):
@@ -180,13 +193,22 @@ def transitions_table(path):
     return _join_designs(path, cases)
 
 
+def is_boundary_only(static):
+    """Whether a /static Dataset is a boundary-only run's: the envelope
+    without the [design, pitch, airspeed] grid (:static_output "boundary")."""
+    return text(static.attrs.get("static_output", "grid")) == "boundary"
+
+
 def static_table(path):
     """One row per grid point (design, pitch, airspeed): every per-point variable
     of /static (flags as labels), the row's v_min, v_max and intervals, and the
-    design parameters."""
+    design parameters. A boundary-only file has no grid: one row per pitch
+    row (design, pitch) with its v_min, v_max and intervals."""
     static = open_group(path, "static")
-    points = _table(static, ("design", "pitch", "airspeed"))
     rows = _table(static, ("design", "pitch"))
+    if is_boundary_only(static):
+        return _join_designs(path, rows)
+    points = _table(static, ("design", "pitch", "airspeed"))
     points = points.merge(rows, on=["design", "pitch"], how="left")
     return _join_designs(path, points)
 

@@ -154,7 +154,10 @@ std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimO
     AirspeedInterval i{airspeed_mps[a], airspeed_mps[b]};
     if (a > 0) i.lo = interval_end(v, options, pitch_rad, airspeed_mps[a], roots[a], airspeed_mps[a - 1]);
     if (b + 1 < n) i.hi = interval_end(v, options, pitch_rad, airspeed_mps[b], roots[b], airspeed_mps[b + 1]);
-    out.push_back(i);
+    // A grid point classified no trim that does trim (its neighbours' ends
+    // both reach it): one interval, not two meeting there.
+    if (!out.empty() && i.lo - out.back().hi <= kCorridorTolerance) out.back().hi = i.hi;
+    else out.push_back(i);
     a = b + 1;
   }
   return out;

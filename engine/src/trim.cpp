@@ -6,6 +6,7 @@
 
 #include "tailsweep/model/propulsion.hpp"
 
+#include "trim_deadline.hpp"
 #include "trim_fast.hpp"
 #include "trim_paper.hpp"
 
@@ -41,18 +42,23 @@ std::string TrimOptions::validate() const {
     e << "trim.paper_max_evaluations = " << paper_max_evaluations << ": must be in [100, 10000000]";
   else if (paper_population < 0 || paper_population > 100000)
     e << "trim.paper_population = " << paper_population << ": must be in [0, 100000]";
+  else if (!(time_limit_s > 0 && time_limit_s <= 1e6))
+    e << "trim.time_limit = " << time_limit_s << " s: must be in (0, 1e6]";
   return e.str();
 }
 
 std::vector<TrimPoint> trim_airspeed_column(const model::Vehicle& v, double airspeed_mps,
                                             std::span<const double> pitch_rad,
                                             const TrimOptions& options, std::uint64_t point_index0) {
+  const internal::Deadline deadline = internal::deadline_after(options.time_limit_s);
   if (options.method == TrimMethod::kFast)
-    return internal::trim_column_fast(v, airspeed_mps, pitch_rad, options);
+    return internal::trim_column_fast(v, airspeed_mps, pitch_rad, options, deadline);
   std::vector<TrimPoint> out;
   out.reserve(pitch_rad.size());
   for (std::size_t j = 0; j < pitch_rad.size(); ++j)
-    out.push_back(internal::trim_point_paper(v, airspeed_mps, pitch_rad[j], options, point_index0 + j));
+    out.push_back(internal::passed(deadline)
+                      ? internal::time_limit_point()
+                      : internal::trim_point_paper(v, airspeed_mps, pitch_rad[j], options, point_index0 + j));
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "damped_newton.hpp"
 #include "trim_curve.hpp"
@@ -21,6 +22,17 @@ namespace {
 
 /// Two polished roots closer than this in every variable are one trim.
 constexpr double kSameRoot = 1e-6;  // rad, rad, -
+/// Without no_trim_residual, J is still minimised at no-trim pitches this
+/// close to the pitches the feasible curve reaches: a trim the linear
+/// pieces of the trace miss lies there (about 5 curve tolerances).
+constexpr double kNearCurve = 0.05;  // rad
+
+/// Distance (rad) from `pitch` to the sorted disjoint intervals `parts`.
+double distance_to(const std::vector<std::pair<double, double>>& parts, double pitch) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& [lo, hi] : parts) d = std::min(d, pitch < lo ? lo - pitch : pitch > hi ? pitch - hi : 0.0);
+  return d;
+}
 
 bool same_root(const TrimVariables& a, const TrimVariables& b, bool at_rest) {
   // At rest alpha_out is undefined: roots differ only in elevon and throttle.
@@ -31,15 +43,21 @@ bool same_root(const TrimVariables& a, const TrimVariables& b, bool at_rest) {
 }  // namespace
 
 std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed,
-                                        std::span<const double> pitch, const TrimOptions& o) {
+                                        std::span<const double> pitch, const TrimOptions& o, Deadline deadline) {
   const TrimBox box = trim_box(o);
   const TrimCurve curve = trace_trim_curve(v, airspeed, o);
   const bool at_rest = airspeed == 0.0;
+  std::vector<std::pair<double, double>> reached;  // feasible pitches, for !no_trim_residual
+  if (!o.no_trim_residual) reached = feasible_pitch(curve, o.elevon_limit_rad);
   std::vector<TrimPoint> out;
   out.reserve(pitch.size());
   std::vector<TrimVariables> seeds;
   std::vector<TrimVariables> roots;
   for (const double th : pitch) {
+    if (passed(deadline)) {
+      out.push_back(time_limit_point());
+      continue;
+    }
     std::int32_t iterations = 0;
     NewtonResult best;
     best.J = std::numeric_limits<double>::infinity();
@@ -52,6 +70,12 @@ std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed
       if (std::none_of(roots.begin(), roots.end(), [&](const TrimVariables& x) { return same_root(x, r.x, at_rest); }))
         roots.push_back(r.x);
       if (roots.size() == 1 || preferred_root(r.x, best.x)) best = r;
+    }
+    if (roots.empty() && !o.no_trim_residual && distance_to(reached, th) > kNearCurve) {
+      TrimPoint p = make_point(v, airspeed, th, best, TrimStatus::kNoTrim, iterations);
+      p.residual = std::numeric_limits<double>::quiet_NaN();  // not minimised
+      out.push_back(p);
+      continue;
     }
     if (roots.empty()) {
       // The feasible curve does not reach this pitch: the smallest J nearby.

@@ -55,7 +55,7 @@ std::uint64_t estimated_output_bytes(const Spec& spec) {
                                  bytes_per_element("trajectories", D{"case"}) +
                                  (spec.has_static() ? bytes_per_element("comparison", D{"case"}) : 0);
   const std::uint64_t per_command = bytes_per_element("transitions", kCommands);
-  std::uint64_t bytes = static_cast<std::uint64_t>(spec.point_count()) * per_point;
+  std::uint64_t bytes = spec.boundary_only ? 0 : static_cast<std::uint64_t>(spec.point_count()) * per_point;
   for (const TransitionCaseSpec& c : spec.transitions) {
     const auto& o = c.options;
     const std::uint64_t steps = static_cast<std::uint64_t>(o.intervals) *
@@ -136,6 +136,7 @@ outputs::StaticAxes static_axes(const Spec& spec) {
   outputs::StaticAxes axes;
   axes.airspeed_mps = spec.airspeed_mps;
   for (double p : spec.pitch_rad) axes.pitch_deg.push_back(model::rad_to_deg(p));
+  axes.grid = !spec.boundary_only;
   return axes;
 }
 
@@ -222,8 +223,8 @@ class Execution {
     std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows;
     if (grid && complete) {
       rows = corridor_rows(threads);
-      for (std::size_t d = 0; d < spec_.design_count(); ++d)
-        writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
+      for (std::size_t d = 0; d < spec_.design_count(); ++d)  // a grid cut short by time_limit has none
+        if (!tally_.cut_short(d)) writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
     }
     // Samples within half an airspeed step of an interval of their nearest
     // pitch row count as inside: the grid resolves the envelope no finer.
@@ -235,6 +236,7 @@ class Execution {
     for (std::size_t c = 0; c < paths.size() && complete; ++c) {
       if (paths[c].airspeed.empty()) continue;  // the case failed before it had a trajectory
       const std::size_t d = jobs_.cases()[c].design;
+      if (tally_.cut_short(d)) continue;  // no envelope to compare with
       writer_.submit_comparison(c, engine::compare_with_envelope(vehicles_[d], spec_.trim, paths[c].airspeed,
                                                                  paths[c].pitch, spec_.pitch_rad, rows[d], half_step));
     }
@@ -345,9 +347,14 @@ class Execution {
     try {
       column = engine::trim_airspeed_column(vehicles_[row.design], spec_.airspeed_mps[row.airspeed], spec_.pitch_rad,
                                             spec_.trim, static_cast<std::uint64_t>(k) * n_pitch);
-      const auto errors = std::count_if(column.begin(), column.end(),
-                                        [](const engine::TrimPoint& p) { return p.status == engine::TrimStatus::kError; });
-      if (errors > 0) message = where + std::to_string(errors) + " point(s) with a non-finite residual";
+      const auto count = [&](engine::TrimStatus s) {
+        return std::count_if(column.begin(), column.end(), [s](const engine::TrimPoint& p) { return p.status == s; });
+      };
+      if (const auto errors = count(engine::TrimStatus::kError); errors > 0)
+        message = where + std::to_string(errors) + " point(s) with a non-finite residual";
+      else if (const auto late = count(engine::TrimStatus::kTimeLimit); late > 0)
+        message = where + "trim.time_limit (" + std::to_string(spec_.trim.time_limit_s) + " s) reached, " +
+                  std::to_string(late) + " pitch(es) not decided (status time_limit); no envelope for the design";
     } catch (const std::exception& e) {
       column = failed_column(n_pitch);
       message = where + e.what();

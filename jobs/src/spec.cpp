@@ -97,10 +97,11 @@ constexpr std::array<std::pair<const char*, int engine::TrimOptions::*>, 7> kTri
     {"paper_max_evaluations", &engine::TrimOptions::paper_max_evaluations},
     {"paper_population", &engine::TrimOptions::paper_population},
 }};
-constexpr std::array<std::pair<const char*, double engine::TrimOptions::*>, 3> kTrimNumbers{{
+constexpr std::array<std::pair<const char*, double engine::TrimOptions::*>, 4> kTrimNumbers{{
     {"trim_threshold", &engine::TrimOptions::trim_threshold},
     {"no_trim_threshold", &engine::TrimOptions::no_trim_threshold},
     {"polish_tolerance", &engine::TrimOptions::polish_tolerance},
+    {"time_limit", &engine::TrimOptions::time_limit_s},
 }};
 
 void parse_trim(const Json& j, engine::TrimOptions& t) {
@@ -140,7 +141,7 @@ model::Vehicle Spec::design_vehicle(std::size_t d) const {
 
 Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (!j.is_object()) fail("(top level)", "a spec must be a JSON object");
-  check_keys(j, "", {"title", "seed", "vehicle", "axes", "combine", "sampling", "trim", "transitions"});
+  check_keys(j, "", {"title", "seed", "vehicle", "axes", "combine", "sampling", "trim", "transitions", "boundary_only"});
   Spec s;
   s.source = j;
   if (j.contains("title")) {
@@ -170,6 +171,14 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (has_static)
     for (const char* k : {"airspeed", "pitch"})
       if (!axes.contains(k)) fail(std::string("axes.") + k, "missing (the static grid needs airspeed and pitch)");
+  if (j.contains("boundary_only")) {
+    if (!j["boundary_only"].is_boolean()) fail("boundary_only", j["boundary_only"].dump() + ": must be true or false");
+    s.boundary_only = j["boundary_only"].get<bool>();
+    if (s.boundary_only && !has_static)
+      fail("boundary_only", "true needs the static axes: give axes.airspeed (the airspeeds each pitch row is "
+                            "searched at) and axes.pitch (the rows)");
+    s.trim.no_trim_residual = !s.boundary_only;  // no grid stores it
+  }
   check_sizes(j, axes, has_static, s.transitions.size(), o);
   if (has_static) {
     s.airspeed_mps = axis_values(axes["airspeed"], "axes.airspeed");

@@ -41,6 +41,13 @@ std::int64_t Tally::record_column(std::size_t k, const std::vector<engine::TrimP
   return counts[static_cast<std::size_t>(engine::TrimStatus::kError)];
 }
 
+bool Tally::cut_short(std::size_t design) const {
+  for (std::size_t a = 0; a < n_airspeed_; ++a)
+    if (column_counts_[jobs_.column_of(design, a)][static_cast<std::size_t>(engine::TrimStatus::kTimeLimit)] > 0)
+      return true;
+  return false;
+}
+
 std::map<std::string, std::int64_t> Tally::point_counts() const {
   std::map<std::string, std::int64_t> out;
   if (column_counts_.empty()) return out;

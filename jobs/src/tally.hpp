@@ -39,6 +39,8 @@ class Tally {
   /// roots[p * n_airspeed + a] of design d: the stored trim where trimmed,
   /// where the corridor's interval ends start from.
   const std::vector<engine::TrimVariables>& roots(std::size_t design) const { return roots_[design]; }
+  /// Whether a column of design d has time_limit points (its corridor is unknown).
+  bool cut_short(std::size_t design) const;
   /// The path of each case (none without a static grid to compare with).
   const std::vector<Path>& paths() const { return paths_; }
   /// Trim points by status name (not_run left out), empty without a grid.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "tailsweep/outputs/h5.hpp"
+#include "static_group.hpp"
 #include "tailsweep/outputs/schema.hpp"
 
 namespace tailsweep::outputs {
@@ -54,8 +55,13 @@ FileInfo read_file_info(const std::string& path) {
   // What each group of the schema holds: its dimensions' extents, the
   // counts of its status flags, the variables of the schema it lacks.
   std::map<std::string, std::size_t> extents;
+  if (has("static")) {
+    const Handle g = open_group(file.id(), "static");
+    info.boundary_only = has_attribute(g.id(), internal::kStaticOutput) &&
+                         read_string_attribute(g.id(), internal::kStaticOutput) == "boundary";
+  }
   for (const VariableSchema& v : schema()) {
-    if (!has(v.group)) continue;
+    if (!has(v.group) || (v.grid && info.boundary_only)) continue;
     const Handle g = open_group(file.id(), std::string(v.group));
     const std::string name(v.name);
     if (!H5Lexists(g.id(), name.c_str(), H5P_DEFAULT)) {

@@ -3,6 +3,7 @@
 #include "tailsweep/outputs/schema.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 #include <tuple>
 
@@ -38,8 +39,9 @@ VariableSchema describe(std::string_view group, const Field<T>& f) {
   std::optional<double> fill;
   if constexpr (!std::is_same_v<T, Text>)
     if (f.fill) fill = static_cast<double>(*f.fill);
+  const bool grid = group == "static" && std::ranges::equal(f.dims, internal::static_records::kGridDims);
   return {group, f.name, value_type<T>(), f.metadata.units, f.metadata.long_name, f.dims, f.flags, fill,
-          f.sample_dimension, f.coordinate};
+          f.sample_dimension, f.coordinate, grid};
 }
 
 /// Appends the entries of a group table: pointers to Fields (or to
@@ -113,6 +115,7 @@ std::string schema_json() {
     j["flag_meanings"] = std::vector<std::string_view>(v.flags.begin(), v.flags.end());
     j["sample_dimension"] = v.sample_dimension;
     j["coordinate"] = v.coordinate;
+    j["grid"] = v.grid;
     groups.back()["variables"].push_back(std::move(j));
   }
   nlohmann::ordered_json out;

@@ -109,31 +109,36 @@ StaticGroup::StaticGroup(hid_t file, std::size_t n_designs, const StaticAxes& ax
     : n_designs_(n_designs),
       n_pitch_(axes.pitch_deg.size()),
       n_airspeed_(axes.airspeed_mps.size()),
-      block_width_(block_width(n_pitch_, n_airspeed_)) {
+      block_width_(block_width(n_pitch_, n_airspeed_)),
+      grid_(axes.grid) {
   namespace r = static_records;
   group_ = create_group(file, "static");
+  set_attribute(group_.id(), kStaticOutput, grid_ ? "grid" : "boundary");
   design_ = create_coordinate<std::int32_t>(group_.id(), r::kDesign, indices(n_designs_));
   Handle pitch = create_coordinate<double>(group_.id(), r::kPitch, axes.pitch_deg);
   Handle airspeed = create_coordinate<double>(group_.id(), r::kAirspeed, axes.airspeed_mps);
+  if (grid_) create_grid(pitch.id(), airspeed.id());
+  v_min_ = create_variable<double>(group_.id(), r::kVMin, {design_.id(), pitch.id()});
+  v_max_ = create_variable<double>(group_.id(), r::kVMax, {design_.id(), pitch.id()});
+  intervals_ = create_variable<std::int32_t>(group_.id(), r::kIntervals, {design_.id(), pitch.id()});
+}
 
+void StaticGroup::create_grid(hid_t pitch, hid_t airspeed) {
   DatasetOptions options;
   options.chunk_dims = {1, std::max<hsize_t>(n_pitch_, 1), block_width_};
   options.deflate_level = kDeflateLevel;
   const auto grid_variable = [&](const auto& variable) {
-    return create_variable(group_.id(), variable, {design_.id(), pitch.id(), airspeed.id()}, options);
+    return create_variable(group_.id(), variable, {design_.id(), pitch, airspeed}, options);
   };
   trimmed_ = grid_variable(kTrimmed);
   status_ = grid_variable(kStatus);
   for (std::size_t i = 0; i < kFloatGrid.size(); ++i) float_grid_[i] = grid_variable(kFloatGrid[i]);
   iterations_ = grid_variable(kIterations);
   roots_ = grid_variable(kRoots);
-
-  v_min_ = create_variable<double>(group_.id(), r::kVMin, {design_.id(), pitch.id()});
-  v_max_ = create_variable<double>(group_.id(), r::kVMax, {design_.id(), pitch.id()});
-  intervals_ = create_variable<std::int32_t>(group_.id(), r::kIntervals, {design_.id(), pitch.id()});
 }
 
 std::optional<EncodedBlock> StaticGroup::add_column(Column column) {
+  if (!grid_) return std::nullopt;  // a boundary-only run stores no grid
   const std::size_t index = column.airspeed_index / block_width_;
   const std::size_t first = index * block_width_;
   const std::size_t width = std::min(block_width_, n_airspeed_ - first);

@@ -24,6 +24,10 @@ namespace tailsweep::outputs::internal {
 /// Number of [design, pitch, airspeed] variables.
 constexpr std::size_t kGridVariables = 10;
 
+/// The attribute of /static naming what it holds: "grid" (the grid and the
+/// envelope) or "boundary" (a boundary-only run: the envelope alone).
+inline constexpr const char* kStaticOutput = "static_output";
+
 /// One column of the static grid: every pitch at one design and airspeed.
 struct Column {
   std::size_t design;
@@ -46,12 +50,14 @@ void validate_static_axes(const StaticAxes& axes);
 class StaticGroup {
  public:
   /// Creates /static under `file` for `n_designs` designs over the
-  /// (validated, non-empty) `axes`: coordinates, grid variables and the
-  /// envelope variables v_min, v_max (m/s) and intervals.
+  /// (validated, non-empty) `axes`: coordinates, grid variables (unless
+  /// axes.grid is false) and the envelope variables v_min, v_max (m/s) and
+  /// intervals; the attribute static_output says which ("grid" or "boundary").
   StaticGroup(hid_t file, std::size_t n_designs, const StaticAxes& axes);
 
   /// Worker side, thread-safe: files the column into its block; returns the
-  /// block, encoded here on the calling thread, once it is complete.
+  /// block, encoded here on the calling thread, once it is complete (never
+  /// without a grid: the column is dropped).
   std::optional<EncodedBlock> add_column(Column column);
   /// Writer side: stores the encoded chunks of a block.
   void write_block(const EncodedBlock& block);
@@ -70,6 +76,8 @@ class StaticGroup {
   /// airspeed] variable, k < kGridVariables.
   template <class Fn>
   void for_each_grid_variable(Fn&& fn);
+  /// The [design, pitch, airspeed] variables over the coordinates given.
+  void create_grid(hid_t pitch, hid_t airspeed);
 
   /// Columns of one design and airspeed block, gathered until complete;
   /// points are [pitch][column in block].
@@ -83,6 +91,7 @@ class StaticGroup {
   std::size_t n_pitch_;
   std::size_t n_airspeed_;
   std::size_t block_width_;
+  bool grid_;  // the grid variables exist
   std::mutex blocks_mutex_;                                        // guards pending_
   std::map<std::pair<std::size_t, std::size_t>, Block> pending_;  // (design, block index)
 

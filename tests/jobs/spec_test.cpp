@@ -307,6 +307,32 @@ TEST(Spec, BoundsTrimSampleCountsBeforeAnyJobAllocates) {
       << rejection(j);
 }
 
+TEST(Spec, BoundaryOnlyIsABooleanThatNeedsTheStaticAxes) {
+  Json j = minimal();
+  EXPECT_FALSE(parse_spec(j).boundary_only);
+  EXPECT_TRUE(parse_spec(j).trim.no_trim_residual);
+  j["boundary_only"] = true;
+  const Spec s = parse_spec(j);
+  EXPECT_TRUE(s.boundary_only);
+  EXPECT_FALSE(s.trim.no_trim_residual);  // no grid stores the residuals
+  EXPECT_EQ(s.point_count(), 12u);        // the search grid is still classified
+  j["boundary_only"] = "yes";
+  EXPECT_NE(rejection(j).find("boundary_only: \"yes\": must be true or false"), std::string::npos) << rejection(j);
+  const Json transitions_only = Json::parse(R"({"transitions": {"objective": "hover_climb"}, "boundary_only": true})");
+  EXPECT_NE(rejection(transitions_only).find("boundary_only: true needs the static axes: give axes.airspeed"),
+            std::string::npos)
+      << rejection(transitions_only);
+}
+
+TEST(Spec, StaticTimeLimitIsChecked) {
+  Json j = minimal();
+  EXPECT_EQ(parse_spec(j).trim.time_limit_s, 600);
+  j["trim"] = {{"time_limit", 2.5}};
+  EXPECT_EQ(parse_spec(j).trim.time_limit_s, 2.5);
+  j["trim"] = {{"time_limit", 0}};
+  EXPECT_NE(rejection(j).find("trim.time_limit = 0 s: must be in (0, 1e6]"), std::string::npos) << rejection(j);
+}
+
 TEST(Spec, LoadRefusesDuplicateKeysInTheFile) {
   const auto path = std::filesystem::temp_directory_path() / ("tailsweep_spec_dup_" + std::to_string(::getpid()) + ".json");
   {

@@ -37,6 +37,26 @@ set_tests_properties(tools.python_reads_engine_file tools.compare_envelopes_find
 set_tests_properties(tools.compare_envelopes_finds_a_file_equal_to_itself PROPERTIES
                      PASS_REGULAR_EXPRESSION "classified differently: 0 ")
 
+# A boundary-only run of the same grid: the corridor without the grid
+# variables, the same intervals as the full run, read by info and Python.
+set(_boundary ${CMAKE_CURRENT_BINARY_DIR}/small-boundary.h5)
+add_test(NAME tools.boundary_only_run_writes_the_corridor
+         COMMAND tailsweep run ${_data}/small-boundary.json -o ${_boundary} --overwrite --threads 2 -q)
+set_tests_properties(tools.boundary_only_run_writes_the_corridor PROPERTIES FIXTURES_SETUP tools_boundary_file)
+add_test(NAME tools.boundary_only_run_finds_the_grid_runs_corridor
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_corridors.py ${_out} ${_boundary})
+add_test(NAME tools.python_reads_boundary_only_file
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep>
+                 ${_boundary})
+add_test(NAME tools.info_summarises_a_boundary_only_file COMMAND tailsweep info ${_boundary})
+set_tests_properties(tools.info_summarises_a_boundary_only_file PROPERTIES PASS_REGULAR_EXPRESSION
+                     "complete.*static: boundary only, 2 design\\(s\\) x 23 pitch rows searched at 27 airspeeds")
+set_tests_properties(tools.info_summarises_a_boundary_only_file PROPERTIES FAIL_REGULAR_EXPRESSION "not in this file")
+set_tests_properties(tools.boundary_only_run_finds_the_grid_runs_corridor PROPERTIES
+                     FIXTURES_REQUIRED "tools_small_file;tools_boundary_file" PASS_REGULAR_EXPRESSION "\n0 difference\\(s\\)")
+set_tests_properties(tools.python_reads_boundary_only_file tools.info_summarises_a_boundary_only_file PROPERTIES
+                     FIXTURES_REQUIRED tools_boundary_file)
+
 # The conceptual study end to end: one-at-a-time designs, transitions, figure.
 set(_examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
 file(MAKE_DIRECTORY ${_examples})  # an explicit -o never creates its folder
@@ -106,6 +126,8 @@ set_tests_properties(tools.disk_full_is_one_line_and_resumable PROPERTIES TIMEOU
 # Every example's file (written above) and the small envelope, for the
 # figures, report and export tests.
 set(tools_small-envelope_h5 ${_out})
+set(tools_small-boundary_h5 ${_boundary})
+set(tools_small-boundary_fixture tools_boundary_file)
 set(tools_conceptual-study_h5 ${_concept})
 set(tools_static-vs-dynamic_h5 ${_svd})
 foreach(_example paper-envelope paper-forward paper-backward paper-hover)
@@ -125,14 +147,15 @@ set(_forward fig17-forward-J1 fig19-forward-J2 fig20-forward-J3 fig17-19-20-forw
 set(_backward fig21-backward-J1 fig22-backward-J2 fig23-backward-J3 fig21-23-backward-J1-J3)
 set(_figures_small-envelope ${_model} fig07-envelope fig07-envelopes-by-design)
 set(_figures_paper-envelope ${_model} fig07-envelope)
+set(_figures_small-boundary ${_model} fig07-envelope fig07-envelopes-by-design)
 set(_figures_paper-forward ${_model} ${_forward} fig18-initial-states)
 set(_figures_paper-backward ${_model} ${_backward})
 set(_figures_paper-hover ${_model} fig14-hover-states fig15-hover-climbs fig16-forward-flight)
 set(_figures_conceptual-study ${_model} fig17-forward-J1 fig24-conceptual)
 set(_figures_static-vs-dynamic ${_model} fig07-envelope ${_forward} fig18-initial-states ${_backward}
     fig25-static-dynamic)
-foreach(_example small-envelope paper-envelope paper-forward paper-backward paper-hover conceptual-study
-                 static-vs-dynamic)
+foreach(_example small-envelope small-boundary paper-envelope paper-forward paper-backward paper-hover
+                 conceptual-study static-vs-dynamic)
   add_test(NAME tools.figures_of_${_example}
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py $<TARGET_FILE:tailsweep>
                    ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/figures-${_example} ${_figures_${_example}})
@@ -194,7 +217,8 @@ set_tests_properties(tools.schema_lists_every_group PROPERTIES
 add_test(NAME tools.python_tools_read_schema_variables
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_reads.py $<TARGET_FILE:tailsweep>
                  ${PROJECT_SOURCE_DIR}/tools/tailsweep_figures.py ${PROJECT_SOURCE_DIR}/tools/tailsweep_report.py
-                 ${PROJECT_SOURCE_DIR}/tools/tailsweep_export.py ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py)
+                 ${PROJECT_SOURCE_DIR}/tools/tailsweep_export.py ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py
+                 ${PROJECT_SOURCE_DIR}/tools/tailsweep_io.py)
 set_tests_properties(tools.python_tools_read_schema_variables PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")
 
 # tailsweep as an installed package: install to a temporary prefix, build a

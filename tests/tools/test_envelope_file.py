@@ -52,6 +52,23 @@ def schema_variables(group, dims=None, coordinate=False):
             and (dims is None or tuple(v["dims"]) == tuple(dims))}
 
 
+def boundary_only():
+    """Whether the file is a boundary-only run's: /static holds the envelope
+    without the grid variables (the schema's "grid": true ones)."""
+    with h5py.File(PATH, "r") as f:
+        return "static" in f and text(f["static"].attrs.get("static_output", "")) == "boundary"
+
+
+def needs_grid(test):
+    """Skips `test` (a method) on a boundary-only file, which has no grid."""
+    def run(self):
+        if boundary_only():
+            self.skipTest("a boundary-only file: no [design, pitch, airspeed] grid")
+        return test(self)
+    run.__name__, run.__doc__ = test.__name__, test.__doc__
+    return run
+
+
 def flags(group, name):
     return next(v["flag_meanings"] for v in SCHEMA[group] if v["name"] == name)
 
@@ -189,6 +206,15 @@ class Hdf5Layout(unittest.TestCase):
                     one_slab = len(shape) >= 2 and chunks[1:] == shape[1:]
                     if chunks != shape and not one_slab:
                         self.assertGreaterEqual(chunk_bytes, 10 << 10)
+
+    def test_static_output_says_whether_the_grid_is_there(self):
+        if "static" not in self.file:
+            self.skipTest("no /static")
+        static = self.file["static"]
+        output = text(static.attrs["static_output"])
+        self.assertIn(output, ("grid", "boundary"))
+        grid = [v["name"] for v in load_schema(sys.argv[1])["static"] if v["grid"]]
+        self.assertEqual([n for n in grid if n in static], grid if output == "grid" else [])
 
     def test_groups_hold_exactly_the_schema_variables_in_its_order(self):
         for group in variable_groups(self.file):
@@ -371,6 +397,7 @@ class XarrayAccess(unittest.TestCase):
                     self.assertIn("long_name", ds[name].attrs)
             np.testing.assert_array_equal(ds["boundary_point"].values, np.arange(ds.dims["boundary_point"]))
 
+    @needs_grid
     def test_float_variables_are_nan_where_no_trim_was_run(self):
         with open_group("static") as ds, open_group("static", mask_and_scale=False) as raw:
             not_run = raw["status"].values == 0
@@ -386,6 +413,7 @@ class XarrayAccess(unittest.TestCase):
             self.assertTrue(np.all(np.isnan(ds["v_min"].values[no_trim_row])))
             self.assertTrue(np.all(np.isnan(ds["v_max"].values[no_trim_row])))
 
+    @needs_grid
     def test_status_flags_decode_to_their_meanings(self):
         with open_group("static", mask_and_scale=False) as raw:
             status = raw["status"]
@@ -397,6 +425,7 @@ class XarrayAccess(unittest.TestCase):
             decoded = np.asarray(meanings)[np.searchsorted(values, status.values)]
             np.testing.assert_array_equal(decoded == "trimmed", raw["trimmed"].values == 1)
 
+    @needs_grid
     def test_static_grid_converts_to_a_dataframe(self):
         with open_group("static") as ds:
             grid = ds.drop_dims(list(RAGGED)).to_dataframe()
@@ -479,7 +508,7 @@ class XarrayAccess(unittest.TestCase):
         # No _FillValue on status: 0 is the flag not_run, and a _FillValue
         # makes xarray decode the int8 flags to float with NaN.
         for group in ("static", "transitions"):
-            if group not in h5py.File(PATH, "r"):
+            if group not in h5py.File(PATH, "r") or (group == "static" and boundary_only()):
                 continue
             with self.subTest(group=group), open_group(group) as ds:
                 self.assertNotIn("_FillValue", ds["status"].encoding)
@@ -514,6 +543,8 @@ def main():
         sys.exit(f"usage: {sys.argv[0]} TAILSWEEP FILE.h5 [unittest arguments]")
     SCHEMA = load_schema(sys.argv[1])
     PATH = sys.argv[2]
+    if boundary_only():  # the file holds the schema's /static without its grid variables
+        SCHEMA["static"] = [v for v in SCHEMA["static"] if not v["grid"]]
     unittest.main(argv=[sys.argv[0]] + sys.argv[3:], verbosity=2)
 
 

@@ -57,7 +57,10 @@ void print_info(const std::string& path, const outputs::FileInfo& f) {
   std::cout << "  groups:";
   for (const auto& g : f.groups) std::cout << " /" << g;
   std::cout << "\n";
-  if (f.pitches) {
+  if (f.pitches && f.boundary_only) {
+    std::cout << "  static: boundary only, " << f.designs << " design(s) x " << f.pitches
+              << " pitch rows searched at " << f.airspeeds << " airspeeds (no grid variables)\n";
+  } else if (f.pitches) {
     std::cout << "  static: " << f.designs << " design(s) x " << f.pitches << " pitch x " << f.airspeeds
               << " airspeed;";
     print_counts(f.trim_counts);

@@ -7,7 +7,7 @@ from matplotlib.colors import ListedColormap
 from .common import ALPHA_OUT_MIN_AIRSPEED, Skip, figure, label, save
 
 STATUS_COLOURS = {"not_run": "#ffffff", "trimmed": "#9ecae1", "no_trim": "#d9d9d9", "undecided": "#bcbddc",
-                  "error": "#e34a33"}
+                  "error": "#e34a33", "time_limit": "#fdae6b"}
 BOUNDARY_COLOUR = "tab:orange"
 MAPPED = (("thrust", "thrust T", "viridis", False), ("elevon", "elevon δe", "coolwarm", True),
           ("alpha_out", "free-stream angle of attack α_out", "plasma", False))
@@ -52,10 +52,28 @@ def limits(coordinate):
     return min(coordinate) - step, max(coordinate) + step
 
 
+def boundary_only_envelope(sweep, s, out, name, design):
+    """Fig. 7 of a boundary-only file: the corridor's rings alone (no grid)."""
+    bv, bp = corridor(s, design)
+    fig = figure(figsize=(8, 7))
+    ax = fig.add_subplot()
+    ax.plot(bv, bp, color=BOUNDARY_COLOUR, lw=1.5, label="static boundary")
+    V, P = s["airspeed"].values, s["pitch"].values
+    ax.set(xlim=limits(V), ylim=limits(P), xlabel=label(sweep, "static", "airspeed", "airspeed V"),
+           ylabel=label(sweep, "static", "pitch", "pitch θ"))
+    ax.set_title(f"trimmable corridor, {s.sizes['pitch']} pitch rows (boundary-only run)")
+    ax.legend(loc="lower left")
+    fig.suptitle(f"Static relationship between pitch angle and airspeed (the paper's Fig. 7)\n"
+                 f"design {design}: {design_text(sweep, design)}")
+    return save(fig, out, name)
+
+
 def envelope(sweep, out, name, design=0):
     """Fig. 7 for one design: status of every point, corridor, three maps."""
     sweep.need("static")
     s = sweep.group("static")
+    if "status" not in s and str(s.attrs.get("static_output", "grid")) == "boundary":
+        return boundary_only_envelope(sweep, s, out, name, design)
     V, P = s["airspeed"].values, s["pitch"].values
     status = s["status"]
     values = np.atleast_1d(status.attrs["flag_values"]).astype(int)
@@ -109,9 +127,9 @@ def envelopes(sweep, out, name):
     ax = fig.add_subplot()
     for d in range(n):
         bv, bp = corridor(s, d)
-        count = int((s["trimmed"].values[d] == 1).sum())
+        count = f" ({int((s['trimmed'].values[d] == 1).sum())} trimmed)" if "trimmed" in s else ""
         ax.plot(bv, bp, color=f"C{d % 10}", lw=1.6, ls=("-", "--", ":", "-.")[d // 10 % 4],
-                label=f"design {d}: {design_text(sweep, d)} ({count} trimmed)")
+                label=f"design {d}: {design_text(sweep, d)}{count}")
     V, P = s["airspeed"].values, s["pitch"].values
     ax.set(xlim=limits(V), ylim=limits(P), xlabel=label(sweep, "static", "airspeed", "airspeed V"),
            ylabel=label(sweep, "static", "pitch", "pitch θ"))

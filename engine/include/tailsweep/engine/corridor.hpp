@@ -36,7 +36,9 @@ double interval_end(const model::Vehicle& v, const TrimOptions& options, double 
 /// airspeeds `airspeed_mps`: each run of trimmed
 /// airspeeds, its ends refined by interval_end towards the neighbouring
 /// untrimmed airspeeds; a run that reaches the first or last airspeed ends
-/// there (the corridor is clipped to the airspeed axis).
+/// there (the corridor is clipped to the airspeed axis). Runs whose ends
+/// meet within kCorridorTolerance (an untrimmed grid point that the
+/// branches on both sides reach) are one interval.
 std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimOptions& options, double pitch_rad,
                                             std::span<const double> airspeed_mps,
                                             std::span<const std::uint8_t> trimmed,

@@ -22,6 +22,8 @@ enum class TrimStatus : std::int8_t {
                    ///< paper: the best residual found exceeds no_trim_threshold
   kUndecided = 3,  ///< paper only: every retry ended between the two thresholds
   kError = 4,      ///< numerical failure (NaN) or exception
+  kTimeLimit = 5,  ///< not decided: the static job reached trim.time_limit before this
+                   ///< point (the points decided before it are the full run's answers)
 };
 
 /// Global search used by a trim.
@@ -35,7 +37,8 @@ enum class TrimMethod : std::uint8_t {
 
 template <>
 struct tailsweep::EnumNames<tailsweep::engine::TrimStatus> {
-  static constexpr std::array<std::string_view, 5> names{"not_run", "trimmed", "no_trim", "undecided", "error"};
+  static constexpr std::array<std::string_view, 6> names{"not_run", "trimmed", "no_trim", "undecided", "error",
+                                                        "time_limit"};
 };
 template <>
 struct tailsweep::EnumNames<tailsweep::engine::TrimMethod> {
@@ -61,10 +64,19 @@ struct TrimOptions {
   int curve_thrust_samples = 9;      ///< throttle samples bracketing its roots, [3, 129]
   double curve_tolerance = 1e-2;     ///< alpha cells are halved until pitch (rad), elevon (rad)
                                      ///< and throttle are linear within this, (0, 0.1]
+  /// fast: minimise J at every no-trim point for its `residual`; false (a
+  /// boundary-only run, which stores no grid): only at pitches within
+  /// 0.05 rad of the pitches the feasible curve reaches (where a trim the
+  /// trace missed may hide); elsewhere the point is no_trim, residual NaN.
+  bool no_trim_residual = true;
   // paper method
   int paper_max_evaluations = 4000;  ///< residual evaluations per global search
   int paper_population = 200;        ///< evolution-strategy population, 0: NLopt's default
   std::uint64_t seed = 1;            ///< spec seed; per-point seeds derive from it
+  /// Wall time of one trim_airspeed_column call (a static job), s, in
+  /// (0, 1e6]: checked before each pitch; the pitches not started by then
+  /// get status time_limit (a point in progress finishes).
+  double time_limit_s = 600;
 
   /// Empty if valid, else a message naming the first violated constraint.
   std::string validate() const;
@@ -111,7 +123,8 @@ void trim_residual_jacobian(const model::Vehicle& v, double airspeed_mps, double
 /// point, used only to derive per-point random seeds. Never throws for an
 /// expected outcome; each point carries its status. The stored root is the
 /// one with the smallest |alpha_out| that the method finds (attached flow);
-/// `fast` finds every root.
+/// `fast` finds every root. Once `options.time_limit_s` has passed, the
+/// remaining pitches get status kTimeLimit (NaN values, 0 roots).
 std::vector<TrimPoint> trim_airspeed_column(const model::Vehicle& v, double airspeed_mps,
                                             std::span<const double> pitch_rad,
                                             const TrimOptions& options,

@@ -33,6 +33,11 @@ struct Spec {
   std::vector<double> pitch_rad;        ///< static grid, strictly increasing (empty: none)
   DesignTable designs;                  ///< from the spec's design generator
   engine::TrimOptions trim;
+  /// The corridor alone: the static jobs classify the grid's points to find
+  /// each pitch row's intervals, whose ends are then solved exactly; the
+  /// file holds /static's envelope variables and no [design, pitch,
+  /// airspeed] variables.
+  bool boundary_only = false;
   std::vector<TransitionCaseSpec> transitions;  ///< cases run for every design
   nlohmann::ordered_json source;        ///< the spec as written (provenance)
 

@@ -15,7 +15,8 @@ struct FileInfo {
   std::vector<std::string> groups;                      ///< in creation order
   std::size_t designs = 0, pitches = 0, airspeeds = 0;  ///< static grid (0 without one)
   std::size_t cases = 0, samples = 0;                   ///< transition cases, trajectory samples
-  std::map<std::string, std::int64_t> trim_counts;      ///< static points by status
+  bool boundary_only = false;                           ///< /static holds the envelope without the grid
+  std::map<std::string, std::int64_t> trim_counts;      ///< static points by status (none when boundary_only)
   std::map<std::string, std::int64_t> case_counts;      ///< transition cases by status
   std::map<std::string, std::string> provenance;        ///< scalar provenance entries, as text
   std::vector<std::string> missing;                     ///< variables of this build's schema the file's groups lack

@@ -44,6 +44,9 @@ struct VariableSchema {
   std::optional<double> fill;    ///< _FillValue; none where 0 is a value
   std::string_view sample_dimension;  ///< CF ragged-array count variables only
   bool coordinate;               ///< a dimension scale
+  /// A [design, pitch, airspeed] variable of /static: absent from the files
+  /// of boundary-only runs (/static :static_output "boundary").
+  bool grid;
 };
 
 /// Every variable of the result groups /designs, /static, /transitions,

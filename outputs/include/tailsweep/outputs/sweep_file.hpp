@@ -36,6 +36,10 @@ struct DesignTable {
 struct StaticAxes {
   std::vector<double> pitch_deg;      ///< strictly monotonic
   std::vector<double> airspeed_mps;   ///< strictly monotonic
+  /// false: a boundary-only run (/static :static_output "boundary"): the
+  /// envelope variables without the [design, pitch, airspeed] grid, whose
+  /// columns the writer then takes and drops.
+  bool grid = true;
 };
 
 /// Transition cases of the sweep (groups /transitions, /trajectories,
