@@ -26,6 +26,9 @@ constexpr double kProbe = 1e-4;
 constexpr int kProbeAlphaSamples = 17;
 constexpr int kProbeThrustSamples = 5;
 constexpr double kProbeTolerance = 0.05;  // rad
+// rad: the probe's trace locates folds this coarsely; its seeds are polished
+// by Newton all the same, which decides.
+constexpr double kProbeMinCell = 1e-2;
 constexpr int kRestarts = 8;         // branches followed past one another's ends
 constexpr int kBranchIterations = 15;  // damped-Newton iterations per step along a branch
 
@@ -123,6 +126,7 @@ double interval_end(const model::Vehicle& v, const TrimOptions& options, double 
   probe_options.curve_alpha_samples = std::min(o.curve_alpha_samples, kProbeAlphaSamples);
   probe_options.curve_thrust_samples = std::min(o.curve_thrust_samples, kProbeThrustSamples);
   probe_options.curve_tolerance = std::max(o.curve_tolerance, kProbeTolerance);
+  probe_options.curve_min_cell = std::max(o.curve_min_cell, kProbeMinCell);
   const TrimBox box = internal::trim_box(o);
   const double direction = outside > inside ? 1.0 : -1.0;
   TrimVariables x = root;

@@ -38,6 +38,8 @@ std::string TrimOptions::validate() const {
     e << "trim.curve_thrust_samples = " << curve_thrust_samples << ": must be in [3, 129]";
   else if (!(curve_tolerance > 0 && curve_tolerance <= 0.1))
     e << "trim.curve_tolerance = " << curve_tolerance << ": must be in (0, 0.1]";
+  else if (!(curve_min_cell > 0 && curve_min_cell <= 0.01))
+    e << "trim.curve_min_cell = " << curve_min_cell << " rad: must be in (0, 0.01]";
   else if (paper_max_evaluations < 100 || paper_max_evaluations > 10000000)
     e << "trim.paper_max_evaluations = " << paper_max_evaluations << ": must be in [100, 10000000]";
   else if (paper_population < 0 || paper_population > 100000)

@@ -15,7 +15,6 @@ namespace {
 
 constexpr int kMaxRoots = 8;           // roots in s at one alpha_out (the model has at most 3)
 constexpr int kMaxThrustSamples = 129;  // TrimOptions::validate bounds curve_thrust_samples
-constexpr double kMinCell = 1e-6;      // rad: alpha cells are not halved below this
 constexpr double kElevonMargin = 0.05;  // rad: seeds just beyond the bound still polish onto it
 constexpr double kDegenerate = 1e-9;    // rad: pitch match of a V = 0 (point) segment
 constexpr double kExtremumWidth = 1e-7;  // throttle: an extremum of E in s is located to this
@@ -201,7 +200,7 @@ bool exit_point(const model::Vehicle& v, double V, double s, double alpha_a, dou
 }
 
 /// Segments of an accepted cell. Where the number of roots differs (a cell
-/// of kMinCell across a fold or a throttle-bound exit), each root of the
+/// of TrimOptions::curve_min_cell across a fold or a throttle-bound exit), each root of the
 /// side with fewer is joined to the nearest in s of the other side, the
 /// rest of that side are joined in pairs (the turn of a fold), and a root
 /// left over runs to where the curve crosses the nearer throttle bound.
@@ -293,7 +292,7 @@ TrimCurve trace_trim_curve(const model::Vehicle& v, double airspeed, const TrimO
       const Cell cell = stack.back();
       stack.pop_back();
       const double width = cell.b.alpha - cell.a.alpha;
-      if (width <= kMinCell) {
+      if (width <= o.curve_min_cell) {
         emit(v, airspeed, cell.a, cell.b, c.segments);
         continue;
       }

@@ -42,7 +42,7 @@ struct TrimCurve {
 /// cells halved until pitch, elevon and throttle are linear within
 /// `curve_tolerance` and the number of roots and the sign of dpitch/dalpha
 /// agree at both ends; folds, throttle-bound exits and pitch extrema are
-/// so localised to kMinCell.
+/// so localised to `curve_min_cell`.
 TrimCurve trace_trim_curve(const model::Vehicle& v, double airspeed, const TrimOptions& o);
 
 /// Seeds (alpha_out, elevon, throttle) where the curve crosses `pitch`

@@ -64,6 +64,7 @@ struct TrimOptions {
   int curve_thrust_samples = 9;      ///< throttle samples bracketing its roots, [3, 129]
   double curve_tolerance = 1e-2;     ///< alpha cells are halved until pitch (rad), elevon (rad)
                                      ///< and throttle are linear within this, (0, 0.1]
+  double curve_min_cell = 1e-6;      ///< rad: folds and bound exits are located to this, (0, 0.01]
   /// fast: minimise J at every no-trim point for its `residual`; false (a
   /// boundary-only run, which stores no grid): only at pitches within
   /// 0.05 rad of the pitches the feasible curve reaches (where a trim the
