@@ -147,9 +147,10 @@ TEST(Journal, ADamagedRecordIsDroppedAndCountedAndTheRecordsAfterItKept) {
 }
 
 TEST(Journal, AValidChecksumOverAnOutOfRangeValueIsDroppedNotTrusted) {
-  // Status bytes -1, 127 and 5 once indexed arrays out of bounds or gave
-  // wrong counts: each is refused as damaged.
-  for (const unsigned char status : {0xffu, 0x7fu, 0x05u}) {
+  // Status bytes -1, 127 and the first past the last status once indexed
+  // arrays out of bounds or gave wrong counts: each is refused as damaged.
+  constexpr auto past_last = static_cast<unsigned char>(enum_count<engine::TrimStatus>);
+  for (const unsigned char status : {static_cast<unsigned char>(0xffu), static_cast<unsigned char>(0x7fu), past_last}) {
     SCOPED_TRACE(static_cast<int>(status));
     const fs::path p = journal_file();
     std::uint64_t start = 0;

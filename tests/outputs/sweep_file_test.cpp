@@ -181,9 +181,9 @@ TEST(SweepWriter, StoresFillValuesAsHdf5FillAndAsFillValueAttributeOfTheSameType
     EXPECT_FALSE(has_attribute(dataset.id(), "_FillValue")) << name;
   }
   Handle status = open_dataset(group.id(), "status");
-  EXPECT_EQ(read_attribute<int>(status.id(), "flag_values"), (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(read_attribute<int>(status.id(), "flag_values"), (std::vector<int>{0, 1, 2, 3, 4, 5}));
   EXPECT_EQ(read_string_attribute(status.id(), "flag_meanings"),
-            "not_run trimmed no_trim undecided error");
+            "not_run trimmed no_trim undecided error time_limit");
 }
 
 TEST(SweepWriter, AttachesADimensionScaleToEveryAxisOfEveryVariable) {
