@@ -8,7 +8,7 @@ TAILSWEEP_CMAKE_ARGS="${TAILSWEEP_CMAKE_ARGS:-} -DTAILSWEEP_WERROR=ON" bash "$ro
 build="${TAILSWEEP_BUILD_DIR:-$root/build}"
 ctest --test-dir "$build" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure
 # ASan+UBSan unit tests, TSan runner and journal tests, libFuzzer on the
-# parsers: opt-in until the whole stage is known to fit CI's time.
+# parsers (CI sets it: .ci/run).
 if [ "${TAILSWEEP_SANITIZERS:-0}" != 0 ]; then
   TAILSWEEP_BUILD_DIR="$build" bash "$root/scripts/sanitizers.sh"
 fi
