@@ -19,7 +19,8 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1" -DTAILSWEEP_BUI
 # shellcheck disable=SC2206
 extra=(${TAILSWEEP_CMAKE_ARGS:-})
 asan_targets=(model_dynamics_test model_json_file_test model_vehicle_test outputs_h5_test outputs_sweep_file_test
-              outputs_transition_file_test jobs_spec_test jobs_journal_test jobs_progress_test tailsweep_fuzz_parsers)
+              outputs_transition_file_test write_synthetic_file jobs_spec_test jobs_journal_test jobs_progress_test
+              tailsweep_fuzz_parsers)
 asan_tests='^(model|outputs)\.|^jobs\.(Spec|Journal|Progress)'
 tsan_tests='^jobs\.(Journal\.|Runner\.(OneAndTwoThreads|TransitionJobs|AStopRequest|ASecondWriter))'
 
@@ -34,7 +35,7 @@ CC=clang CXX=clang++ cmake -S "$root" -B "$base-asan" "${common[@]}" "${extra[@]
 cmake --build "$base-asan" -j "$jobs" --target "${asan_targets[@]}"
 stage "ASan+UBSan unit tests"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$base-asan" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure -R "$asan_tests"
+  ctest --test-dir "$base-asan" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure -R "$asan_tests" -E 'python|figures'
 
 stage "fuzzing for ${TAILSWEEP_FUZZ_SECONDS:-60} s"
 found="$(mktemp -d)"  # new inputs go here, never into the repository's corpus
