@@ -26,6 +26,9 @@ constexpr double kProbe = 1e-4;
 constexpr int kProbeAlphaSamples = 17;
 constexpr int kProbeThrustSamples = 5;
 constexpr double kProbeTolerance = 0.05;  // rad
+// rad: the probe's trace locates folds this coarsely; its seeds are polished
+// by Newton all the same, which decides.
+constexpr double kProbeMinCell = 1e-2;
 constexpr int kRestarts = 8;         // branches followed past one another's ends
 constexpr int kBranchIterations = 15;  // damped-Newton iterations per step along a branch
 constexpr double kOnBound = 1e-9;      // share of a variable's range within which it sits on a bound
@@ -132,6 +135,7 @@ EndPoint interval_end_point(const model::Vehicle& v, const TrimOptions& options,
   probe_options.curve_alpha_samples = std::min(o.curve_alpha_samples, kProbeAlphaSamples);
   probe_options.curve_thrust_samples = std::min(o.curve_thrust_samples, kProbeThrustSamples);
   probe_options.curve_tolerance = std::max(o.curve_tolerance, kProbeTolerance);
+  probe_options.curve_min_cell = std::max(o.curve_min_cell, kProbeMinCell);
   const TrimBox box = internal::trim_box(o);
   const double direction = outside > inside ? 1.0 : -1.0;
   TrimVariables x = root;
@@ -177,8 +181,15 @@ std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimO
       e.hi = interval_end_point(v, options, pitch_rad, airspeed_mps[b], roots[b], airspeed_mps[b + 1]);
       i.hi = e.hi->airspeed;
     }
-    out.push_back(i);
-    if (ends) ends->push_back(e);
+    // A grid point classified no trim that does trim (its neighbours' ends
+    // both reach it): one interval, not two meeting there.
+    if (!out.empty() && i.lo - out.back().hi <= kCorridorTolerance) {
+      out.back().hi = i.hi;
+      if (ends) ends->back().hi = e.hi;
+    } else {
+      out.push_back(i);
+      if (ends) ends->push_back(e);
+    }
     a = b + 1;
   }
   return out;

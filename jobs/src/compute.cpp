@@ -48,9 +48,14 @@ JournalColumn compute_column(const Spec& spec, const JobList& jobs, const std::v
   try {
     out.points = engine::trim_airspeed_column(vehicles[row.design], spec.airspeed_mps[row.airspeed], spec.pitch_rad,
                                               spec.trim, static_cast<std::uint64_t>(k) * n_pitch);
-    const auto errors = std::count_if(out.points.begin(), out.points.end(),
-                                      [](const engine::TrimPoint& p) { return p.status == engine::TrimStatus::kError; });
-    if (errors > 0) out.message = where + std::to_string(errors) + " point(s) with a non-finite residual";
+    const auto count = [&](engine::TrimStatus s) {
+      return std::count_if(out.points.begin(), out.points.end(), [s](const engine::TrimPoint& p) { return p.status == s; });
+    };
+    if (const auto errors = count(engine::TrimStatus::kError); errors > 0)
+      out.message = where + std::to_string(errors) + " point(s) with a non-finite residual";
+    else if (const auto late = count(engine::TrimStatus::kTimeLimit); late > 0)
+      out.message = where + "trim.time_limit (" + std::to_string(spec.trim.time_limit_s) + " s) reached, " +
+                    std::to_string(late) + " pitch(es) not decided (status time_limit); no envelope for the design";
   } catch (const std::exception& e) {
     out.points = failed_column(n_pitch);
     out.message = where + e.what();

@@ -11,12 +11,12 @@
 
 namespace tailsweep::jobs::internal {
 
-static_assert(sizeof(engine::TrimOptions) == 96,
+static_assert(sizeof(engine::TrimOptions) == 120,
               "TrimOptions changed: list the new field in visit_identity (identity_fields.hpp), then update this size");
 static_assert(sizeof(engine::ObjectiveWeights) == 96,
               "ObjectiveWeights changed: list the new field in visit_identity (identity_fields.hpp), then update "
               "this size");
-static_assert(sizeof(engine::TransitionOptions) == 424,
+static_assert(sizeof(engine::TransitionOptions) == 448,
               "TransitionOptions changed: list the new field in visit_identity (identity_fields.hpp), then update "
               "this size");
 static_assert(sizeof(model::Vehicle) == 27 * sizeof(double),
@@ -36,9 +36,12 @@ void visit_identity(const engine::TrimOptions& o, Visitor&& v) {
   v("trim.curve_alpha_samples", o.curve_alpha_samples);
   v("trim.curve_thrust_samples", o.curve_thrust_samples);
   v("trim.curve_tolerance", o.curve_tolerance);
+  v("trim.curve_min_cell", o.curve_min_cell);
+  v("trim.no_trim_residual", o.no_trim_residual);
   v("trim.paper_max_evaluations", o.paper_max_evaluations);
   v("trim.paper_population", o.paper_population);
   v("trim.seed", o.seed);
+  // time_limit_s left out: a wall-time limit, not an input of the result.
 }
 
 template <class Visitor>

@@ -65,7 +65,7 @@ std::uint64_t estimated_output_bytes(const Spec& spec) {
                                  bytes_per_element("trajectories", D{"case"}) +
                                  (spec.has_static() ? bytes_per_element("comparison", D{"case"}) : 0);
   const std::uint64_t per_command = bytes_per_element("transitions", kCommands);
-  std::uint64_t bytes = static_cast<std::uint64_t>(spec.point_count()) * per_point;
+  std::uint64_t bytes = spec.boundary_only ? 0 : static_cast<std::uint64_t>(spec.point_count()) * per_point;
   for (const TransitionCaseSpec& c : spec.transitions) {
     const auto& o = c.options;
     const std::uint64_t steps = static_cast<std::uint64_t>(o.intervals) *
@@ -162,6 +162,7 @@ outputs::StaticAxes static_axes(const Spec& spec) {
   outputs::StaticAxes axes;
   axes.airspeed_mps = spec.airspeed_mps;
   for (double p : spec.pitch_rad) axes.pitch_deg.push_back(model::rad_to_deg(p));
+  axes.grid = !spec.boundary_only;
   return axes;
 }
 
@@ -306,8 +307,8 @@ class Execution {
     internal::CorridorEnds ends;
     if (grid && complete) {
       rows = corridor_rows(threads, sensitivities ? &ends : nullptr);
-      for (std::size_t d = 0; d < spec_.design_count(); ++d)
-        writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
+      for (std::size_t d = 0; d < spec_.design_count(); ++d)  // a grid cut short by time_limit has none
+        if (!tally_.cut_short(d)) writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
     }
     if (sensitivities)
       writer_.submit_sensitivities(internal::sweep_sensitivities(spec_, vehicles_, ends, case_sensitivities_, threads));
@@ -321,6 +322,7 @@ class Execution {
     for (std::size_t c = 0; c < paths.size() && complete; ++c) {
       if (paths[c].airspeed.empty()) continue;  // the case failed before it had a trajectory
       const std::size_t d = jobs_.cases()[c].design;
+      if (tally_.cut_short(d)) continue;  // no envelope to compare with
       writer_.submit_comparison(c, engine::compare_with_envelope(vehicles_[d], spec_.trim, paths[c].airspeed,
                                                                  paths[c].pitch, spec_.pitch_rad, rows[d], half_step));
     }

@@ -305,6 +305,8 @@ void SweepWriter::submit_sensitivities(Sensitivities s) {
   impl_->check_accepting("submit_sensitivities");
   const std::lock_guard lock(impl_->mutex_);
   impl_->sensitivities_ = std::move(s);
+}
+
 void SweepWriter::set_job_ids(JobIds ids) {
   if ((impl_->static_ ? ids.columns.size() != impl_->job_ids_.columns.size() : !ids.columns.empty()) ||
       ids.cases.size() != impl_->n_cases_)

@@ -65,8 +65,10 @@ EndPoint interval_end_point(const model::Vehicle& v, const TrimOptions& options,
 /// airspeeds `airspeed_mps`: each run of trimmed
 /// airspeeds, its ends refined by interval_end towards the neighbouring
 /// untrimmed airspeeds; a run that reaches the first or last airspeed ends
-/// there (the corridor is clipped to the airspeed axis). With `ends`,
-/// also each interval's end points, in the same order.
+/// there (the corridor is clipped to the airspeed axis). Runs whose ends
+/// meet within kCorridorTolerance (an untrimmed grid point that the
+/// branches on both sides reach) are one interval. With `ends`, also each
+/// interval's end points, in the same order.
 std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimOptions& options, double pitch_rad,
                                             std::span<const double> airspeed_mps,
                                             std::span<const std::uint8_t> trimmed,
