@@ -52,6 +52,23 @@ std::vector<End> row_ends(double pitch) {
   return out;
 }
 
+/// The reference vehicle with parameter `key` (file units) moved by
+/// -+kStep of its value: its index in the parameter table, the step h and
+/// the vehicles at p + h and p - h.
+struct Perturbed {
+  std::size_t index;
+  double h;
+  model::Vehicle plus, minus;
+};
+Perturbed perturbed(std::string_view key) {
+  const model::ParameterInfo& info = *model::find_parameter(key);
+  const double p0 = model::get_file_value(model::Vehicle{}, info);
+  Perturbed out{static_cast<std::size_t>(&info - model::parameter_table().data()), kStep * std::abs(p0), {}, {}};
+  model::set_file_value(out.plus, info, p0 + out.h);
+  model::set_file_value(out.minus, info, p0 - out.h);
+  return out;
+}
+
 double resolved_end(const model::Vehicle& v, const End& e) {
   const TrimOptions o;
   const TrimPoint p = trim_point(v, e.inside, e.pitch, o);
@@ -68,13 +85,7 @@ TEST(CorridorSensitivity, EndsMatchCentralDifferencesOfReSolves) {
       folds += e.point.kind == EndKind::kFold;
       const auto d = end_sensitivity(model::Vehicle{}, e.pitch, e.point);
       for (const std::string_view key : keys) {
-        const model::ParameterInfo& info = *model::find_parameter(key);
-        const std::size_t j = &info - model::parameter_table().data();
-        const double p0 = model::get_file_value(model::Vehicle{}, info);
-        const double h = kStep * std::abs(p0);
-        model::Vehicle plus, minus;
-        model::set_file_value(plus, info, p0 + h);
-        model::set_file_value(minus, info, p0 - h);
+        const auto [j, h, plus, minus] = perturbed(key);
         const double fd = (resolved_end(plus, e) - resolved_end(minus, e)) / (2 * h);
         // Each end is located to kCorridorTolerance: a difference quotient
         // resolves no finer than 2 kCorridorTolerance / (2 h).
@@ -104,13 +115,7 @@ TEST(CorridorSensitivity, TrimSensitivityMatchesCentralDifferencesOfReSolvedTrim
   ASSERT_EQ(p.status, TrimStatus::kTrimmed);
   const auto d = trim_sensitivity(model::Vehicle{}, V, pitch, trim_variables(model::Vehicle{}, V, p));
   for (const std::string_view key : {"m", "Cma", "alpha_0", "V_zero"}) {
-    const model::ParameterInfo& info = *model::find_parameter(key);
-    const std::size_t j = &info - model::parameter_table().data();
-    const double p0 = model::get_file_value(model::Vehicle{}, info);
-    const double h = kStep * std::abs(p0);
-    model::Vehicle plus, minus;
-    model::set_file_value(plus, info, p0 + h);
-    model::set_file_value(minus, info, p0 - h);
+    const auto [j, h, plus, minus] = perturbed(key);
     const TrimPoint a = trim_point(plus, V, pitch, o), b = trim_point(minus, V, pitch, o);
     ASSERT_EQ(a.status, TrimStatus::kTrimmed);
     ASSERT_EQ(b.status, TrimStatus::kTrimmed);
