@@ -19,6 +19,7 @@
 #include "tailsweep/model/dynamics.hpp"
 #include "tailsweep/model/units.hpp"
 #include "transition_problem.hpp"
+#include "transition_sqp.hpp"
 #include "trim_search.hpp"
 
 namespace tailsweep::engine {
@@ -26,6 +27,7 @@ namespace {
 
 using internal::Evaluation;
 using internal::Problem;
+using internal::optimality_measure;
 
 /// The callbacks' shared state: the last iterate evaluated.
 struct Context {
@@ -55,69 +57,6 @@ struct Context {
     return eval;
   }
 };
-
-/// First-order optimality of x (docs/model.md section 6): the Lagrangian
-/// gradient g + sum lambda_i grad c_i with least-squares multipliers of the
-/// active path constraints (lambda >= 0) and of the hard terminal
-/// equalities, projected on the bounds (a variable at a bound keeps only the
-/// component pointing into the box), infinity norm over the scaled
-/// variables, relative to max(1, |J|). `grad`: the cost gradient handed to
-/// the optimiser, unscaled. +inf if a constraint is violated.
-double optimality_measure(const Problem& p, const std::vector<double>& x, const Evaluation& e,
-                          const std::vector<double>& grad, double cost) {
-  constexpr double kActive = 1e-4;      // rad^2: a path constraint counts as active above -kActive
-  constexpr double kViolation = 1e-8;   // rad^2, SI: largest accepted violation
-  constexpr double kAtBound = 1e-9;     // scaled units
-  const int nv = p.layout.size();
-  const std::vector<double> lb = p.lower_bounds(), ub = p.upper_bounds();
-  std::vector<int> rows;  // active constraint rows: path (>= 0) and terminal (encoded -1 - t)
-  // With the barrier the pitch rows are in the cost; the thrust rows stay constraints.
-  for (std::size_t i = p.options.barrier ? p.layout.steps : 0; i < e.constraints.size(); ++i) {
-    if (e.constraints[i] > kViolation) return std::numeric_limits<double>::infinity();
-    if (e.constraints[i] > -kActive) rows.push_back(static_cast<int>(i));
-  }
-  if (p.options.hard_terminal)
-    for (std::size_t t = 0; t < e.terminal.size(); ++t) {
-      if (std::abs(e.terminal[t]) > 1e-6) return std::numeric_limits<double>::infinity();
-      rows.push_back(-1 - static_cast<int>(t));
-    }
-  const auto jac = [&](int row, int c) {
-    return row >= 0 ? e.constraint_jac[static_cast<std::size_t>(row) * nv + c]
-                    : e.terminal_jac[static_cast<std::size_t>(-1 - row) * nv + c];
-  };
-  std::vector<int> free;
-  for (int c = 0; c < nv; ++c)
-    if (x[c] - lb[c] > kAtBound && ub[c] - x[c] > kAtBound) free.push_back(c);
-  Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(grad.data(), nv);
-  // Multipliers by least squares on the free variables; inequality
-  // multipliers that come out negative leave the active set, and it is solved again.
-  for (int pass = 0; pass < 8 && !rows.empty() && !free.empty(); ++pass) {
-    Eigen::MatrixXd G(free.size(), rows.size());
-    Eigen::VectorXd g(free.size());
-    for (std::size_t i = 0; i < free.size(); ++i) {
-      g(i) = grad[free[i]];
-      for (std::size_t k = 0; k < rows.size(); ++k) G(i, k) = jac(rows[k], free[i]);
-    }
-    const Eigen::VectorXd lambda = G.completeOrthogonalDecomposition().solve(-g);
-    std::vector<int> keep;
-    for (std::size_t k = 0; k < rows.size(); ++k)
-      if (rows[k] < 0 || lambda(k) >= 0) keep.push_back(rows[k]);
-    if (keep.size() == rows.size()) {
-      for (std::size_t k = 0; k < rows.size(); ++k)
-        for (int c = 0; c < nv; ++c) r(c) += lambda(k) * jac(rows[k], c);
-      break;
-    }
-    rows = std::move(keep);
-  }
-  double worst = 0;
-  for (int c = 0; c < nv; ++c) {
-    double v = r(c);
-    if (x[c] - lb[c] <= kAtBound) v = std::min(v, 0.0);       // may push into the lower bound
-    else if (ub[c] - x[c] <= kAtBound) v = std::max(v, 0.0);  // may push into the upper bound
-    worst = std::max(worst, std::abs(v));
-  }
-  return worst / std::max(1.0, std::abs(cost));
-}
 
 void terminal_constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
@@ -273,7 +212,18 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
     double previous = std::numeric_limits<double>::infinity();
     bool settled = false;  // restarts gained less than kSettled of the objective
     int quiet = 0;         // fresh runs in a row that gained less than kSettled
-    for (int run = 0; run <= kMaxRestarts; ++run) {
+    // The Gauss-Newton SQP first (penalty form, constraints as rows); SLSQP
+    // takes over from its answer where it stops short of optimality.
+    bool sqp_done = false;
+    if (o.solver == TransitionSolver::kGaussNewton && !o.barrier && !o.hard_terminal) {
+      const internal::SqpResult s =
+          internal::gauss_newton_sqp(p, x, o.max_iterations, std::max(o.time_limit_s - elapsed(), 1e-3));
+      ctx.evaluations += s.evaluations;
+      ctx.gradient_evaluations += s.gradient_evaluations;
+      x = s.x;
+      sqp_done = s.stationary;
+    }
+    for (int run = 0; run <= kMaxRestarts && !sqp_done; ++run) {
       // SLSQP's line search fails on objectives of order 1e4 (a far guess):
       // hand it the objective relative to its value where the run starts.
       ctx.scale = 1.0 / std::max(1.0, ctx.at(x.data(), false).cost);

@@ -16,6 +16,7 @@
 #include <utility>
 
 #include <Eigen/Core>
+#include <Eigen/Dense>
 
 #include "tailsweep/model/autodiff.hpp"
 #include "tailsweep/model/dynamics.hpp"
@@ -181,7 +182,7 @@ class Simulator {
     return out;
   }
 
-  void evaluate(bool grad, Evaluation& e) {
+  void evaluate(bool grad, bool resid, Evaluation& e) {
     const int n = L_.n, nv = L_.size();
     const Problem& p = p_;
     const ObjectiveWeights& w = p.weights;
@@ -193,6 +194,16 @@ class Simulator {
       e.cost_grad.assign(nv, 0.0);
       e.constraint_jac.assign(static_cast<std::size_t>(p.constraint_count()) * nv, 0.0);
     }
+    // Residual rows: terminal errors, accelerations, altitude per sub-step,
+    // smoothness, effort.
+    const std::size_t nt = p.terminal_index.size();
+    const std::size_t r_alt = nt + 3, r_smooth = r_alt + schedule_.size(), r_effort = r_smooth + 2 * (n - 1);
+    const bool rjac = resid && grad;
+    if (resid) {
+      e.residuals.assign(r_effort + n, 0.0);
+      e.residual_jac.assign(rjac ? e.residuals.size() * nv : 0, 0.0);
+    }
+    const auto rrow = [&](std::size_t r) { return &e.residual_jac[r * nv]; };
     // Sensitivities: columns of the commands of intervals not yet started
     // are zero, so each step propagates only the first `active` elevon and
     // thrust columns and the t_f column, through one preallocated workspace.
@@ -246,6 +257,15 @@ class Simulator {
       // Altitude-change integral.
       const double dz = s[kZ] - z0;
       e.cost += w.altitude * dz * dz * st.h;
+      if (resid) {
+        const double sw = std::sqrt(w.altitude * st.h);
+        e.residuals[r_alt + i] = sw * dz;
+        if (rjac && sw > 0) {
+          double* row = rrow(r_alt + i);
+          for (int c = 0; c < nv; ++c) row[c] = sw * S(kZ, c);
+          row[2 * n] += 0.5 * sw / st.h * dz * st.dh_dtf;
+        }
+      }
       if (grad) {
         double* row = &e.constraint_jac[i * nv];
         for (int c = 0; c < nv; ++c) row[c] = 2 * off * S(kTheta, c);
@@ -260,7 +280,6 @@ class Simulator {
       }
     }
     // Terminal state error: in the cost, and as the targets' residuals.
-    const std::size_t nt = p.terminal_index.size();
     e.terminal.assign(nt, 0.0);
     if (grad) e.terminal_jac.assign(nt * nv, 0.0);
     for (std::size_t t = 0; t < nt; ++t) {
@@ -268,10 +287,13 @@ class Simulator {
       const double err = s[j] - p.setup.target[j];
       e.terminal[t] = err;
       e.cost += w.terminal[j] * err * err;
+      const double sw = std::sqrt(w.terminal[j]);
+      if (resid) e.residuals[t] = sw * err;
       if (grad)
         for (int c = 0; c < nv; ++c) {
           e.cost_grad[c] += w.terminal[j] * 2 * err * S(j, c);
           e.terminal_jac[t * nv + c] = S(j, c);
+          if (rjac) rrow(t)[c] = sw * S(j, c);
         }
     }
     // Equilibrium on arrival: the body accelerations at t_f with the
@@ -287,32 +309,48 @@ class Simulator {
       for (int a = 0; a < 3; ++a) {
         e.terminal[nt + a] = acc[a];
         e.cost += wa[a] * acc[a] * acc[a];
+        const double sw = std::sqrt(wa[a]);
+        if (resid) e.residuals[nt + a] = sw * acc[a];
         if (!grad) continue;
         double* row = &e.terminal_jac[(nt + a) * nv];
         for (int c = 0; c < nv; ++c) row[c] = dA.row(a).dot(S.col(c));
         row[src] += dB(a, 0) * L_.elevon_scale;
         row[n + src] += dB(a, 1) * L_.thrust_scale;
         for (int c = 0; c < nv; ++c) e.cost_grad[c] += wa[a] * 2 * acc[a] * row[c];
+        if (rjac)
+          for (int c = 0; c < nv; ++c) rrow(nt + a)[c] = sw * row[c];
       }
     }
     // Time, smoothness and effort act on the decision vector directly.
     e.cost += w.time * tf;
+    e.linear = w.time * tf;
     if (grad) e.cost_grad[2 * n] += w.time;
+    const double sws = std::sqrt(w.smoothness);
     for (int k = 0; k + 1 < n; ++k) {
-      for (int off : {0, n}) {
+      for (int side = 0; side < 2; ++side) {
+        const int off = side * n;
         const double d = x_[off + k + 1] - x_[off + k];
         e.cost += w.smoothness * d * d;
         if (grad) {
           e.cost_grad[off + k + 1] += 2 * w.smoothness * d;
           e.cost_grad[off + k] -= 2 * w.smoothness * d;
         }
+        const std::size_t r = r_smooth + side * (n - 1) + k;
+        if (resid) e.residuals[r] = sws * d;
+        if (rjac) {
+          rrow(r)[off + k + 1] = sws;
+          rrow(r)[off + k] = -sws;
+        }
       }
     }
     const double weight_n = p.vehicle->m * model::kGravity;
+    const double swe = std::sqrt(w.effort / n);
     for (int k = 0; k < n; ++k) {
       const double t = thrust(k) / weight_n;
       e.cost += w.effort * t * t / n;
       if (grad) e.cost_grad[n + k] += 2 * w.effort * t / n * L_.thrust_scale / weight_n;
+      if (resid) e.residuals[r_effort + k] = swe * t;
+      if (rjac) rrow(r_effort + k)[n + k] = swe * L_.thrust_scale / weight_n;
     }
   }
 
@@ -422,17 +460,81 @@ Commands Problem::unpack(const std::vector<double>& x) const {
   return c;
 }
 
-void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out) {
+void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out,
+              bool with_residuals) {
   out.finite = true;
   if (p.options.actuator == model::ActuatorMode::kLag)
-    Simulator<8>(p, x).evaluate(with_gradients, out);
+    Simulator<8>(p, x).evaluate(with_gradients, with_residuals, out);
   else
-    Simulator<6>(p, x).evaluate(with_gradients, out);
+    Simulator<6>(p, x).evaluate(with_gradients, with_residuals, out);
 }
 
 Trajectory simulate(const Problem& p, const std::vector<double>& x) {
   if (p.options.actuator == model::ActuatorMode::kLag) return Simulator<8>(p, x).record();
   return Simulator<6>(p, x).record();
+}
+
+/// First-order optimality of x (docs/model.md section 6): the Lagrangian
+/// gradient g + sum lambda_i grad c_i with least-squares multipliers of the
+/// active path constraints (lambda >= 0) and of the hard terminal
+/// equalities, projected on the bounds (a variable at a bound keeps only the
+/// component pointing into the box), infinity norm over the scaled
+/// variables, relative to max(1, |J|). `grad`: the cost gradient handed to
+/// the optimiser, unscaled. +inf if a constraint is violated.
+double optimality_measure(const Problem& p, const std::vector<double>& x, const Evaluation& e,
+                          const std::vector<double>& grad, double cost) {
+  constexpr double kActive = 1e-4;      // rad^2: a path constraint counts as active above -kActive
+  constexpr double kViolation = 1e-8;   // rad^2, SI: largest accepted violation
+  constexpr double kAtBound = 1e-9;     // scaled units
+  const int nv = p.layout.size();
+  const std::vector<double> lb = p.lower_bounds(), ub = p.upper_bounds();
+  std::vector<int> rows;  // active constraint rows: path (>= 0) and terminal (encoded -1 - t)
+  // With the barrier the pitch rows are in the cost; the thrust rows stay constraints.
+  for (std::size_t i = p.options.barrier ? p.layout.steps : 0; i < e.constraints.size(); ++i) {
+    if (e.constraints[i] > kViolation) return std::numeric_limits<double>::infinity();
+    if (e.constraints[i] > -kActive) rows.push_back(static_cast<int>(i));
+  }
+  if (p.options.hard_terminal)
+    for (std::size_t t = 0; t < e.terminal.size(); ++t) {
+      if (std::abs(e.terminal[t]) > 1e-6) return std::numeric_limits<double>::infinity();
+      rows.push_back(-1 - static_cast<int>(t));
+    }
+  const auto jac = [&](int row, int c) {
+    return row >= 0 ? e.constraint_jac[static_cast<std::size_t>(row) * nv + c]
+                    : e.terminal_jac[static_cast<std::size_t>(-1 - row) * nv + c];
+  };
+  std::vector<int> free;
+  for (int c = 0; c < nv; ++c)
+    if (x[c] - lb[c] > kAtBound && ub[c] - x[c] > kAtBound) free.push_back(c);
+  Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(grad.data(), nv);
+  // Multipliers by least squares on the free variables; inequality
+  // multipliers that come out negative leave the active set, and it is solved again.
+  for (int pass = 0; pass < 8 && !rows.empty() && !free.empty(); ++pass) {
+    Eigen::MatrixXd G(free.size(), rows.size());
+    Eigen::VectorXd g(free.size());
+    for (std::size_t i = 0; i < free.size(); ++i) {
+      g(i) = grad[free[i]];
+      for (std::size_t k = 0; k < rows.size(); ++k) G(i, k) = jac(rows[k], free[i]);
+    }
+    const Eigen::VectorXd lambda = G.completeOrthogonalDecomposition().solve(-g);
+    std::vector<int> keep;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (rows[k] < 0 || lambda(k) >= 0) keep.push_back(rows[k]);
+    if (keep.size() == rows.size()) {
+      for (std::size_t k = 0; k < rows.size(); ++k)
+        for (int c = 0; c < nv; ++c) r(c) += lambda(k) * jac(rows[k], c);
+      break;
+    }
+    rows = std::move(keep);
+  }
+  double worst = 0;
+  for (int c = 0; c < nv; ++c) {
+    double v = r(c);
+    if (x[c] - lb[c] <= kAtBound) v = std::min(v, 0.0);       // may push into the lower bound
+    else if (ub[c] - x[c] <= kAtBound) v = std::max(v, 0.0);  // may push into the upper bound
+    worst = std::max(worst, std::abs(v));
+  }
+  return worst / std::max(1.0, std::abs(cost));
 }
 
 }  // namespace tailsweep::engine::internal

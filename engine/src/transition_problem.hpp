@@ -56,11 +56,33 @@ struct Evaluation {
   /// (terminal_index), and its Jacobian, row-major.
   std::vector<double> terminal;
   std::vector<double> terminal_jac;
+  /// The cost as least squares plus a linear part (docs/model.md eq. 6.1):
+  /// cost = |residuals|^2 + linear, linear = W_t t_f. The residuals, each
+  /// with the square root of its weight, in order: the weighted final-state
+  /// errors (terminal_index), the three accelerations at t_f, the altitude
+  /// change after every sub-step (times sqrt(W_h h)), the elevon then thrust
+  /// differences of neighbouring intervals, the thrust per interval (effort).
+  /// Filled only when asked; residual_jac (row-major, [residuals][size])
+  /// with the gradients.
+  std::vector<double> residuals;
+  std::vector<double> residual_jac;
+  double linear = 0;
   bool finite = true;
 };
 
-/// Simulates and evaluates. `with_gradients`: fill the gradient arrays.
-void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out);
+/// Simulates and evaluates. `with_gradients`: fill the gradient arrays;
+/// `with_residuals`: also the least-squares residuals (and, with the
+/// gradients, their Jacobian).
+void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out,
+              bool with_residuals = false);
+
+/// First-order optimality of x (docs/model.md section 6): the projected
+/// gradient of the Lagrangian with least-squares multipliers of the active
+/// path constraints, infinity norm over the scaled variables, relative to
+/// max(1, |cost|). `grad`: the gradient of `cost` at x (e's cost gradient,
+/// or it plus the barrier's); +inf if a path constraint is violated.
+double optimality_measure(const Problem& p, const std::vector<double>& x, const Evaluation& e,
+                          const std::vector<double>& grad, double cost);
 
 /// Simulates x and records the trajectory at every sub-step.
 Trajectory simulate(const Problem& p, const std::vector<double>& x);

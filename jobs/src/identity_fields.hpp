@@ -77,6 +77,7 @@ void visit_identity(const engine::TransitionOptions& o, Visitor&& v) {
   v("barrier", o.barrier);
   v("barrier_weight", o.barrier_weight);
   v("hard_terminal", o.hard_terminal);
+  v("solver", o.solver);
   // time_limit_s left out: a wall-time limit, not an input of the result.
   v("tolerance", o.tolerance);
   v("target_tolerance", o.target_tolerance);

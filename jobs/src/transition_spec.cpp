@@ -19,7 +19,7 @@ const std::vector<std::string> kGroupKeys{
     "coarse_intervals", "u0", "w0", "q0", "x0", "z0", "theta0",
     "substeps", "weights", "pitch_min", "pitch_max", "hover_pitch_limit", "max_iterations", "time_limit",
     "tolerance", "target_tolerance", "hard_terminal", "barrier", "barrier_weight", "starts",
-    "optimality_tolerance"};
+    "optimality_tolerance", "solver"};
 
 /// A value or a non-empty list of values, as a list.
 std::vector<Json> as_list(const Json& j, const std::string& key) {
@@ -154,6 +154,12 @@ void parse_group(const Json& g, const std::string& key, const engine::TrimOption
                                    {"barrier_weight", &base.barrier_weight, false},
                                    {"optimality_tolerance", &base.optimality_tolerance, false}})
     if (g.contains(k)) *field = degrees ? model::deg_to_rad(number(g[k], key + "." + k)) : number(g[k], key + "." + k);
+  if (g.contains("solver")) {
+    const Json& x = g["solver"];
+    const auto m = x.is_string() ? parse_enum<engine::TransitionSolver>(x.get<std::string>()) : std::nullopt;
+    if (!m) fail(key + ".solver", x.dump() + ": unknown solver; accepted: " + names(enum_names<engine::TransitionSolver>()));
+    base.solver = *m;
+  }
   for (auto [k, field] : {std::pair{"hard_terminal", &base.hard_terminal}, {"barrier", &base.barrier}})
     if (g.contains(k)) {
       if (!g[k].is_boolean()) fail(key + "." + k, "must be true or false");

@@ -41,6 +41,21 @@ struct tailsweep::EnumNames<tailsweep::engine::TransitionStatus> {
 
 namespace tailsweep::engine {
 
+/// The optimiser of the discretised problem (docs/model.md section 6).
+enum class TransitionSolver : std::int8_t {
+  kSlsqp = 0,        ///< NLopt SLSQP, restarted until first-order optimality holds
+  kGaussNewton = 1,  ///< Gauss-Newton SQP, SLSQP from its answer where it stops short of optimality
+};
+
+}  // namespace tailsweep::engine
+
+template <>
+struct tailsweep::EnumNames<tailsweep::engine::TransitionSolver> {
+  static constexpr std::array<std::string_view, 2> names{"slsqp", "gauss_newton"};
+};
+
+namespace tailsweep::engine {
+
 /// Options of one transition job. Angles in rad, speeds m/s, times s.
 struct TransitionOptions {
   Objective objective = Objective::kForwardJ1;
@@ -71,6 +86,7 @@ struct TransitionOptions {
   double barrier_weight = 1e-3;      ///< mu, same units as the cost
   bool hard_terminal = false;        ///< also impose the weighted final-state components and
                                      ///< the accelerations at t_f as equality constraints
+  TransitionSolver solver = TransitionSolver::kSlsqp;  ///< the optimiser (SLSQP alone with barrier or hard_terminal)
   double time_limit_s = 120.0;       ///< wall-time limit of the job, s (results depend on load once it binds)
   double tolerance = 1e-6;           ///< relative objective change that ends one SLSQP run (then optimality is checked)
   double target_tolerance = 0.05;    ///< final-error norm counted as reaching the target

@@ -1,0 +1,122 @@
+// Primal-dual interior point with Mehrotra's predictor-corrector for the
+// dense QP of dense_qp.hpp. Slacks s = b - A d, s_lo = d - lo, s_hi = hi - d,
+// all kept positive; the Newton system is reduced to the n x n normal
+// equations (H + A^T diag(z/s) A + diag(z_lo/s_lo + z_hi/s_hi)) dd = rhs,
+// factored by Cholesky once per iteration and solved twice (predictor,
+// corrector).
+#include "dense_qp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+
+namespace tailsweep::engine::internal {
+namespace {
+
+/// Largest step in (0, 1] keeping v + a dv >= 0.
+double max_step(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
+  double a = 1.0;
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (dv(i) < 0) a = std::min(a, -v(i) / dv(i));
+  return a;
+}
+
+}  // namespace
+
+QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::MatrixXd& A,
+                  const Eigen::VectorXd& b, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                  double tolerance, int max_iterations) {
+  const Eigen::Index n = g.size(), m = b.size();
+  const double total = static_cast<double>(m + 2 * n);
+  QpResult out;
+  // Start: d at the box centre clipped, slacks at least 1, multipliers 1
+  // (the residuals of an infeasible start are driven to zero as it goes).
+  Eigen::VectorXd d = (0.5 * (lo + hi)).cwiseMax(lo).cwiseMin(hi);
+  Eigen::VectorXd s = (b - A * d).cwiseMax(1.0), z = Eigen::VectorXd::Ones(m);
+  Eigen::VectorXd sl = (d - lo).cwiseMax(1.0), zl = Eigen::VectorXd::Ones(n);
+  Eigen::VectorXd su = (hi - d).cwiseMax(1.0), zu = Eigen::VectorXd::Ones(n);
+  const double scale_d = 1.0 + g.lpNorm<Eigen::Infinity>();
+  const double scale_p = 1.0 + std::max(b.size() ? b.lpNorm<Eigen::Infinity>() : 0.0,
+                                        std::max(lo.lpNorm<Eigen::Infinity>(), hi.lpNorm<Eigen::Infinity>()));
+  double best_primal = std::numeric_limits<double>::infinity();
+  int stalled = 0;
+  Eigen::MatrixXd M(n, n), AD(m, n);
+  Eigen::LLT<Eigen::MatrixXd> llt(n);
+  for (int it = 0; it < max_iterations; ++it) {
+    out.iterations = it;
+    const Eigen::VectorXd rd = H * d + g + A.transpose() * z - zl + zu;
+    const Eigen::VectorXd rp = A * d + s - b;
+    const Eigen::VectorXd rl = d - sl - lo, ru = d + su - hi;
+    const double mu = (s.dot(z) + sl.dot(zl) + su.dot(zu)) / total;
+    const double primal =
+        std::max({rp.size() ? rp.lpNorm<Eigen::Infinity>() : 0.0, rl.lpNorm<Eigen::Infinity>(), ru.lpNorm<Eigen::Infinity>()});
+    if (rd.lpNorm<Eigen::Infinity>() <= tolerance * scale_d && primal <= tolerance * scale_p && mu <= tolerance) {
+      out.status = QpResult::Status::kSolved;
+      break;
+    }
+    // Infeasible: the primal residual no longer falls while the
+    // complementarity has (the multipliers grow instead).
+    if (primal < 0.5 * best_primal) {
+      best_primal = primal;
+      stalled = 0;
+    } else if (primal > tolerance * scale_p && ++stalled >= 10 && mu < 1e-6 * primal) {
+      out.status = QpResult::Status::kInfeasible;
+      break;
+    }
+    const Eigen::VectorXd Dz = z.cwiseQuotient(s);
+    AD = Dz.asDiagonal() * A;
+    M = H;
+    M.noalias() += A.transpose() * AD;
+    M.diagonal() += zl.cwiseQuotient(sl) + zu.cwiseQuotient(su);
+    llt.compute(M);
+    if (llt.info() != Eigen::Success) break;
+    // Newton direction for complementarity targets rc, rcl, rcu (s z - target).
+    Eigen::VectorXd dd, ds, dz, dsl, dzl, dsu, dzu;
+    const auto direction = [&](const Eigen::VectorXd& rc, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu) {
+      const Eigen::VectorXd rhs = -rd - A.transpose() * (z.cwiseProduct(rp) - rc).cwiseQuotient(s) -
+                                  (rcl + zl.cwiseProduct(rl)).cwiseQuotient(sl) +
+                                  (rcu - zu.cwiseProduct(ru)).cwiseQuotient(su);
+      dd = llt.solve(rhs);
+      ds = -rp - A * dd;
+      dz = (-rc - z.cwiseProduct(ds)).cwiseQuotient(s);
+      dsl = dd + rl;
+      dzl = (-rcl - zl.cwiseProduct(dsl)).cwiseQuotient(sl);
+      dsu = -ru - dd;
+      dzu = (-rcu - zu.cwiseProduct(dsu)).cwiseQuotient(su);
+    };
+    // Predictor (affine scaling).
+    direction(s.cwiseProduct(z), sl.cwiseProduct(zl), su.cwiseProduct(zu));
+    const double ap = std::min({max_step(s, ds), max_step(sl, dsl), max_step(su, dsu)});
+    const double ad = std::min({max_step(z, dz), max_step(zl, dzl), max_step(zu, dzu)});
+    const double mu_aff = ((s + ap * ds).dot(z + ad * dz) + (sl + ap * dsl).dot(zl + ad * dzl) +
+                           (su + ap * dsu).dot(zu + ad * dzu)) / total;
+    const double sigma = std::pow(mu_aff / mu, 3);
+    // Corrector: centring plus the second-order term of the predictor.
+    const Eigen::VectorXd c = s.cwiseProduct(z) + ds.cwiseProduct(dz) - Eigen::VectorXd::Constant(m, sigma * mu);
+    const Eigen::VectorXd cl = sl.cwiseProduct(zl) + dsl.cwiseProduct(dzl) - Eigen::VectorXd::Constant(n, sigma * mu);
+    const Eigen::VectorXd cu = su.cwiseProduct(zu) + dsu.cwiseProduct(dzu) - Eigen::VectorXd::Constant(n, sigma * mu);
+    direction(c, cl, cu);
+    constexpr double kFraction = 0.995;  // of the step to the boundary
+    // One step length for primal and dual (H couples them in the dual residual).
+    const double step_p = std::min(1.0, kFraction * std::min({max_step(s, ds), max_step(sl, dsl), max_step(su, dsu),
+                                                             max_step(z, dz), max_step(zl, dzl), max_step(zu, dzu)}));
+    const double step_d = step_p;
+    d += step_p * dd;
+    s += step_p * ds;
+    sl += step_p * dsl;
+    su += step_p * dsu;
+    z += step_d * dz;
+    zl += step_d * dzl;
+    zu += step_d * dzu;
+    out.iterations = it + 1;
+  }
+  out.d = d;
+  out.z = z;
+  out.z_lo = zl;
+  out.z_hi = zu;
+  return out;
+}
+
+}  // namespace tailsweep::engine::internal

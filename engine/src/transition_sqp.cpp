@@ -1,0 +1,124 @@
+// Gauss-Newton SQP of transition_sqp.hpp. Per iteration: the QP
+//   min 1/2 d^T (2 J_r^T J_r + lambda I) d + g^T d
+//   s.t. c + C d <= 0 (the path rows near activity), lb - x <= d <= ub - x,
+// solved by the interior-point QP of dense_qp.hpp; then a backtracking line
+// search on the l1 merit f + nu sum max(0, c_i) (nu above the QP's largest
+// multiplier), trial points simulated without sensitivities. lambda falls
+// after a full step and rises after a short or failed one.
+#include "transition_sqp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Core>
+
+#include "dense_qp.hpp"
+
+namespace tailsweep::engine::internal {
+namespace {
+
+/// Sum of the positive parts of the path constraints (their l1 violation).
+double violation(const Evaluation& e) {
+  double v = 0;
+  for (double c : e.constraints) v += std::max(c, 0.0);
+  return v;
+}
+
+constexpr double kViolation = 1e-8;   // largest accepted path violation (as optimality_measure)
+constexpr double kNearRow = 0.5;      // a path row enters the QP above -kNearRow (rad^2 or scaled thrust)
+constexpr double kArmijo = 1e-4;
+constexpr int kBacktracks = 8;
+constexpr int kMaxIterations = 200;
+constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, mean diag of the Gauss-Newton H)
+
+}  // namespace
+
+SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const int nv = p.layout.size();
+  const std::vector<double> lbv = p.lower_bounds(), ubv = p.upper_bounds();
+  const Eigen::Map<const Eigen::VectorXd> lb(lbv.data(), nv), ub(ubv.data(), nv);
+  SqpResult out;
+  Evaluation e, trial;
+  evaluate(p, x, true, e, true);
+  out.evaluations = out.gradient_evaluations = 1;
+  if (!e.finite) throw std::runtime_error("the simulation diverged (non-finite state)");
+  double lambda = 1e-6, nu = 0;
+  Eigen::MatrixXd H(nv, nv), C;
+  Eigen::VectorXd b;
+  std::vector<int> rows;
+  while (true) {
+    out.optimality = optimality_measure(p, x, e, e.cost_grad, e.cost);
+    if (out.optimality <= p.options.optimality_tolerance) {
+      out.stationary = true;
+      break;
+    }
+    if (out.iterations >= kMaxIterations || out.evaluations >= max_evaluations || elapsed() >= time_left_s) break;
+    ++out.iterations;
+    const Eigen::Index nr = static_cast<Eigen::Index>(e.residuals.size());
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(
+        e.residual_jac.data(), nr, nv);
+    H.setZero();
+    H.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose(), 2.0);
+    H.triangularView<Eigen::StrictlyUpper>() = H.transpose();
+    const double scale = std::max(1.0, H.diagonal().mean());
+    H.diagonal().array() += lambda * scale;
+    rows.clear();
+    for (std::size_t i = 0; i < e.constraints.size(); ++i)
+      if (e.constraints[i] > -kNearRow) rows.push_back(static_cast<int>(i));
+    C.resize(static_cast<Eigen::Index>(rows.size()), nv);
+    b.resize(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      C.row(static_cast<Eigen::Index>(k)) =
+          Eigen::Map<const Eigen::RowVectorXd>(&e.constraint_jac[static_cast<std::size_t>(rows[k]) * nv], nv);
+      b(static_cast<Eigen::Index>(k)) = -e.constraints[rows[k]];
+    }
+    const Eigen::Map<const Eigen::VectorXd> g(e.cost_grad.data(), nv), xv(x.data(), nv);
+    const QpResult qp = solve_qp(H, g, C, b, lb - xv, ub - xv);
+    if (qp.status != QpResult::Status::kSolved) {
+      lambda *= 10;
+      if (lambda > kLambdaMax) break;
+      continue;
+    }
+    // l1 merit and its directional derivative along the QP step.
+    if (qp.z.size() > 0) nu = std::max(nu, 2.0 * qp.z.maxCoeff());
+    const double viol = violation(e);
+    const double merit = e.cost + nu * viol;
+    const double slope = g.dot(qp.d) - nu * viol;
+    if (!(slope < 0)) break;  // no descent left at this curvature: the iterate has stalled
+    double alpha = 1.0;
+    bool accepted = false;
+    std::vector<double> xt(nv);
+    for (int k = 0; k < kBacktracks && out.evaluations < max_evaluations; ++k, alpha *= 0.5) {
+      for (int c = 0; c < nv; ++c) xt[c] = std::clamp(x[c] + alpha * qp.d(c), lbv[c], ubv[c]);
+      evaluate(p, xt, false, trial);
+      ++out.evaluations;
+      if (trial.finite && trial.cost + nu * violation(trial) <= merit + kArmijo * alpha * slope) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      lambda *= 10;
+      if (lambda > kLambdaMax) break;
+      continue;
+    }
+    lambda = alpha == 1.0 ? std::max(lambda / 10, kLambdaMin) : (alpha < 0.25 ? lambda * 4 : lambda);
+    x = xt;
+    evaluate(p, x, true, e, true);
+    ++out.evaluations;
+    ++out.gradient_evaluations;
+    if (!e.finite) throw std::runtime_error("the simulation diverged (non-finite state)");
+  }
+  // Stationary also needs the path constraints held (optimality_measure is
+  // infinite above kViolation, so this holds whenever it is finite).
+  out.stationary = out.stationary && std::all_of(e.constraints.begin(), e.constraints.end(),
+                                                 [](double c) { return c <= kViolation; });
+  out.x = std::move(x);
+  return out;
+}
+
+}  // namespace tailsweep::engine::internal

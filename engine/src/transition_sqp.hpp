@@ -1,0 +1,31 @@
+// A Gauss-Newton SQP on the single-shooting transition problem (private to
+// the engine; docs/model.md section 6): the Hessian model 2 J_r^T J_r of the
+// least-squares cost plus a Levenberg-Marquardt term, one dense QP per
+// iteration over the linearised path constraints and the bounds, an l1
+// merit function with a backtracking line search, stopped on first-order
+// optimality and feasibility.
+#pragma once
+
+#include <vector>
+
+#include "transition_problem.hpp"
+
+namespace tailsweep::engine::internal {
+
+struct SqpResult {
+  std::vector<double> x;         ///< the last accepted iterate (the start if none)
+  bool stationary = false;       ///< optimality below the tolerance, path constraints held
+  double optimality = 0;         ///< optimality_measure at x
+  int iterations = 0;            ///< QP subproblems solved
+  int gradient_evaluations = 0;  ///< simulations with sensitivities
+  int evaluations = 0;           ///< simulations in all
+};
+
+/// Runs from x (within the bounds) until optimality_measure <= the
+/// problem's optimality_tolerance with every path constraint held, or the
+/// iterate stalls, or `max_evaluations` simulations or `time_left_s`
+/// seconds are spent. Throws std::runtime_error if the simulation diverges
+/// at the start.
+SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s);
+
+}  // namespace tailsweep::engine::internal

@@ -1,0 +1,71 @@
+// The Gauss-Newton SQP of the transition problem: its least-squares form of
+// the cost (residuals and their Jacobian) matches the cost and its
+// gradient, and the solver reaches a first-order stationary point of
+// forward J1 from hover that a restart does not improve.
+#include "../../engine/src/transition_sqp.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tailsweep/engine/transition.hpp"
+
+namespace tailsweep::engine {
+namespace {
+
+TEST(TransitionSqp, ResidualsRebuildTheCostAndItsGradient) {
+  const model::Vehicle v;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (model::ActuatorMode mode : {model::ActuatorMode::kIdeal, model::ActuatorMode::kLag, model::ActuatorMode::kDelay}) {
+    SCOPED_TRACE(std::string(to_string(mode)));
+    TransitionOptions o;
+    o.objective = Objective::kForwardJ2;  // every term weighted: altitude, smoothness, effort
+    o.actuator = mode;
+    o.intervals = 8;
+    const internal::Problem p(v, o, transition_setup(v, o));
+    std::vector<double> x(p.layout.size());
+    for (int k = 0; k < p.layout.n; ++k) {
+      x[k] = -0.8 + 1.6 * U(rng);
+      x[p.layout.n + k] = 0.3 + 0.4 * U(rng);
+    }
+    x.back() = 1.0 + U(rng);
+    internal::Evaluation e;
+    internal::evaluate(p, x, true, e, true);
+    ASSERT_TRUE(e.finite);
+    double sq = 0;
+    for (double r : e.residuals) sq += r * r;
+    EXPECT_NEAR(sq + e.linear, e.cost, 1e-12 * std::max(1.0, e.cost));
+    // Gradient of |r|^2 + linear: 2 J_r^T r plus W_t on t_f.
+    const std::size_t nv = x.size();
+    for (std::size_t c = 0; c < nv; ++c) {
+      double gc = c + 1 == nv ? o.weights.value_or(default_weights(o.objective)).time : 0.0;
+      for (std::size_t i = 0; i < e.residuals.size(); ++i) gc += 2 * e.residuals[i] * e.residual_jac[i * nv + c];
+      EXPECT_NEAR(gc, e.cost_grad[c], 1e-9 * std::max(1.0, std::abs(e.cost_grad[c]))) << "x" << c;
+    }
+  }
+}
+
+TEST(TransitionSqp, ForwardJ1FromHoverReachesAStationaryPoint) {
+  const model::Vehicle v;
+  TransitionOptions o;  // forward J1, lag, n = 20
+  o.starts = 1;
+  const internal::Problem p(v, o, transition_setup(v, o));
+  const internal::SqpResult r = internal::gauss_newton_sqp(p, p.pack(p.setup.guess), 3000, 60.0);
+  internal::Evaluation e;
+  internal::evaluate(p, r.x, false, e);
+  std::cout << "SQP: iterations " << r.iterations << ", gradient evaluations " << r.gradient_evaluations
+            << ", simulations " << r.evaluations << ", J " << e.cost << ", optimality " << r.optimality << "\n";
+  EXPECT_TRUE(r.stationary);
+  EXPECT_LE(r.optimality, o.optimality_tolerance);
+  // A restart from its own answer does not improve it by 0.1 %.
+  const internal::SqpResult again = internal::gauss_newton_sqp(p, r.x, 3000, 60.0);
+  internal::Evaluation e2;
+  internal::evaluate(p, again.x, false, e2);
+  EXPECT_GT(e2.cost, (1 - 1e-3) * e.cost);
+}
+
+}  // namespace
+}  // namespace tailsweep::engine
