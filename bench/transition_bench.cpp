@@ -1,7 +1,8 @@
 // Micro-benchmarks of the transition path: one simulation with and without
 // sensitivities, one forward J1 solve from hover (n = 20, one start) per
 // actuator mode, and whole multi-start cases of examples/paper-forward.json
-// (the default starts; report the median with --benchmark_repetitions).
+// (the default starts; report the median with --benchmark_repetitions); the
+// solver argument: 0 SLSQP, 1 Gauss-Newton SQP.
 #include <benchmark/benchmark.h>
 
 #include "../engine/src/transition_problem.hpp"
@@ -30,6 +31,7 @@ void BM_ForwardJ1(benchmark::State& state) {
   const model::Vehicle v;
   engine::TransitionOptions o;
   o.actuator = static_cast<model::ActuatorMode>(state.range(0));
+  o.solver = static_cast<engine::TransitionSolver>(state.range(1));
   o.starts = 1;
   int iterations = 0;
   for (auto _ : state) {
@@ -39,17 +41,23 @@ void BM_ForwardJ1(benchmark::State& state) {
   }
   state.counters["iterations"] = iterations;
 }
-BENCHMARK(BM_ForwardJ1)->Arg(0)->Arg(1)->Arg(2)->ArgNames({"actuator"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForwardJ1)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgNames({"actuator", "solver"})
+    ->Unit(benchmark::kMillisecond);
 
 /// One multi-start case of examples/paper-forward.json (index: the argument).
 void BM_PaperForwardCase(benchmark::State& state) {
   const jobs::Spec spec = jobs::load_spec(std::string(TAILSWEEP_SOURCE_DIR) + "/examples/paper-forward.json");
-  const engine::TransitionOptions& o = spec.transitions.at(static_cast<std::size_t>(state.range(0))).options;
+  engine::TransitionOptions o = spec.transitions.at(static_cast<std::size_t>(state.range(0))).options;
+  o.solver = static_cast<engine::TransitionSolver>(state.range(1));
   for (auto _ : state) {
     const engine::TransitionResult r = engine::solve_transition(spec.base_vehicle, o);
     if (r.status != engine::TransitionStatus::kConverged) state.SkipWithError(r.message.c_str());
   }
 }
-BENCHMARK(BM_PaperForwardCase)->DenseRange(0, 10)->ArgNames({"case"})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperForwardCase)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 10, 1), {0, 1}})
+    ->ArgNames({"case", "solver"})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

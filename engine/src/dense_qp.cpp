@@ -65,12 +65,11 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
       out.status = QpResult::Status::kInfeasible;
       break;
     }
-    const Eigen::VectorXd Dz = z.cwiseQuotient(s);
-    AD = Dz.asDiagonal() * A;
+    AD = z.cwiseQuotient(s).cwiseSqrt().asDiagonal() * A;
     M = H;
-    M.noalias() += A.transpose() * AD;
+    M.selfadjointView<Eigen::Lower>().rankUpdate(AD.transpose());
     M.diagonal() += zl.cwiseQuotient(sl) + zu.cwiseQuotient(su);
-    llt.compute(M);
+    llt.compute(M);  // reads the lower triangle only
     if (llt.info() != Eigen::Success) break;
     // Newton direction for complementarity targets rc, rcl, rcu (s z - target).
     Eigen::VectorXd dd, ds, dz, dsl, dzl, dsu, dzu;

@@ -27,10 +27,13 @@ double violation(const Evaluation& e) {
 }
 
 constexpr double kViolation = 1e-8;   // largest accepted path violation (as optimality_measure)
-constexpr double kNearRow = 0.5;      // a path row enters the QP above -kNearRow (rad^2 or scaled thrust)
+constexpr double kNearRow = 0.5;           // a path row enters the QP above -kNearRow (rad^2 or scaled thrust)
 constexpr double kArmijo = 1e-4;
 constexpr int kBacktracks = 8;
 constexpr int kMaxIterations = 200;
+// lambda after a full step and after one shortened below a quarter (forward
+// J1 from hover: 66 iterations with 2 and 10, 102 with 10 and 4, 200+ with 3 and 4).
+constexpr double kDown = 2, kUp = 10;
 constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, mean diag of the Gauss-Newton H)
 
 }  // namespace
@@ -106,7 +109,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
       if (lambda > kLambdaMax) break;
       continue;
     }
-    lambda = alpha == 1.0 ? std::max(lambda / 10, kLambdaMin) : (alpha < 0.25 ? lambda * 4 : lambda);
+    lambda = alpha == 1.0 ? std::max(lambda / kDown, kLambdaMin) : (alpha < 0.25 ? lambda * kUp : lambda);
     x = xt;
     evaluate(p, x, true, e, true);
     ++out.evaluations;

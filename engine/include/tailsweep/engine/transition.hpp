@@ -86,7 +86,7 @@ struct TransitionOptions {
   double barrier_weight = 1e-3;      ///< mu, same units as the cost
   bool hard_terminal = false;        ///< also impose the weighted final-state components and
                                      ///< the accelerations at t_f as equality constraints
-  TransitionSolver solver = TransitionSolver::kSlsqp;  ///< the optimiser (SLSQP alone with barrier or hard_terminal)
+  TransitionSolver solver = TransitionSolver::kGaussNewton;  ///< the optimiser (SLSQP alone with barrier or hard_terminal)
   double time_limit_s = 120.0;       ///< wall-time limit of the job, s (results depend on load once it binds)
   double tolerance = 1e-6;           ///< relative objective change that ends one SLSQP run (then optimality is checked)
   double target_tolerance = 0.05;    ///< final-error norm counted as reaching the target
