@@ -428,10 +428,8 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     else starts.emplace_back(StartKind::kRandom, random_guess(v, o, k));
   }
   // Coarse first solve of every guess but a warm start: the same step size
-  // on fewer intervals; by default for SLSQP only (the Gauss-Newton SQP
-  // reaches the same or lower minima of the paper cases faster without it).
-  const bool sqp = o.solver == TransitionSolver::kGaussNewton && !o.barrier && !o.hard_terminal;
-  const int coarse = o.coarse_intervals.value_or(sqp ? 0 : objective_info(o.objective).coarse_intervals);
+  // on fewer intervals.
+  const int coarse = o.coarse_intervals.value_or(objective_info(o.objective).coarse_intervals);
   int iterations = 0, evaluations = 0, tried = 0;
   bool have = false;
   for (const auto& [kind, guess] : starts) {
