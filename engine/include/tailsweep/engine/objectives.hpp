@@ -84,8 +84,9 @@ struct ObjectiveInfo {
 };
 
 namespace objective_detail {
-// Speeds (m/s)^-2, pitch rate (rad/s)^-2, pitch rad^-2: a 0.05 m/s or
-// 0.3 deg miss costs about as much as 2.5 ms of flight time.
+// Speeds (m/s)^-2, pitch rate (rad/s)^-2, pitch rad^-2: with W_t = 1/s, a
+// 0.05 m/s speed miss costs as much as 0.25 s of flight time, a 0.3 deg
+// pitch miss about 27 ms.
 inline constexpr std::array<double, model::kStateSize> kReach{100, 100, 10, 0, 0, 1000};
 // Hover must be met closely even against the effort and altitude terms.
 inline constexpr std::array<double, model::kStateSize> kReachHover{1000, 1000, 100, 0, 0, 10000};
