@@ -1,7 +1,9 @@
-// The transition driver: NLopt SLSQP on the discretised problem, with one
-// simulation shared by the objective and constraint callbacks of an
+// The transition driver: the Gauss-Newton SQP (transition_sqp.cpp) on the
+// discretised problem, then, where it stops short of first-order
+// optimality (or for the barrier and hard-terminal forms), NLopt SLSQP with
+// one simulation shared by the objective and constraint callbacks of an
 // iterate, stopped on first-order optimality (restarted while it is not
-// met), a multi-start search over guesses, then the result summary.
+// met); a multi-start search over guesses, then the result summary.
 // Exceptions stop at the NLopt boundary.
 #include "tailsweep/engine/transition.hpp"
 

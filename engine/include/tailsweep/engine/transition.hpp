@@ -1,7 +1,8 @@
 // Transition optimisation (docs/model.md section 6): piecewise-constant
 // elevon and thrust commands over n equal intervals plus the free final
 // time, integrated with fixed-step RK4, exact gradients by forward
-// sensitivities through the integrator, solved by NLopt's SLSQP.
+// sensitivities through the integrator, solved by a Gauss-Newton SQP (or
+// NLopt's SLSQP, also its fallback).
 // Angles in rad, state X = [u, w, q, x, z, theta] in the body/inertial
 // frames of docs/model.md section 1.
 #pragma once
