@@ -10,6 +10,9 @@
 #include "tailsweep/model/autodiff.hpp"
 
 #include "damped_newton.hpp"
+#include "trim_curve.hpp"
+#include "trim_deadline.hpp"
+#include "trim_fast.hpp"
 #include "trim_residual.hpp"
 
 namespace tailsweep::engine {
@@ -125,8 +128,41 @@ EndPoint branch_end(const model::Vehicle& v, const TrimOptions& o, const TrimBox
 
 }  // namespace
 
+/// The kept curves, replaced oldest first.
+struct ProbeCurves::Curves {
+  static constexpr std::size_t kKept = 4;  // a row's ends lie at a few airspeeds
+  std::array<internal::TrimCurve, kKept> curve;
+  std::size_t size = 0, next = 0;
+};
+
+ProbeCurves::ProbeCurves() : curves_(std::make_unique<Curves>()) {}
+ProbeCurves::~ProbeCurves() = default;
+
+TrimPoint ProbeCurves::decide(const model::Vehicle& v, double airspeed_mps, double pitch_rad,
+                              const TrimOptions& probe_options) {
+  Curves& c = *curves_;
+  const internal::TrimCurve* near = nullptr;
+  for (std::size_t k = 0; k < c.size; ++k) {
+    const internal::TrimCurve& kept = c.curve[k];
+    const double gap = std::abs(kept.airspeed - airspeed_mps);
+    // A curve at rest (alpha_out undefined) seeds only a probe at rest.
+    if ((kept.airspeed == 0.0) == (airspeed_mps == 0.0) && gap <= kProbeReuse &&
+        (!near || gap < std::abs(near->airspeed - airspeed_mps)))
+      near = &kept;
+  }
+  if (!near) {
+    c.curve[c.next] = internal::trace_trim_curve(v, airspeed_mps, probe_options);
+    near = &c.curve[c.next];
+    c.next = (c.next + 1) % Curves::kKept;
+    c.size = std::min(c.size + 1, Curves::kKept);
+  }
+  return internal::trim_column_on_curve(v, airspeed_mps, *near, std::span<const double>(&pitch_rad, 1), probe_options,
+                                        internal::Deadline::max())
+      .front();
+}
+
 EndPoint interval_end_point(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
-                            const TrimVariables& root, double outside) {
+                            const TrimVariables& root, double outside, ProbeCurves* probes) {
   TrimOptions o = options;
   o.method = TrimMethod::kFast;
   // The probe asks only whether a trim exists (damped Newton decides it):
@@ -143,7 +179,8 @@ EndPoint interval_end_point(const model::Vehicle& v, const TrimOptions& options,
     const EndPoint end = branch_end(v, o, box, pitch_rad, inside, outside, x);
     const double probe = end.airspeed + direction * kProbe;
     if ((outside - probe) * direction <= 0) return end;
-    const TrimPoint p = trim_point(v, probe, pitch_rad, probe_options);
+    const TrimPoint p = probes ? probes->decide(v, probe, pitch_rad, probe_options)
+                               : trim_point(v, probe, pitch_rad, probe_options);
     if (p.status != TrimStatus::kTrimmed) return end;
     inside = probe;  // another root trims beyond this branch's end: follow it
     x = trim_variables(v, probe, p);
@@ -160,7 +197,7 @@ std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimO
                                             std::span<const double> airspeed_mps,
                                             std::span<const std::uint8_t> trimmed,
                                             std::span<const TrimVariables> roots,
-                                            std::vector<IntervalEndPoints>* ends) {
+                                            std::vector<IntervalEndPoints>* ends, ProbeCurves* probes) {
   std::vector<AirspeedInterval> out;
   if (ends) ends->clear();
   const std::size_t n = airspeed_mps.size();
@@ -174,11 +211,11 @@ std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimO
     AirspeedInterval i{airspeed_mps[a], airspeed_mps[b]};
     IntervalEndPoints e;
     if (a > 0) {
-      e.lo = interval_end_point(v, options, pitch_rad, airspeed_mps[a], roots[a], airspeed_mps[a - 1]);
+      e.lo = interval_end_point(v, options, pitch_rad, airspeed_mps[a], roots[a], airspeed_mps[a - 1], probes);
       i.lo = e.lo->airspeed;
     }
     if (b + 1 < n) {
-      e.hi = interval_end_point(v, options, pitch_rad, airspeed_mps[b], roots[b], airspeed_mps[b + 1]);
+      e.hi = interval_end_point(v, options, pitch_rad, airspeed_mps[b], roots[b], airspeed_mps[b + 1], probes);
       i.hi = e.hi->airspeed;
     }
     // A grid point classified no trim that does trim (its neighbours' ends

@@ -44,8 +44,12 @@ bool same_root(const TrimVariables& a, const TrimVariables& b, bool at_rest) {
 
 std::vector<TrimPoint> trim_column_fast(const model::Vehicle& v, double airspeed,
                                         std::span<const double> pitch, const TrimOptions& o, Deadline deadline) {
+  return trim_column_on_curve(v, airspeed, trace_trim_curve(v, airspeed, o), pitch, o, deadline);
+}
+
+std::vector<TrimPoint> trim_column_on_curve(const model::Vehicle& v, double airspeed, const TrimCurve& curve,
+                                            std::span<const double> pitch, const TrimOptions& o, Deadline deadline) {
   const TrimBox box = trim_box(o);
-  const TrimCurve curve = trace_trim_curve(v, airspeed, o);
   const bool at_rest = airspeed == 0.0;
   std::vector<std::pair<double, double>> reached;  // feasible pitches, for !no_trim_residual
   if (!o.no_trim_residual) reached = feasible_pitch(curve, o.elevon_limit_rad);

@@ -81,6 +81,10 @@ namespace {
 
 using internal::Tally;
 
+/// Consecutive pitch rows of one design whose corridor ends one task
+/// refines in order (sharing the probes' trim curves).
+constexpr std::size_t kCorridorBlock = 32;
+
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -398,20 +402,27 @@ class Execution {
     std::vector<std::vector<std::vector<engine::AirspeedInterval>>> rows(
         n_design, std::vector<std::vector<engine::AirspeedInterval>>(n_pitch));
     if (ends) ends->assign(n_design, std::vector<std::vector<engine::IntervalEndPoints>>(n_pitch));
+    // A task works through a fixed block of consecutive rows of one design,
+    // in order, its probes sharing their curves (engine::ProbeCurves): the
+    // results depend on the blocks, never on the threads.
+    const std::size_t n_block = (n_pitch + kCorridorBlock - 1) / kCorridorBlock;
     tbb::task_arena arena(threads);
     arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, n_design * n_pitch, [&](std::size_t job) {
-        const std::size_t d = job / n_pitch, p = job % n_pitch;
+      tbb::parallel_for(std::size_t{0}, n_design * n_block, [&](std::size_t job) {
+        const std::size_t d = job / n_block, first = job % n_block * kCorridorBlock;
         const auto& trimmed = tally_.trimmed(d);
         const auto& roots = tally_.roots(d);
-        std::vector<std::uint8_t> row(trimmed.begin() + p * n_air, trimmed.begin() + (p + 1) * n_air);
-        std::vector<engine::TrimVariables> row_roots(roots.begin() + p * n_air, roots.begin() + (p + 1) * n_air);
-        if (!ascending) {
-          std::reverse(row.begin(), row.end());
-          std::reverse(row_roots.begin(), row_roots.end());
+        engine::ProbeCurves probes;
+        for (std::size_t p = first; p < std::min(first + kCorridorBlock, n_pitch); ++p) {
+          std::vector<std::uint8_t> row(trimmed.begin() + p * n_air, trimmed.begin() + (p + 1) * n_air);
+          std::vector<engine::TrimVariables> row_roots(roots.begin() + p * n_air, roots.begin() + (p + 1) * n_air);
+          if (!ascending) {
+            std::reverse(row.begin(), row.end());
+            std::reverse(row_roots.begin(), row_roots.end());
+          }
+          rows[d][p] = engine::row_intervals(vehicles_[d], spec_.trim, spec_.pitch_rad[p], airspeed, row, row_roots,
+                                             ends ? &(*ends)[d][p] : nullptr, &probes);
         }
-        rows[d][p] = engine::row_intervals(vehicles_[d], spec_.trim, spec_.pitch_rad[p], airspeed, row, row_roots,
-                                           ends ? &(*ends)[d][p] : nullptr);
       });
     });
     return rows;

@@ -120,5 +120,37 @@ TEST(Corridor, RowIntervalsKeepRunsThatReachTheAxisEnds) {
   EXPECT_EQ(rows[0].hi, 20.0);  // the last airspeed of the axis trims: the interval ends there
 }
 
+TEST(Corridor, ProbesOnKeptCurvesFindTheEndsOfFreshTraces) {
+  // Rows of 0.05 deg from -35 to -31 deg on a 1 m/s grid: the low-speed
+  // ends near 6 to 7 m/s are folds past which another root trims from
+  // -34.3 to -31.5 deg, so the probes there decide which interval it is.
+  std::vector<double> airspeed;
+  for (int k = 0; k <= 26; ++k) airspeed.push_back(k);
+  std::vector<double> pitch;
+  for (int k = 0; k <= 80; ++k) pitch.push_back(deg_to_rad(-35.0 + 0.05 * k));
+  const TrimOptions o;
+  std::vector<std::vector<TrimPoint>> columns;
+  for (const double V : airspeed) columns.push_back(trim_airspeed_column(model::Vehicle{}, V, pitch, o));
+  ProbeCurves probes;
+  for (std::size_t p = 0; p < pitch.size(); ++p) {
+    SCOPED_TRACE("pitch " + std::to_string(-35.0 + 0.05 * static_cast<double>(p)) + " deg");
+    std::vector<std::uint8_t> trimmed;
+    std::vector<TrimVariables> roots;
+    for (std::size_t a = 0; a < airspeed.size(); ++a) {
+      trimmed.push_back(columns[a][p].status == TrimStatus::kTrimmed);
+      roots.push_back(trim_variables(model::Vehicle{}, airspeed[a], columns[a][p]));
+    }
+    const auto fresh = row_intervals(model::Vehicle{}, o, pitch[p], airspeed, trimmed, roots);
+    const auto kept = row_intervals(model::Vehicle{}, o, pitch[p], airspeed, trimmed, roots, nullptr, &probes);
+    ASSERT_EQ(kept.size(), fresh.size());
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      // A root found past a fold from another seed polishes to the same
+      // trim within the polish tolerance: its end agrees to the end tolerance.
+      EXPECT_NEAR(kept[k].lo, fresh[k].lo, kCorridorTolerance);
+      EXPECT_NEAR(kept[k].hi, fresh[k].hi, kCorridorTolerance);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tailsweep::engine

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -47,6 +48,34 @@ struct IntervalEndPoints {
   std::optional<EndPoint> lo, hi;
 };
 
+/// Trim curves traced by the probes past interval ends (is there another
+/// trim 1e-4 m/s beyond an end?), kept for the ends of the pitch rows that
+/// follow: a probe within kProbeReuse m/s of a kept curve's airspeed seeds
+/// Newton at its own airspeed from that curve's crossings of its pitch
+/// instead of tracing a curve of its own; Newton decides as it does on a
+/// fresh trace. For one vehicle and one set of options, used by one thread
+/// through one sequence of rows: the results depend on that sequence (a
+/// fixed block of consecutive rows), never on threads.
+class ProbeCurves {
+ public:
+  /// m/s: the airspeed gap within which a kept curve seeds a probe.
+  static constexpr double kProbeReuse = 0.05;
+
+  ProbeCurves();
+  ~ProbeCurves();
+  ProbeCurves(const ProbeCurves&) = delete;
+  ProbeCurves& operator=(const ProbeCurves&) = delete;
+
+  /// The `fast` decision at (airspeed_mps, pitch_rad) with `probe_options`
+  /// (method fast), on a kept curve if one is near enough, else on a curve
+  /// traced now and kept.
+  TrimPoint decide(const model::Vehicle& v, double airspeed_mps, double pitch_rad, const TrimOptions& probe_options);
+
+ private:
+  struct Curves;
+  std::unique_ptr<Curves> curves_;
+};
+
 /// The airspeed (m/s) where the trims of `pitch_rad` end between
 /// `inside` (trims, with the trim `root`) and `outside` (does not), within
 /// kCorridorTolerance: the root's branch is followed by bisection to where
@@ -56,9 +85,10 @@ struct IntervalEndPoints {
 double interval_end(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
                     const TrimVariables& root, double outside);
 
-/// interval_end with the trim at the end and how it was located.
+/// interval_end with the trim at the end and how it was located; with
+/// `probes`, the probes past the end go through it.
 EndPoint interval_end_point(const model::Vehicle& v, const TrimOptions& options, double pitch_rad, double inside,
-                            const TrimVariables& root, double outside);
+                            const TrimVariables& root, double outside, ProbeCurves* probes = nullptr);
 
 /// The trimmable intervals of one pitch row from its classification
 /// `trimmed` and trims `roots` (read where trimmed) at the ascending
@@ -68,11 +98,13 @@ EndPoint interval_end_point(const model::Vehicle& v, const TrimOptions& options,
 /// there (the corridor is clipped to the airspeed axis). Runs whose ends
 /// meet within kCorridorTolerance (an untrimmed grid point that the
 /// branches on both sides reach) are one interval. With `ends`, also each
-/// interval's end points, in the same order.
+/// interval's end points, in the same order. With `probes`, the probes
+/// past the ends go through it (see ProbeCurves).
 std::vector<AirspeedInterval> row_intervals(const model::Vehicle& v, const TrimOptions& options, double pitch_rad,
                                             std::span<const double> airspeed_mps,
                                             std::span<const std::uint8_t> trimmed,
                                             std::span<const TrimVariables> roots,
-                                            std::vector<IntervalEndPoints>* ends = nullptr);
+                                            std::vector<IntervalEndPoints>* ends = nullptr,
+                                            ProbeCurves* probes = nullptr);
 
 }  // namespace tailsweep::engine
