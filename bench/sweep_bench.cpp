@@ -63,13 +63,21 @@ void BM_PaperGrid(benchmark::State& state) { run(state, paper_grid(), static_cas
 BENCHMARK(BM_PaperGrid)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(4.0);
 
 /// The corridor of the paper's vehicle alone at 2,000 pitch rows, searched
-/// on a 0.25 m/s airspeed grid (boundary_only), at state.range(0) threads.
+/// on an airspeed grid of state.range(1) cm/s (boundary_only), at
+/// state.range(0) threads.
 void BM_BoundaryOnly2000(benchmark::State& state) {
-  const jobs::Spec s = jobs::parse_spec(nlohmann::ordered_json::parse(
-      R"({"axes": {"airspeed": {"start": 0, "stop": 26, "step": 0.25},
-                   "pitch": {"start": -100, "stop": 10, "num": 2000}}, "boundary_only": true})"));
-  run(state, s, static_cast<int>(state.range(0)));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(
+      R"({"axes": {"airspeed": {"start": 0, "stop": 26},
+                   "pitch": {"start": -100, "stop": 10, "num": 2000}}, "boundary_only": true})");
+  j["axes"]["airspeed"]["step"] = static_cast<double>(state.range(1)) / 100.0;
+  run(state, jobs::parse_spec(j), static_cast<int>(state.range(0)));
 }
-BENCHMARK(BM_BoundaryOnly2000)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(4.0);
+BENCHMARK(BM_BoundaryOnly2000)
+    ->Args({2, 25})
+    ->Args({2, 100})
+    ->ArgNames({"threads", "step_cm_s"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(4.0);
 
 }  // namespace

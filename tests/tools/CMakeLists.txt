@@ -256,7 +256,7 @@ add_test(NAME tools.python_tools_read_schema_variables
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_reads.py $<TARGET_FILE:tailsweep>
                  ${PROJECT_SOURCE_DIR}/tools/tailsweep_figures.py ${PROJECT_SOURCE_DIR}/tools/tailsweep_report.py
                  ${PROJECT_SOURCE_DIR}/tools/tailsweep_export.py ${PROJECT_SOURCE_DIR}/tools/compare_envelopes.py
-                 ${PROJECT_SOURCE_DIR}/tools/tailsweep_io.py)
+                 ${PROJECT_SOURCE_DIR}/tools/static_table.py ${PROJECT_SOURCE_DIR}/tools/tailsweep_io.py)
 set_tests_properties(tools.python_tools_read_schema_variables PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")
 
 # tailsweep as an installed package: install to a temporary prefix, build a
