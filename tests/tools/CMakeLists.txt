@@ -81,6 +81,9 @@ add_test(NAME tools.static_vs_dynamic_runs
          COMMAND tailsweep run ${PROJECT_SOURCE_DIR}/examples/static-vs-dynamic.json -o ${_svd} --overwrite -q)
 set_tests_properties(tools.static_vs_dynamic_runs PROPERTIES FIXTURES_SETUP tools_svd_file
                      PASS_REGULAR_EXPRESSION "354 jobs in .* s; trims: .*; transitions: converged")
+add_test(NAME tools.static_vs_dynamic_cases_end_inside
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_end_inside.py ${_svd})
+set_tests_properties(tools.static_vs_dynamic_cases_end_inside PROPERTIES FIXTURES_REQUIRED tools_svd_file)
 add_test(NAME tools.python_reads_comparison_file
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_svd})
 set_tests_properties(tools.python_reads_comparison_file PROPERTIES FIXTURES_REQUIRED tools_svd_file)
