@@ -10,7 +10,7 @@ PACKAGES=(
   libeigen3-dev libtbb-dev libhdf5-dev zlib1g-dev libnlopt-dev libnlopt-cxx-dev
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   python3 python3-numpy python3-h5py python3-h5netcdf python3-xarray
-  python3-pandas python3-matplotlib netcdf-bin
+  python3-pandas python3-matplotlib netcdf-bin strace
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
 )

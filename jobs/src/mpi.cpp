@@ -25,6 +25,7 @@
 #include <tbb/task_group.h>
 
 #include "compute.hpp"
+#include "tsan_edges.hpp"
 #include "tailsweep/jobs/job_identity.hpp"
 #include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/jobs/spec.hpp"
@@ -174,8 +175,9 @@ void serve_jobs(int threads) {
     std::vector<std::uint64_t> ids(chunk.size() / sizeof(std::uint64_t));
     std::memcpy(ids.data(), chunk.data(), ids.size() * sizeof(std::uint64_t));
     std::vector<std::string> payloads(ids.size());
+    internal::TaskEdges edges;
     arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, ids.size(), std::size_t{1}, [&](std::size_t i) {
+      tbb::parallel_for(std::size_t{0}, ids.size(), std::size_t{1}, edges.body([&](std::size_t i) {
         const std::size_t j = ids[i];
         const Job job = jobs[j];
         const JobId id = job_id(spec, jobs, j);
@@ -185,8 +187,9 @@ void serve_jobs(int threads) {
           const JournalColumn c = internal::compute_column(spec, jobs, vehicles, job.index);
           payloads[i] = encode_column_record(id, c.points, c.message);
         }
-      });
+      }));
     });
+    edges.joined();
     results.clear();
     for (std::size_t i = 0; i < ids.size(); ++i) {
       put<std::uint64_t>(results, ids[i]);
@@ -211,14 +214,16 @@ void internal::distribute_jobs(const std::string& spec_source, const std::string
   // rank), from the same longest-first order.
   std::thread local([&] {
     tbb::task_arena arena(threads);
+    internal::TaskEdges edges;
     arena.execute([&] {
       tbb::task_group workers;
       for (int t = 0; t < threads; ++t)
-        workers.run([&] {
+        workers.run(edges.body([&] {
           for (std::size_t i = next++; i < order.size() && !stopped(); i = next++) compute_local(order[i]);
-        });
+        }));
       workers.wait();
     });
+    edges.joined();
   });
   const std::size_t chunk_size = static_cast<std::size_t>(std::max(threads, 1));
   int active = g_ranks - 1;

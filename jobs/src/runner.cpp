@@ -33,6 +33,7 @@
 #include "run_info.hpp"
 #include "sensitivities.hpp"
 #include "shards.hpp"
+#include "tsan_edges.hpp"
 #include "tailsweep/engine/result_version.hpp"
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/corridor.hpp"
@@ -276,10 +277,11 @@ class Execution {
     // the long transition jobs (first in the order) start first and the short
     // static columns fill in behind them (longest-first balancing).
     std::atomic<std::size_t> next{0};
+    internal::TaskEdges edges;
     arena.execute([&] {
       tbb::task_group workers;
       for (int t = 0; t < threads; ++t)
-        workers.run([&] {
+        workers.run(edges.body([&] {
           for (std::size_t j = next++; j < jobs_.size(); j = next++) {
             if (stop && stop->load()) return;
             if (finished_[j] || !in_shard_[j]) continue;
@@ -288,9 +290,10 @@ class Execution {
             else run_column(job.index);
             done_.fetch_add(1, std::memory_order_relaxed);
           }
-        });
+        }));
       workers.wait();
     });
+    edges.joined();
     progress_.reset();
     journal_.sync();
     return done_.load() == shard_jobs_;
@@ -399,8 +402,9 @@ class Execution {
         n_design, std::vector<std::vector<engine::AirspeedInterval>>(n_pitch));
     if (ends) ends->assign(n_design, std::vector<std::vector<engine::IntervalEndPoints>>(n_pitch));
     tbb::task_arena arena(threads);
+    internal::TaskEdges edges;
     arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, n_design * n_pitch, [&](std::size_t job) {
+      tbb::parallel_for(std::size_t{0}, n_design * n_pitch, edges.body([&](std::size_t job) {
         const std::size_t d = job / n_pitch, p = job % n_pitch;
         const auto& trimmed = tally_.trimmed(d);
         const auto& roots = tally_.roots(d);
@@ -412,8 +416,9 @@ class Execution {
         }
         rows[d][p] = engine::row_intervals(vehicles_[d], spec_.trim, spec_.pitch_rad[p], airspeed, row, row_roots,
                                            ends ? &(*ends)[d][p] : nullptr);
-      });
+      }));
     });
+    edges.joined();
     return rows;
   }
 

@@ -8,6 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include "tailsweep/engine/sensitivity.hpp"
+#include "tsan_edges.hpp"
 
 namespace tailsweep::jobs::internal {
 
@@ -41,8 +42,9 @@ outputs::Sensitivities sweep_sensitivities(const Spec& spec, const std::vector<m
   out.d_interval_lo.assign(first.back() * n, std::numeric_limits<double>::quiet_NaN());
   out.d_interval_hi = out.d_interval_lo;
   tbb::task_arena arena(threads);
+  TaskEdges edges;
   arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, ends.size() * n_pitch, [&](std::size_t row) {
+    tbb::parallel_for(std::size_t{0}, ends.size() * n_pitch, edges.body([&](std::size_t row) {
       const std::size_t d = row / n_pitch, p = row % n_pitch;
       for (std::size_t i = 0; i < ends[d][p].size(); ++i) {
         const std::size_t at = (first[row] + i) * n;
@@ -53,8 +55,9 @@ outputs::Sensitivities sweep_sensitivities(const Spec& spec, const std::vector<m
           for (std::size_t k = 0; k < n; ++k) (*to)[at + k] = all[spec.sensitivity_parameters[k]];
         }
       }
-    });
+    }));
   });
+  edges.joined();
   for (const engine::TransitionSensitivity& c : cases) {
     const auto append = [&](std::vector<double>& to, const std::vector<double>& from) {
       to.insert(to.end(), from.begin(), from.end());

@@ -8,6 +8,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <string>
 #include <tuple>
 
@@ -85,6 +87,14 @@ model::State<double> replay(const model::Vehicle& v, const engine::TransitionOpt
   return x;
 }
 
+/// The cases tried per example and mode: every one, or the first
+/// TAILSWEEP_TEST_PAPER_CASES of them (the sanitizer stage's smaller
+/// problem, scripts/sanitizers.sh: the same code on fewer cases).
+std::size_t case_limit() {
+  const char* limit = std::getenv("TAILSWEEP_TEST_PAPER_CASES");
+  return limit ? std::stoul(limit) : std::numeric_limits<std::size_t>::max();
+}
+
 bool is_backward(Objective o) {
   return o == Objective::kBackwardJ1 || o == Objective::kBackwardJ2 || o == Objective::kBackwardJ3;
 }
@@ -96,10 +106,12 @@ TEST_P(PaperTransitions, EndInEquilibriumReplayWithCommandClippingAndDoNotImprov
   const jobs::Spec spec = jobs::load_spec(std::string(TAILSWEEP_SOURCE_DIR) + "/examples/" + example + ".json");
   const model::Vehicle v = spec.base_vehicle;
   int converged = 0;
-  for (std::size_t c = 0; c < spec.transitions.size(); ++c) {
+  std::size_t tried = 0;
+  for (std::size_t c = 0; c < spec.transitions.size() && tried < case_limit(); ++c) {
     engine::TransitionOptions o = spec.transitions[c].options;
     // Examples that list several modes: each case once, in the mode under test.
     if (o.actuator != spec.transitions.front().options.actuator) continue;
+    ++tried;
     o.actuator = mode;
     SCOPED_TRACE(testing::Message() << example << " case " << c << " " << tailsweep::to_string(o.objective) << " "
                                     << tailsweep::to_string(mode));

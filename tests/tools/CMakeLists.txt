@@ -150,6 +150,13 @@ add_test(NAME tools.disk_full_is_one_line_and_resumable
                  ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/disk-full)
 set_tests_properties(tools.disk_full_is_one_line_and_resumable PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# Power loss: the journal fdatasynced, OUT.part fsynced before its rename,
+# the folder after (traced by strace).
+add_test(NAME tools.output_is_synced_to_disk_before_and_after_the_rename
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fsync_test.sh $<TARGET_FILE:tailsweep>
+                 ${_data}/small-envelope.json ${CMAKE_CURRENT_BINARY_DIR}/fsync)
+set_tests_properties(tools.output_is_synced_to_disk_before_and_after_the_rename PROPERTIES SKIP_RETURN_CODE 77)
+
 # Every example's file (written above) and the small envelope, for the
 # figures, report and export tests.
 set(tools_small-envelope_h5 ${_out})
@@ -187,6 +194,15 @@ foreach(_example small-envelope small-boundary paper-envelope paper-forward pape
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py $<TARGET_FILE:tailsweep>
                    ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/figures-${_example} ${_figures_${_example}})
   set_tests_properties(tools.figures_of_${_example} PROPERTIES FIXTURES_REQUIRED ${tools_${_example}_fixture})
+endforeach()
+# netCDF-C copies every example's file (and the small ones): no filter on a
+# variable-length string, nothing netCDF-4 cannot represent.
+find_program(TAILSWEEP_NCCOPY nccopy REQUIRED)
+foreach(_example small-envelope small-boundary paper-envelope paper-forward paper-backward paper-hover
+                 conceptual-study static-vs-dynamic)
+  add_test(NAME tools.nccopy_copies_${_example}
+           COMMAND ${TAILSWEEP_NCCOPY} ${tools_${_example}_h5} ${CMAKE_CURRENT_BINARY_DIR}/nccopy-${_example}.nc)
+  set_tests_properties(tools.nccopy_copies_${_example} PROPERTIES FIXTURES_REQUIRED ${tools_${_example}_fixture})
 endforeach()
 # The tornado chart of the design sensitivities, from the small spec with them on.
 add_test(NAME tools.figures_of_sensitivities
