@@ -107,6 +107,11 @@ add_test(NAME tools.reuse_shards_and_merge_give_identical_datasets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reuse_shard_merge_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
                  ${_data}/reuse-small.json ${_data}/reuse-extended.json ${CMAKE_CURRENT_BINARY_DIR}/reuse-shard-merge)
 set_tests_properties(tools.reuse_shards_and_merge_give_identical_datasets PROPERTIES TIMEOUT 120)
+# A shard's run killed, resumed: identical to the uninterrupted shard.
+add_test(NAME tools.killed_shard_resumes_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
+                 ${_data}/mpi-kill.json ${CMAKE_CURRENT_BINARY_DIR}/shard-kill)
+set_tests_properties(tools.killed_shard_resumes_identical PROPERTIES TIMEOUT 120)
 # MPI: 1, 2, 3 ranks identical to the plain run; a killed rank, resume, identical.
 find_program(TAILSWEEP_MPIRUN mpirun)
 if(TAILSWEEP_WITH_MPI AND TAILSWEEP_MPIRUN)
@@ -114,6 +119,18 @@ if(TAILSWEEP_WITH_MPI AND TAILSWEEP_MPIRUN)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
                    ${_data}/reuse-extended.json ${_data}/mpi-kill.json ${CMAKE_CURRENT_BINARY_DIR}/mpi)
   set_tests_properties(tools.mpi_ranks_and_a_killed_rank_give_identical_datasets PROPERTIES TIMEOUT 240)
+  # --reuse and --shard over ranks; a shard over 2 ranks killed, resumed over 3.
+  foreach(_mode reuse shards)
+    add_test(NAME tools.mpi_${_mode}_give_identical_datasets
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_reuse_shards_test.sh ${_mode} $<TARGET_FILE:tailsweep>
+                     ${TAILSWEEP_PYTHON} ${_data}/reuse-small.json ${_data}/reuse-extended.json
+                     ${CMAKE_CURRENT_BINARY_DIR}/mpi-${_mode})
+    set_tests_properties(tools.mpi_${_mode}_give_identical_datasets PROPERTIES TIMEOUT 120)
+  endforeach()
+  add_test(NAME tools.mpi_killed_shard_resumes_over_other_ranks_identical
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_kill_resume_test.sh $<TARGET_FILE:tailsweep>
+                   ${TAILSWEEP_PYTHON} ${_data}/mpi-kill.json ${CMAKE_CURRENT_BINARY_DIR}/mpi-shard-kill 2 3)
+  set_tests_properties(tools.mpi_killed_shard_resumes_over_other_ranks_identical PROPERTIES TIMEOUT 120)
 endif()
 add_test(NAME tools.resume_without_a_journal_explains COMMAND tailsweep resume ${CMAKE_CURRENT_BINARY_DIR}/none.h5)
 set_tests_properties(tools.resume_without_a_journal_explains PROPERTIES

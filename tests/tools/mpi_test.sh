@@ -7,6 +7,7 @@
 set -euo pipefail
 bin=$1 python=$2 spec=$3 long_spec=$4 dir=$5
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$here/kill_helpers.sh"
 rm -rf "$dir" && mkdir -p "$dir"
 cd "$dir"
 mpi=(mpirun --oversubscribe)
@@ -26,23 +27,12 @@ done
 "$bin" run "$long_spec" -o long-plain.h5 -q --threads 2
 "${mpi[@]}" -n 2 "$bin" run "$long_spec" -o killed.h5 -q --threads 1 > mpirun.txt 2>&1 &
 launcher=$!
-rank1=""
-for _ in $(seq 1 600); do
-  for pid in $(pgrep -P "$launcher" 2>/dev/null); do
-    if { tr '\0' '\n' < "/proc/$pid/environ"; } 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1"; then rank1=$pid; fi
-  done
-  [ -z "$rank1" ] || break
-  sleep 0.02
-done
-# The journal's header first (the spec), then a few records.
-while [ ! -s killed.h5.journal ] && kill -0 "$launcher" 2>/dev/null; do sleep 0.01; done
-header=$(stat -c %s killed.h5.journal 2>/dev/null || echo 0)
-while [ "$(stat -c %s killed.h5.journal 2>/dev/null || echo 0)" -lt $((header + 20000)) ] &&
-  kill -0 "$launcher" 2>/dev/null; do sleep 0.01; done
+rank1=$(rank_pid "$launcher" 1)
 [ -n "$rank1" ] || fail "rank 1 not found"
-kill -9 "$rank1"
+kill_after_records "$launcher" "$rank1" killed.h5.journal
 if wait "$launcher"; then fail "the run went on after rank 1 died"; fi
 cat mpirun.txt
+grep -q "rank 1 .* exited on signal 9" mpirun.txt || fail "mpirun did not say which rank died"
 [ -e killed.h5.journal ] || fail "no journal after rank 1 died"
 [ ! -e killed.h5 ] || fail "a complete file after rank 1 died"
 "$bin" resume killed.h5 -q --threads 2
