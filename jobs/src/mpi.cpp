@@ -18,11 +18,13 @@
 
 #ifdef TAILSWEEP_WITH_MPI
 #include <mpi.h>
+#include <sched.h>
 
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <iostream>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -175,6 +177,19 @@ T get(std::string_view in, std::size_t& at) {
   return x;
 }
 
+/// Warns when this rank's CPU binding gives it fewer CPUs than `threads`
+/// (mpirun binds each rank to one core when it starts two, to a socket
+/// beyond): its threads would share them.
+void warn_if_bound_below(int threads) {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) != 0 || CPU_COUNT(&set) >= threads) return;
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  std::cerr << "tailsweep: MPI rank " << rank << " is bound to " << CPU_COUNT(&set) << " CPU(s) but runs " << threads
+            << " threads, which share them: start it with mpirun --map-by slot:PE=" << threads
+            << " (or --bind-to none)\n";
+}
+
 /// The head of a worker's kResults message: how many more jobs it asks
 /// for (0: none, rank 0 does not answer) and whether it is its last.
 struct Request {
@@ -269,6 +284,7 @@ void serve_jobs(int threads) {
   std::vector<model::Vehicle> vehicles;
   for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles.push_back(spec.design_vehicle(d));
   const int n_threads = threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
+  warn_if_bound_below(n_threads);
   WorkQueue queue;
   // The job threads: each takes the next queued job, so that a long job
   // holds only its own thread (no rank waits for the slowest of a chunk).
@@ -354,6 +370,7 @@ void internal::distribute_jobs(const std::string& spec_source, const std::string
   std::string source = spec_source, resolved = spec_resolved;
   broadcast(source);
   broadcast(resolved);
+  warn_if_bound_below(threads);
   std::atomic<std::size_t> next{0};
   const auto stopped = [&] { return stop && stop->load(); };
   // This rank's threads take one job at a time, the other ranks as many as
