@@ -4,7 +4,7 @@ configure_file(src/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build
 tailsweep_layer(jobs
   SOURCES src/build.cpp src/suggest.cpp src/spec.cpp src/json_checks.cpp src/design_spec.cpp src/designs.cpp src/sampling.cpp
           src/transition_spec.cpp src/job_list.cpp src/tally.cpp src/run_info.cpp src/progress.cpp src/journal.cpp
-          src/output_lock.cpp src/sensitivity_spec.cpp src/sensitivities.cpp src/job_identity.cpp src/reuse.cpp src/shards.cpp src/compute.cpp src/mpi.cpp src/runner.cpp
+          src/output_lock.cpp src/sensitivity_spec.cpp src/sensitivities.cpp src/sobol_indices.cpp src/sobol_outputs.cpp src/job_identity.cpp src/reuse.cpp src/shards.cpp src/compute.cpp src/mpi.cpp src/runner.cpp
   DEPS tailsweep::engine tailsweep::outputs TBB::tbb ZLIB::ZLIB)
 target_include_directories(tailsweep_jobs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 if(TAILSWEEP_WITH_MPI)

@@ -15,7 +15,7 @@ import re
 import sys
 
 import tailsweep_io
-from tsfigures import common, comparison, conceptual, model, sensitivity, static, transition
+from tsfigures import common, comparison, conceptual, model, sensitivity, sobol, static, transition
 from tsfigures.common import Skip, Sweep
 
 
@@ -42,10 +42,11 @@ FIGURES = (
     ("fig24-conceptual", (24,), conceptual.conceptual),
     ("fig25-static-dynamic", (25,), comparison.comparison),
     ("sensitivity-tornado", (), sensitivity.tornado),
+    ("sensitivity-sobol", (), sobol.sobol),
 )
 
 
-MODULES = (common, comparison, conceptual, model, sensitivity, static, transition)
+MODULES = (common, comparison, conceptual, model, sensitivity, sobol, static, transition)
 # Every variable the figures read by name (tests/tools/check_tool_reads.py).
 READS = tailsweep_io.merge_reads(tailsweep_io.READS, *(m.READS for m in MODULES))
 

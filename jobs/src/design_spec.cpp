@@ -24,31 +24,47 @@ std::vector<ParameterAxis> parameter_axes(const Json& axes, const model::Vehicle
   return out;
 }
 
-RandomDesigns random_designs(const Json& j, std::uint64_t seed, const model::Vehicle& base) {
+/// The names `sampling.method` accepts: the base samplers and "saltelli".
+std::string sampling_methods() { return accepted_names<SamplingMethod>() + ", \"saltelli\""; }
+
+/// A base sampler named by `j[key]` (a string), failing with `accepted`.
+SamplingMethod sampler(const Json& j, const std::string& key, const std::string& where, const std::string& accepted) {
+  const auto method = j.contains(key) && j[key].is_string() ? parse_enum<SamplingMethod>(j[key].get<std::string>())
+                                                            : std::nullopt;
+  if (!method) fail(where, (j.contains(key) ? j[key].dump() : std::string("missing")) + ": accepted: " + accepted);
+  return *method;
+}
+
+/// `sampling`: a random design, or Saltelli's design for Sobol indices.
+DesignGenerator random_designs(const Json& j, std::uint64_t seed, const model::Vehicle& base) {
   const std::string w = "sampling";
   if (!j.is_object()) fail(w, "must be {\"method\": \"latin_hypercube\", \"samples\": N, \"ranges\": {SYMBOL: [lo, hi]}}");
-  check_keys(j, w, {"method", "samples", "ranges"});
+  const bool saltelli = j.contains("method") && j["method"] == "saltelli";
+  if (saltelli) check_keys(j, w, {"method", "base", "samples", "ranges"});
+  else check_keys(j, w, {"method", "samples", "ranges"});
   RandomDesigns r;
   r.seed = seed;
-  const auto method = j.contains("method") && j["method"].is_string()
-                          ? parse_enum<SamplingMethod>(j["method"].get<std::string>())
-                          : std::nullopt;
-  if (!method)
-    fail(w + ".method", (j.contains("method") ? j["method"].dump() : std::string("missing")) +
-                            ": accepted: " + accepted_names<SamplingMethod>());
-  r.method = *method;
-  if (!j.contains("samples")) fail(w + ".samples", "missing: the number of designs");
+  r.method = saltelli ? (j.contains("base") ? sampler(j, "base", w + ".base", accepted_names<SamplingMethod>())
+                                            : SamplingMethod::kSobol)
+                      : sampler(j, "method", w + ".method", sampling_methods());
+  if (!j.contains("samples"))
+    fail(w + ".samples", saltelli ? "missing: N, the rows of A and B" : "missing: the number of designs");
   const long long n = integer(j["samples"], w + ".samples");
-  if (n < 1 || n > 10'000'000) fail(w + ".samples", std::to_string(n) + ": must be in [1, 10000000]");
+  const long long least = saltelli ? 2 : 1;  // a variance needs two rows
+  if (n < least || n > 10'000'000)
+    fail(w + ".samples", std::to_string(n) + ": must be in [" + std::to_string(least) + ", 10000000]");
   r.samples = static_cast<std::size_t>(n);
   if (!j.contains("ranges") || !j["ranges"].is_object() || j["ranges"].empty())
     fail(w + ".ranges", "give at least one parameter range {SYMBOL: [lo, hi]}");
   std::vector<std::string> symbols;
   for (const auto& p : model::parameter_table()) symbols.emplace_back(p.key);
   check_keys(j["ranges"], w + ".ranges", symbols);
-  if (r.method == SamplingMethod::kSobol && j["ranges"].size() > kMaxSobolDimensions)
+  // Saltelli's A and B are one draw over twice the ranges.
+  const std::size_t dimensions = j["ranges"].size() * (saltelli ? 2 : 1);
+  if (r.method == SamplingMethod::kSobol && dimensions > kMaxSobolDimensions)
     fail(w + ".ranges", std::to_string(j["ranges"].size()) + " parameters: sobol takes at most " +
-                            std::to_string(kMaxSobolDimensions));
+                            std::to_string(saltelli ? kMaxSobolDimensions / 2 : kMaxSobolDimensions) +
+                            (saltelli ? " as the base of saltelli (A and B are one design over twice the ranges)" : ""));
   for (const auto& [key, range] : j["ranges"].items()) {
     const std::string k = w + ".ranges." + key;
     if (!range.is_array() || range.size() != 2) fail(k, "must be [lo, hi]");
@@ -58,6 +74,7 @@ RandomDesigns random_designs(const Json& j, std::uint64_t seed, const model::Veh
     check_value(base, *p.parameter, p.hi, w + ".ranges");
     r.ranges.push_back(p);
   }
+  if (saltelli) return SaltelliDesigns{std::move(r)};
   return r;
 }
 

@@ -33,6 +33,7 @@
 #include "run_info.hpp"
 #include "sensitivities.hpp"
 #include "shards.hpp"
+#include "sobol_outputs.hpp"
 #include "tailsweep/engine/result_version.hpp"
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/corridor.hpp"
@@ -180,6 +181,7 @@ class Execution {
         journal_(journal),
         tally_(spec, jobs_),
         case_sensitivities_(jobs_.cases().size()),
+        case_outputs_(jobs_.cases().size()),
         shard_(options.shard),
         in_shard_(jobs_.size(), 1),
         finished_(jobs_.size(), 0) {
@@ -310,8 +312,15 @@ class Execution {
       for (std::size_t d = 0; d < spec_.design_count(); ++d)  // a grid cut short by time_limit has none
         if (!tally_.cut_short(d)) writer_.submit_envelope(d, engine::make_envelope(axes_.pitch_deg, rows[d]));
     }
-    if (sensitivities)
-      writer_.submit_sensitivities(internal::sweep_sensitivities(spec_, vehicles_, ends, case_sensitivities_, threads));
+    if (sensitivities) {
+      outputs::Sensitivities out = internal::sweep_sensitivities(spec_, vehicles_, ends, case_sensitivities_, threads);
+      if (spec_.designs.saltelli_rows > 0) {
+        std::vector<char> cut_short(spec_.design_count());
+        for (std::size_t d = 0; d < cut_short.size(); ++d) cut_short[d] = grid && tally_.cut_short(d);
+        internal::add_sobol_indices(spec_, internal::sobol_outputs(spec_, rows, cut_short, case_outputs_), out);
+      }
+      writer_.submit_sensitivities(std::move(out));
+    }
     // Samples within half an airspeed step of an interval of their nearest
     // pitch row count as inside: the grid resolves the envelope no finer.
     double half_step = std::numeric_limits<double>::infinity();
@@ -435,6 +444,8 @@ class Execution {
 
   void record_case(std::size_t c, const outputs::TransitionCase& out, Source source, double busy_s) {
     tally_.record_case(c, out);
+    if (out.result.status == engine::TransitionStatus::kConverged)
+      case_outputs_[c] = {out.result.final_time, out.result.dh_max_loss};
     if (!spec_.sensitivity_parameters.empty()) {  // from the stored answer: the same on a resume
       const CaseRow row = jobs_.cases()[c];
       case_sensitivities_[c] = internal::case_sensitivity(spec_, vehicles_[row.design], row.transition, out.result);
@@ -490,6 +501,8 @@ class Execution {
   /// Each case's design sensitivities (when the spec asks), written by the
   /// job owning the case only.
   std::vector<engine::TransitionSensitivity> case_sensitivities_;
+  /// Each converged case's t_f and altitude loss (Sobol indices), likewise.
+  std::vector<internal::CaseOutputs> case_outputs_;
   std::optional<Progress> progress_;
   const Shard shard_;
   std::vector<char> in_shard_;  // by job: computed by this run

@@ -1,6 +1,7 @@
 // Random designs (designs.hpp), reproducible from the spec seed: a Latin
 // hypercube, or a Sobol sequence (Joe-Kuo direction numbers) with a random
-// digital shift (XOR scrambling).
+// digital shift (XOR scrambling); Saltelli's design for Sobol indices
+// built on either.
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -77,6 +78,35 @@ DesignTable RandomDesigns::generate(const model::Vehicle&) const {
     }
     t.parameters.push_back(parameter);
     t.values.push_back(std::move(values));
+  }
+  return t;
+}
+
+}  // namespace tailsweep::jobs
+
+namespace tailsweep::jobs {
+
+DesignTable SaltelliDesigns::generate(const model::Vehicle& vehicle) const {
+  const std::size_t k = base.ranges.size(), n = base.samples;
+  RandomDesigns both = base;  // one draw over 2k ranges: A's columns, then B's
+  both.ranges.insert(both.ranges.end(), base.ranges.begin(), base.ranges.end());
+  const DesignTable ab = both.generate(vehicle);
+  DesignTable t;
+  t.count = count();
+  t.saltelli_rows = n;
+  for (std::size_t i = 0; i < k; ++i) {
+    t.parameters.push_back(base.ranges[i].parameter);
+    const std::vector<double>& a = ab.values[i];
+    const std::vector<double>& b = ab.values[k + i];
+    std::vector<double> column;
+    column.reserve(t.count);
+    column.insert(column.end(), a.begin(), a.end());  // A
+    column.insert(column.end(), b.begin(), b.end());  // B
+    for (std::size_t m = 0; m < k; ++m) {              // A_B^(m): column m from B
+      const std::vector<double>& from = m == i ? b : a;
+      column.insert(column.end(), from.begin(), from.end());
+    }
+    t.values.push_back(std::move(column));
   }
   return t;
 }

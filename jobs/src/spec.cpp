@@ -16,6 +16,7 @@
 #include "design_spec.hpp"
 #include "json_checks.hpp"
 #include "sensitivity_spec.hpp"
+#include "sobol_outputs.hpp"
 #include "tailsweep/model/json_file.hpp"
 #include "tailsweep/model/units.hpp"
 #include "transition_spec.hpp"
@@ -129,6 +130,24 @@ void parse_trim(const Json& j, engine::TrimOptions& t) {
   if (const std::string e = t.validate(); !e.empty()) throw std::invalid_argument("spec: " + e);
 }
 
+/// A Saltelli design needs results to apportion and the switch that writes
+/// /sensitivities: the static grid's pitch rows of the corridor widths
+/// (docs/analysis.md, "Sobol indices") or a forward_J1 transition.
+void check_saltelli(const Spec& s) {
+  if (s.sensitivity_parameters.empty())
+    fail("sensitivities", "sampling.method \"saltelli\" writes its Sobol indices to /sensitivities: set "
+                          "\"sensitivities\" (true or a list of parameter symbols)");
+  if (s.has_static())
+    for (const double pitch : internal::kSobolPitchDeg)
+      if (internal::pitch_row(s, pitch) == s.pitch_rad.size())
+        fail("axes.pitch", "sampling.method \"saltelli\" apportions the corridor widths at -45 and -90 degree: "
+                           "the pitch axis must hold both rows (it lacks " +
+                               std::to_string(static_cast<int>(pitch)) + ")");
+  if (!s.has_static() && internal::forward_j1(s) == s.transitions.size())
+    fail("transitions", "sampling.method \"saltelli\" without a static grid needs a forward_J1 transition "
+                        "(its t_f and largest altitude loss are apportioned)");
+}
+
 }  // namespace
 
 std::size_t Spec::point_count() const { return design_count() * pitch_rad.size() * airspeed_mps.size(); }
@@ -202,6 +221,7 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
     fail("axes", m.str());
   }
   s.designs = std::visit([&](const auto& g) { return g.generate(s.base_vehicle); }, generator);
+  if (s.designs.saltelli_rows > 0) check_saltelli(s);
   if (static_cast<double>(s.transition_count()) > kMaxCases)  // random designs times the cases
     fail("transitions", std::to_string(s.transition_count()) + " transition cases (designs x cases), more than " +
                             std::to_string(static_cast<long long>(kMaxCases)));

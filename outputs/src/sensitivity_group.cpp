@@ -23,14 +23,53 @@ void validate_sensitivities(const Sensitivities& s) {
     if (d->size() != cases * n)
       throw std::invalid_argument("Sensitivities: the per-case derivatives must hold one row of " + std::to_string(n) +
                                   " parameters per entry of sensitivity_valid");
+  const std::size_t cells = s.sobol_outputs.size() * s.sobol_parameters.size();
+  if (s.sobol_first.size() != cells || s.sobol_total.size() != cells || s.sobol_first_ci.size() != 2 * cells ||
+      s.sobol_total_ci.size() != 2 * cells || s.sobol_rows_used.size() != s.sobol_outputs.size() ||
+      s.sobol_failed_designs.size() != s.sobol_outputs.size())
+    throw std::invalid_argument("Sensitivities: the Sobol indices must hold one value per (output, parameter), two "
+                                "per interval and one count of each kind per output");
 }
+
+namespace {
+
+/// A text coordinate of `field` holding `texts`.
+Handle text_coordinate(hid_t group, const Field<Text>& field, const std::vector<std::string>& texts) {
+  Handle scale = write_string_array(group, field.name, texts);
+  set_attribute(scale.id(), "long_name", field.metadata.long_name);
+  set_dimension_scale(scale.id(), field.name);
+  return scale;
+}
+
+/// The Sobol indices, their intervals and counts (zero-length without them).
+void write_sobol(hid_t group, const Sensitivities& s) {
+  namespace r = sensitivity_records;
+  Handle outputs = text_coordinate(group, r::kSobolOutput, s.sobol_outputs);
+  Handle parameters = text_coordinate(group, r::kSobolParameter, s.sobol_parameters);
+  Handle bound = text_coordinate(group, r::kBound, {"lower", "upper"});
+  for (const auto& [field, values] : {std::pair{&r::kSobolIndices[0], &s.sobol_first},
+                                      std::pair{&r::kSobolIndices[1], &s.sobol_total}}) {
+    Handle d = create_variable<double>(group, *field, {outputs.id(), parameters.id()});
+    write_dataset<double>(d.id(), *values);
+  }
+  for (const auto& [field, values] : {std::pair{&r::kSobolIntervals[0], &s.sobol_first_ci},
+                                      std::pair{&r::kSobolIntervals[1], &s.sobol_total_ci}}) {
+    Handle d = create_variable<double>(group, *field, {outputs.id(), parameters.id(), bound.id()});
+    write_dataset<double>(d.id(), *values);
+  }
+  for (const auto& [field, values] : {std::pair{&r::kSobolCounts[0], &s.sobol_rows_used},
+                                      std::pair{&r::kSobolCounts[1], &s.sobol_failed_designs}}) {
+    Handle d = create_variable<std::int64_t>(group, *field, {outputs.id()});
+    write_dataset<std::int64_t>(d.id(), *values);
+  }
+}
+
+}  // namespace
 
 void write_sensitivities(hid_t file, const Sensitivities& s) {
   namespace r = sensitivity_records;
   Handle group = create_group(file, "sensitivities");
-  Handle parameter = write_string_array(group.id(), r::kParameter.name, s.parameters);
-  set_attribute(parameter.id(), "long_name", r::kParameter.metadata.long_name);
-  set_dimension_scale(parameter.id(), r::kParameter.name);
+  Handle parameter = text_coordinate(group.id(), r::kParameter, s.parameters);
   create_text_variable(group.id(), r::kParameterUnits, s.units, parameter.id());
   const std::size_t rows = s.d_interval_lo.size() / s.parameters.size();
   Handle interval = create_coordinate<std::int32_t>(group.id(), r::kInterval, indices(rows));
@@ -48,6 +87,7 @@ void write_sensitivities(hid_t file, const Sensitivities& s) {
   }
   Handle valid = create_variable<std::uint8_t>(group.id(), r::kSensitivityValid, {cases.id()});
   write_dataset<std::uint8_t>(valid.id(), s.sensitivity_valid);
+  write_sobol(group.id(), s);
 }
 
 }  // namespace tailsweep::outputs::internal

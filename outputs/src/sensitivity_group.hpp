@@ -8,12 +8,14 @@
 
 namespace tailsweep::outputs::internal {
 
-/// Throws std::invalid_argument unless `s` has one unit per parameter and
-/// derivative arrays of whole rows of parameters, as many rows each.
+/// Throws std::invalid_argument unless `s` has one unit per parameter,
+/// derivative arrays of whole rows of parameters, as many rows each, and
+/// Sobol arrays of their outputs' and parameters' sizes.
 void validate_sensitivities(const Sensitivities& s);
 
-/// Creates /sensitivities under `file`: the parameter and interval
-/// coordinates, parameter_units, d_interval_lo and d_interval_hi.
+/// Creates /sensitivities under `file`: the parameter, interval and case
+/// coordinates, parameter_units, the derivatives, and the Sobol indices with
+/// their coordinates (zero-length without a Saltelli design).
 void write_sensitivities(hid_t file, const Sensitivities& s);
 
 }  // namespace tailsweep::outputs::internal

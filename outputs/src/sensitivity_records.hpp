@@ -60,8 +60,39 @@ inline constexpr Field<std::uint8_t> kSensitivityValid{
     "sensitivity_valid", {"1", "the active set of the case is stable under small parameter changes (1)"},
     std::nullopt, kCaseDim, kValidFlags};
 
+/// Sobol indices over a Saltelli design (zero-length dimensions otherwise).
+inline constexpr std::array<std::string_view, 1> kSobolOutputDim{"sobol_output"};
+inline constexpr std::array<std::string_view, 1> kSobolParameterDim{"sobol_parameter"};
+inline constexpr std::array<std::string_view, 1> kBoundDim{"bound"};
+inline constexpr std::array<std::string_view, 2> kSobolDims{"sobol_output", "sobol_parameter"};
+inline constexpr std::array<std::string_view, 3> kSobolCiDims{"sobol_output", "sobol_parameter", "bound"};
+inline constexpr Field<Text> kSobolOutput{
+    "sobol_output", {"", "result the Sobol indices apportion the variance of (docs/analysis.md, \"Sobol indices\")"},
+    std::nullopt, kSobolOutputDim, {}, {}, true};
+inline constexpr Field<Text> kSobolParameter{
+    "sobol_parameter", {"", "sampled vehicle parameter of the Saltelli design (docs/model.md section 7)"},
+    std::nullopt, kSobolParameterDim, {}, {}, true};
+inline constexpr Field<Text> kBound{
+    "bound", {"", "end of a confidence interval: lower, upper"}, std::nullopt, kBoundDim, {}, {}, true};
+inline constexpr std::array<Field<double>, 2> kSobolIndices{{
+    {"sobol_first", {"1", "first-order Sobol index (Jansen's estimator)"}, kNaN, kSobolDims},
+    {"sobol_total", {"1", "total Sobol index (Jansen's estimator)"}, kNaN, kSobolDims},
+}};
+inline constexpr std::array<Field<double>, 2> kSobolIntervals{{
+    {"sobol_first_ci", {"1", "95 % bootstrap confidence interval of sobol_first"}, kNaN, kSobolCiDims},
+    {"sobol_total_ci", {"1", "95 % bootstrap confidence interval of sobol_total"}, kNaN, kSobolCiDims},
+}};
+inline constexpr std::array<Field<std::int64_t>, 2> kSobolCounts{{
+    {"sobol_rows_used", {"1", "base rows whose k + 2 designs all have the output"}, std::nullopt, kSobolOutputDim},
+    {"sobol_failed_designs",
+     {"1", "designs without the output (no corridor at the pitch, transition not converged): left out"},
+     std::nullopt, kSobolOutputDim},
+}};
+
 /// Every variable of /sensitivities, in the order written.
-inline constexpr std::tuple kAll{&kParameter, &kParameterUnits, &kInterval, &kDIntervalLo, &kDIntervalHi,
-                                 &kCase,      &kCaseDerivatives, &kSensitivityValid};
+inline constexpr std::tuple kAll{&kParameter,       &kParameterUnits, &kInterval,     &kDIntervalLo,
+                                 &kDIntervalHi,     &kCase,           &kCaseDerivatives, &kSensitivityValid,
+                                 &kSobolOutput,     &kSobolParameter, &kBound,        &kSobolIndices,
+                                 &kSobolIntervals,  &kSobolCounts};
 
 }  // namespace tailsweep::outputs::internal::sensitivity_records

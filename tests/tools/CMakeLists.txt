@@ -46,6 +46,16 @@ set_tests_properties(tools.run_writes_sensitivities PROPERTIES FIXTURES_SETUP to
 add_test(NAME tools.python_reads_sensitivity_file
          COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_sens})
 set_tests_properties(tools.python_reads_sensitivity_file PROPERTIES FIXTURES_REQUIRED tools_sensitivity_file)
+# Sobol indices end to end: a Saltelli design of 4 rows over 2 parameters (16
+# designs), the corridor widths and forward J1, checked against the file's results.
+set(_sobol ${CMAKE_CURRENT_BINARY_DIR}/sobol.h5)
+add_test(NAME tools.run_writes_sobol_indices
+         COMMAND tailsweep run ${_data}/sobol-envelope.json -o ${_sobol} --overwrite --threads 2)
+set_tests_properties(tools.run_writes_sobol_indices PROPERTIES FIXTURES_SETUP tools_sobol_file
+                     PASS_REGULAR_EXPRESSION "wrote .*sobol.h5: 240 jobs")
+add_test(NAME tools.python_reads_sobol_file
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_file.py $<TARGET_FILE:tailsweep> ${_sobol})
+set_tests_properties(tools.python_reads_sobol_file PROPERTIES FIXTURES_REQUIRED tools_sobol_file)
 # A boundary-only run of the same grid: the corridor without the grid
 # variables, the same intervals as the full run, read by info and Python.
 set(_boundary ${CMAKE_CURRENT_BINARY_DIR}/small-boundary.h5)
@@ -195,6 +205,11 @@ add_test(NAME tools.figures_of_sensitivities
                  fig07-envelopes-by-design fig17-forward-J1 fig24-conceptual fig25-static-dynamic sensitivity-tornado)
 set_tests_properties(tools.figures_of_sensitivities PROPERTIES FIXTURES_REQUIRED tools_sensitivity_file)
 
+add_test(NAME tools.figures_of_sobol_indices
+         COMMAND tailsweep figures ${_sobol} -o ${CMAKE_CURRENT_BINARY_DIR}/figures-sobol --only sensitivity-sobol)
+set_tests_properties(tools.figures_of_sobol_indices PROPERTIES FIXTURES_REQUIRED tools_sobol_file
+                     PASS_REGULAR_EXPRESSION "wrote sensitivity-sobol: .*sensitivity-sobol.png")
+
 # What a file cannot support fails in one line, without a traceback.
 set(_one_line ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_one_line_failure.py)
 add_test(NAME tools.figures_without_the_group_fail_in_one_line
@@ -209,6 +224,11 @@ add_test(NAME tools.figures_without_sensitivities_skip_the_tornado_in_one_line
          COMMAND ${_one_line} "skipped sensitivity-tornado: needs /sensitivities, which this file does not have"
                  $<TARGET_FILE:tailsweep> figures ${tools_paper-envelope_h5} -o ${CMAKE_CURRENT_BINARY_DIR}/none
                  --only sensitivity-tornado)
+add_test(NAME tools.figures_without_sobol_indices_skip_them_in_one_line
+         COMMAND ${_one_line} "skipped sensitivity-sobol: needs Sobol indices"
+                 $<TARGET_FILE:tailsweep> figures ${_sens} -o ${CMAKE_CURRENT_BINARY_DIR}/none --only sensitivity-sobol)
+set_tests_properties(tools.figures_without_sobol_indices_skip_them_in_one_line PROPERTIES
+                     FIXTURES_REQUIRED tools_sensitivity_file)
 add_test(NAME tools.export_without_the_group_fails_in_one_line
          COMMAND ${_one_line} "tailsweep export: .*paper-envelope.h5 has no /transitions group"
                  $<TARGET_FILE:tailsweep> export ${tools_paper-envelope_h5} --group transitions --format csv)

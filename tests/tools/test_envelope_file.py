@@ -288,7 +288,7 @@ class SensitivityGroup(unittest.TestCase):
 
     def test_interval_derivatives_follow_the_static_intervals_per_parameter(self):
         with open_group(SENSITIVITY_GROUP) as ds, open_group("static") as static:
-            self.assertEqual(set(ds.dims), {"parameter", "interval", "case"})
+            self.assertEqual(set(ds.dims), {"parameter", "interval", "case", "sobol_output", "sobol_parameter", "bound"})
             self.assertEqual(ds.dims["interval"], static.dims["interval"])
             if has_transitions():
                 with open_group("transitions") as cases:
@@ -315,6 +315,66 @@ class SensitivityGroup(unittest.TestCase):
             self.assertEqual(list(table.index.names), ["interval", "parameter"])
 
 
+class SobolIndices(unittest.TestCase):
+    """/sensitivities' Sobol indices of a Saltelli design: Jansen's estimators
+    recomputed here from the file's own results, failed designs counted."""
+
+    def setUp(self):
+        with h5py.File(PATH, "r") as f:
+            if SENSITIVITY_GROUP not in f or f[SENSITIVITY_GROUP]["sobol_output"].size == 0:
+                self.skipTest("the file has no Sobol indices")
+
+    def outputs(self):
+        """{output: value per design} from /static and /transitions, NaN where a design has none."""
+        out = {}
+        with open_group("static") as static:
+            if "v_min" in static:
+                for pitch in (-45, -90):
+                    row = int(np.flatnonzero(np.isclose(static["pitch"].values, pitch))[0])
+                    width = static["v_max"].values[:, row] - static["v_min"].values[:, row]
+                    out[f"corridor_width_m{-pitch}"] = width
+        if has_transitions():
+            with open_group("transitions") as cases:
+                j1 = flags("transitions", "objective").index("forward_J1")
+                first = cases["objective"].values == j1
+                converged = cases["status"].values == flags("transitions", "status").index("converged")
+                design = cases["design"].values[first]
+                # The first forward J1 group: one case per design, in design order.
+                per_design = np.flatnonzero(first)[np.unique(design, return_index=True)[1]]
+                for name, variable in (("t_final", "t_final"), ("dh_max_loss", "dh_max_loss")):
+                    values = np.where(converged, cases[variable].values, np.nan)
+                    out[f"forward_J1_{name}"] = values[per_design]
+        return out
+
+    def test_indices_are_jansens_estimators_of_the_files_results(self):
+        with open_group(SENSITIVITY_GROUP) as ds:
+            names = [text(n) for n in ds["sobol_output"].values]
+            k = ds.dims["sobol_parameter"]
+            results = self.outputs()
+            self.assertEqual(sorted(names), sorted(results))
+            for o, name in enumerate(names):
+                with self.subTest(output=name):
+                    y = results[name]
+                    n = len(y) // (k + 2)
+                    self.assertEqual(len(y), n * (k + 2))
+                    blocks = y.reshape(k + 2, n)
+                    used = ~np.any(np.isnan(blocks), axis=0)
+                    self.assertEqual(ds["sobol_rows_used"].values[o], used.sum())
+                    self.assertEqual(ds["sobol_failed_designs"].values[o], np.isnan(y).sum())
+                    a, b = blocks[0, used], blocks[1, used]
+                    v = np.var(np.concatenate([a, b]), ddof=1)
+                    for i in range(k):
+                        ab = blocks[2 + i, used]
+                        first = (v - np.mean((b - ab) ** 2) / 2) / v
+                        total = np.mean((a - ab) ** 2) / 2 / v
+                        np.testing.assert_allclose(ds["sobol_first"].values[o, i], first, rtol=1e-9, atol=1e-12)
+                        np.testing.assert_allclose(ds["sobol_total"].values[o, i], total, rtol=1e-9, atol=1e-12)
+                        for index in ("first", "total"):
+                            lo, hi = ds[f"sobol_{index}_ci"].values[o, i]
+                            self.assertLessEqual(lo, hi)
+            self.assertEqual([text(b) for b in ds["bound"].values], ["lower", "upper"])
+
+
 class ComparisonGroup(unittest.TestCase):
     """/comparison: static versus dynamic, one row per transition case."""
 
@@ -329,6 +389,10 @@ class ComparisonGroup(unittest.TestCase):
             for name, v in schema_variables("comparison").items():
                 self.assertEqual(cmp[name].attrs["units"], v["units"])
             frac = cmp.outside_fraction.values
+            # A case that failed before it had a trajectory has no comparison (NaN).
+            converged = t["status"].values == flags("transitions", "status").index("converged")
+            self.assertTrue(np.all(np.isfinite(frac[converged])))
+            frac = frac[np.isfinite(frac)]
             self.assertTrue(np.all((frac >= 0) & (frac <= 1)))
             # Inside at the end means no distance to the envelope there.
             inside = cmp.end_inside.values == 1

@@ -34,6 +34,10 @@ struct DesignTable {
   std::size_t count = 1;                               ///< designs, >= 1
   std::vector<const model::ParameterInfo*> parameters;  ///< the swept parameters
   std::vector<std::vector<double>> values;              ///< one column per parameter
+  /// N, the base rows of a Saltelli design (SaltelliDesigns); 0: another
+  /// design. Design b * N + j is row j of matrix b: A (b = 0), B (b = 1),
+  /// A_B^(i) (b = 2 + i, A with column i taken from B).
+  std::size_t saltelli_rows = 0;
 };
 
 /// How the design axes combine into designs (the spec's `combine`).
@@ -87,10 +91,21 @@ struct RandomDesigns {
   DesignTable generate(const model::Vehicle& base) const;
 };
 
+/// Saltelli's sample design for Sobol indices over `base.ranges` (k
+/// parameters): matrices A and B of `base.samples` (N) rows each, drawn
+/// together as one random design over 2k ranges (A the first k columns, B
+/// the last k), then the k matrices A_B^(i); N (k + 2) designs in the order
+/// of DesignTable::saltelli_rows.
+struct SaltelliDesigns {
+  RandomDesigns base;
+  std::size_t count() const { return base.samples * (base.ranges.size() + 2); }
+  DesignTable generate(const model::Vehicle& vehicle) const;
+};
+
 /// Largest number of ranges a Sobol design takes (its direction numbers).
 inline constexpr std::size_t kMaxSobolDimensions = 10;
 
-using DesignGenerator = std::variant<ProductDesigns, ZipDesigns, OneAtATimeDesigns, RandomDesigns>;
+using DesignGenerator = std::variant<ProductDesigns, ZipDesigns, OneAtATimeDesigns, RandomDesigns, SaltelliDesigns>;
 
 }  // namespace tailsweep::jobs
 

@@ -77,6 +77,13 @@ struct Sensitivities {
   /// loss (m); NaN where a case has none (not converged).
   std::vector<double> d_objective, d_t_final, d_dh_final, d_dh_max_loss;
   std::vector<std::uint8_t> sensitivity_valid;  ///< per case: 1 where the active set is stable
+  /// Sobol indices over a Saltelli design (none for other designs): the
+  /// outputs' names, the sampled parameters' symbols; indices
+  /// [output][parameter] row-major, intervals [output][parameter][lower,
+  /// upper]; per output the base rows used and the designs left out.
+  std::vector<std::string> sobol_outputs, sobol_parameters;
+  std::vector<double> sobol_first, sobol_total, sobol_first_ci, sobol_total_ci;
+  std::vector<std::int64_t> sobol_rows_used, sobol_failed_designs;
 };
 
 /// Provenance and root attributes written when the file is finished.
