@@ -314,6 +314,15 @@ class Execution {
     }
     if (sensitivities) {
       outputs::Sensitivities out = internal::sweep_sensitivities(spec_, vehicles_, ends, case_sensitivities_, threads);
+      if (spec_.sensitivity_grid && grid) {
+        std::vector<const std::vector<std::uint8_t>*> trimmed;
+        std::vector<const std::vector<engine::TrimVariables>*> roots;
+        for (std::size_t d = 0; d < spec_.design_count(); ++d) {
+          trimmed.push_back(&tally_.trimmed(d));
+          roots.push_back(&tally_.roots(d));
+        }
+        internal::add_grid_sensitivities(spec_, vehicles_, trimmed, roots, threads, out);
+      }
       if (spec_.designs.saltelli_rows > 0) {
         std::vector<char> cut_short(spec_.design_count());
         for (std::size_t d = 0; d < cut_short.size(); ++d) cut_short[d] = grid && tally_.cut_short(d);

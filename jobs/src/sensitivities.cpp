@@ -8,6 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include "tailsweep/engine/sensitivity.hpp"
+#include "tailsweep/model/units.hpp"
 
 namespace tailsweep::jobs::internal {
 
@@ -66,6 +67,40 @@ outputs::Sensitivities sweep_sensitivities(const Spec& spec, const std::vector<m
     out.sensitivity_valid.push_back(c.valid ? 1 : 0);
   }
   return out;
+}
+
+void add_grid_sensitivities(const Spec& spec, const std::vector<model::Vehicle>& vehicles,
+                            const std::vector<const std::vector<std::uint8_t>*>& trimmed,
+                            const std::vector<const std::vector<engine::TrimVariables>*>& roots, int threads,
+                            outputs::Sensitivities& out) {
+  const std::size_t n_design = vehicles.size(), n_pitch = spec.pitch_rad.size(), n_air = spec.airspeed_mps.size();
+  const std::size_t n = spec.sensitivity_parameters.size();
+  out.grid_designs = n_design;
+  out.grid_pitch_deg.clear();
+  for (double p : spec.pitch_rad) out.grid_pitch_deg.push_back(model::rad_to_deg(p));
+  out.grid_airspeed_mps = spec.airspeed_mps;
+  const std::size_t size = n_design * n_pitch * n_air * n;
+  for (auto* d : {&out.d_alpha_out, &out.d_elevon, &out.d_thrust})
+    d->assign(size, std::numeric_limits<double>::quiet_NaN());
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, n_design * n_pitch, [&](std::size_t row) {
+      const std::size_t d = row / n_pitch, p = row % n_pitch;
+      for (std::size_t a = 0; a < n_air; ++a) {
+        const std::size_t point = p * n_air + a;
+        if (!(*trimmed[d])[point]) continue;
+        const auto all = engine::trim_sensitivity(vehicles[d], spec.airspeed_mps[a], spec.pitch_rad[p],
+                                                  (*roots[d])[point]);
+        const std::size_t at = (row * n_air + a) * n;
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::size_t j = spec.sensitivity_parameters[k];
+          out.d_alpha_out[at + k] = model::rad_to_deg(all[0][j]);
+          out.d_elevon[at + k] = model::rad_to_deg(all[1][j]);
+          out.d_thrust[at + k] = all[2][j];
+        }
+      }
+    });
+  });
 }
 
 }  // namespace tailsweep::jobs::internal

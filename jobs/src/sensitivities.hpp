@@ -30,4 +30,14 @@ outputs::Sensitivities sweep_sensitivities(const Spec& spec, const std::vector<m
                                            const CorridorEnds& ends,
                                            const std::vector<engine::TransitionSensitivity>& cases, int threads);
 
+/// Adds to `out` the grid derivatives (Sensitivities::d_alpha_out, d_elevon,
+/// d_thrust) of every design's trimmed points: trimmed[d][p * n_airspeed +
+/// a] flags a trim, roots[d][...] is its stored root; by the implicit
+/// function theorem on the trim equations there (engine::trim_sensitivity),
+/// on `threads` workers.
+void add_grid_sensitivities(const Spec& spec, const std::vector<model::Vehicle>& vehicles,
+                            const std::vector<const std::vector<std::uint8_t>*>& trimmed,
+                            const std::vector<const std::vector<engine::TrimVariables>*>& roots, int threads,
+                            outputs::Sensitivities& out);
+
 }  // namespace tailsweep::jobs::internal

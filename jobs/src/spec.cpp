@@ -178,7 +178,11 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
   if (j.contains("vehicle")) s.base_vehicle = parse_vehicle(j["vehicle"], o);
   if (j.contains("trim")) parse_trim(j["trim"], s.trim);
   s.trim.seed = s.seed;
-  if (j.contains("sensitivities")) s.sensitivity_parameters = internal::parse_sensitivities(j["sensitivities"]);
+  if (j.contains("sensitivities")) {
+    const internal::SensitivitySwitch sw = internal::parse_sensitivities(j["sensitivities"]);
+    s.sensitivity_parameters = sw.parameters;
+    s.sensitivity_grid = sw.grid;
+  }
 
   if (j.contains("transitions")) s.transitions = internal::parse_transitions(j["transitions"], s.trim);
   const bool has_transitions = !s.transitions.empty();
@@ -201,6 +205,9 @@ Spec parse_spec(const Json& j, const SpecOptions& o) {
                             "searched at) and axes.pitch (the rows)");
     s.trim.no_trim_residual = !s.boundary_only;  // no grid stores it
   }
+  if (s.sensitivity_grid && (!has_static || s.boundary_only))
+    fail("sensitivities.grid", "true needs the static grid of a full run: give axes.airspeed and axes.pitch, "
+                               "without boundary_only");
   check_sizes(j, axes, has_static, s.transitions.size(), o);
   if (has_static) {
     s.airspeed_mps = axis_values(axes["airspeed"], "axes.airspeed");

@@ -40,7 +40,8 @@ VariableSchema describe(std::string_view group, const Field<T>& f) {
   std::optional<double> fill;
   if constexpr (!std::is_same_v<T, Text>)
     if (f.fill) fill = static_cast<double>(*f.fill);
-  const bool grid = group == "static" && std::ranges::equal(f.dims, internal::static_records::kGridDims);
+  const bool grid = (group == "static" && std::ranges::equal(f.dims, internal::static_records::kGridDims)) ||
+                    (group == "sensitivities" && internal::sensitivity_records::is_grid_field(f.name));
   return {group, f.name, value_type<T>(), f.metadata.units, f.metadata.long_name, f.dims, f.flags, fill,
           f.sample_dimension, f.coordinate, grid};
 }

@@ -23,6 +23,11 @@ void validate_sensitivities(const Sensitivities& s) {
     if (d->size() != cases * n)
       throw std::invalid_argument("Sensitivities: the per-case derivatives must hold one row of " + std::to_string(n) +
                                   " parameters per entry of sensitivity_valid");
+  const std::size_t points = s.grid_designs * s.grid_pitch_deg.size() * s.grid_airspeed_mps.size() * n;
+  for (const auto* d : {&s.d_alpha_out, &s.d_elevon, &s.d_thrust})
+    if (d->size() != points)
+      throw std::invalid_argument("Sensitivities: the grid derivatives must hold one row of " + std::to_string(n) +
+                                  " parameters per grid point (or none)");
   const std::size_t cells = s.sobol_outputs.size() * s.sobol_parameters.size();
   if (s.sobol_first.size() != cells || s.sobol_total.size() != cells || s.sobol_first_ci.size() != 2 * cells ||
       s.sobol_total_ci.size() != 2 * cells || s.sobol_rows_used.size() != s.sobol_outputs.size() ||
@@ -88,6 +93,16 @@ void write_sensitivities(hid_t file, const Sensitivities& s) {
   Handle valid = create_variable<std::uint8_t>(group.id(), r::kSensitivityValid, {cases.id()});
   write_dataset<std::uint8_t>(valid.id(), s.sensitivity_valid);
   write_sobol(group.id(), s);
+  if (s.grid_designs == 0) return;  // no grid derivatives asked
+  Handle design = create_coordinate<std::int32_t>(group.id(), r::kDesign, indices(s.grid_designs));
+  Handle pitch = create_coordinate<double>(group.id(), r::kPitch, s.grid_pitch_deg);
+  Handle airspeed = create_coordinate<double>(group.id(), r::kAirspeed, s.grid_airspeed_mps);
+  const std::array<const std::vector<double>*, 3> grid{&s.d_alpha_out, &s.d_elevon, &s.d_thrust};
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    Handle d = create_variable<double>(group.id(), r::kGridDerivatives[k],
+                                       {design.id(), pitch.id(), airspeed.id(), parameter.id()});
+    write_dataset<double>(d.id(), *grid[k]);
+  }
 }
 
 }  // namespace tailsweep::outputs::internal

@@ -89,10 +89,37 @@ inline constexpr std::array<Field<std::int64_t>, 2> kSobolCounts{{
      std::nullopt, kSobolOutputDim},
 }};
 
+/// Grid derivatives: the static grid's coordinates again (a group's
+/// dimensions are its own), the derivatives at every point.
+inline constexpr std::array<std::string_view, 1> kDesignDim{"design"};
+inline constexpr std::array<std::string_view, 1> kPitchDim{"pitch"};
+inline constexpr std::array<std::string_view, 1> kAirspeedDim{"airspeed"};
+inline constexpr std::array<std::string_view, 4> kGridParameterDims{"design", "pitch", "airspeed", "parameter"};
+inline constexpr Field<std::int32_t> kDesign = coordinate<std::int32_t>("design", kDesignDim, {"1", "design index"});
+inline constexpr Field<double> kPitch = coordinate<double>("pitch", kPitchDim, {"degree", "pitch angle theta"});
+inline constexpr Field<double> kAirspeed = coordinate<double>("airspeed", kAirspeedDim, {"m s-1", "airspeed V"});
+inline constexpr std::array<Field<double>, 3> kGridDerivatives{{
+    {"d_alpha_out", {"degree per parameter unit", "derivative of /static/alpha_out at the trim"}, kNaN,
+     kGridParameterDims},
+    {"d_elevon", {"degree per parameter unit", "derivative of /static/elevon at the trim"}, kNaN, kGridParameterDims},
+    {"d_thrust", {"N per parameter unit", "derivative of /static/thrust (total) at the trim"}, kNaN,
+     kGridParameterDims},
+}};
+
+/// Whether `name` belongs to the grid derivatives (written only for a spec
+/// with sensitivities.grid).
+constexpr bool is_grid_field(std::string_view name) {
+  if (name == kDesign.name || name == kPitch.name || name == kAirspeed.name) return true;
+  for (const auto& f : kGridDerivatives)
+    if (name == f.name) return true;
+  return false;
+}
+
 /// Every variable of /sensitivities, in the order written.
 inline constexpr std::tuple kAll{&kParameter,       &kParameterUnits, &kInterval,     &kDIntervalLo,
                                  &kDIntervalHi,     &kCase,           &kCaseDerivatives, &kSensitivityValid,
                                  &kSobolOutput,     &kSobolParameter, &kBound,        &kSobolIndices,
-                                 &kSobolIntervals,  &kSobolCounts};
+                                 &kSobolIntervals,  &kSobolCounts,    &kDesign,       &kPitch,
+                                 &kAirspeed,        &kGridDerivatives};
 
 }  // namespace tailsweep::outputs::internal::sensitivity_records

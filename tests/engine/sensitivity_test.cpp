@@ -108,13 +108,17 @@ TEST(CorridorSensitivity, ParametersOutsideTheTrimEquationsDoNotMoveAnEnd) {
   }
 }
 
-TEST(CorridorSensitivity, TrimSensitivityMatchesCentralDifferencesOfReSolvedTrims) {
-  const double V = 15.0, pitch = deg_to_rad(-60.0);
+// Grid points across the corridor (the file's d_alpha_out, d_elevon,
+// d_thrust are this function at every trimmed point).
+class TrimSensitivityAt : public testing::TestWithParam<std::pair<double, double>> {};
+
+TEST_P(TrimSensitivityAt, MatchesCentralDifferencesOfReSolvedTrims) {
+  const double V = GetParam().first, pitch = deg_to_rad(GetParam().second);
   const TrimOptions o;
   const TrimPoint p = trim_point(model::Vehicle{}, V, pitch, o);
   ASSERT_EQ(p.status, TrimStatus::kTrimmed);
   const auto d = trim_sensitivity(model::Vehicle{}, V, pitch, trim_variables(model::Vehicle{}, V, p));
-  for (const std::string_view key : {"m", "Cma", "alpha_0", "V_zero"}) {
+  for (const std::string_view key : {"m", "S", "CLa", "Cma", "alpha_0", "T_cap", "V_zero"}) {
     const auto [j, h, plus, minus] = perturbed(key);
     const TrimPoint a = trim_point(plus, V, pitch, o), b = trim_point(minus, V, pitch, o);
     ASSERT_EQ(a.status, TrimStatus::kTrimmed);
@@ -126,6 +130,10 @@ TEST(CorridorSensitivity, TrimSensitivityMatchesCentralDifferencesOfReSolvedTrim
     EXPECT_NEAR(d[2][j], (a.thrust - b.thrust) / (2 * h), 0.01 * std::abs(d[2][j]) + floor) << key;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(CorridorSensitivity, TrimSensitivityAt,
+                         testing::Values(std::pair{15.0, -60.0}, std::pair{20.0, -90.0}, std::pair{22.0, -80.0},
+                                         std::pair{10.0, -40.0}, std::pair{2.0, -20.0}, std::pair{6.0, -10.0}));
 
 }  // namespace
 }  // namespace tailsweep::engine

@@ -89,6 +89,27 @@ TEST(Spec, ZippedAxesVaryTogetherAndMustMatchInLength) {
   EXPECT_NE(rejection(j).find("spec: combine: \"random\": accepted"), std::string::npos);
 }
 
+TEST(Spec, GridSensitivitiesNeedParametersAndAFullStaticGrid) {
+  Json j = minimal();
+  j["sensitivities"] = Json::parse(R"({"parameters": ["m", "S"], "grid": true})");
+  const Spec s = parse_spec(j);
+  EXPECT_EQ(s.sensitivity_parameters.size(), 2u);
+  EXPECT_TRUE(s.sensitivity_grid);
+  j["boundary_only"] = true;
+  EXPECT_NE(rejection(j).find("spec: sensitivities.grid: true needs the static grid of a full run"), std::string::npos)
+      << rejection(j);
+  j.erase("boundary_only");
+  j["sensitivities"] = Json::parse(R"({"parameters": false, "grid": true})");
+  EXPECT_NE(rejection(j).find("spec: sensitivities.grid: true needs parameters"), std::string::npos) << rejection(j);
+  j["sensitivities"] = Json::parse(R"({"parameters": ["mass"]})");
+  EXPECT_NE(rejection(j).find("spec: sensitivities.parameters[0]: \"mass\" is not a vehicle parameter"),
+            std::string::npos)
+      << rejection(j);
+  j["sensitivities"] = Json::parse(R"({"parameters": true, "grids": true})");
+  EXPECT_NE(rejection(j).find("sensitivities"), std::string::npos) << rejection(j);
+  EXPECT_EQ(rejection(j).find("(accepted)"), std::string::npos);
+}
+
 TEST(Spec, LatinHypercubePutsOneDesignInEveryStratumOfEveryRange) {
   Json j = minimal();
   j["sampling"] = Json::parse(R"({"method": "latin_hypercube", "samples": 10, "ranges": {"m": [0.7, 1.0], "CDa": [0.1, 0.2]}})");

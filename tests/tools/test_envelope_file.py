@@ -62,6 +62,13 @@ def boundary_only():
         return "static" in f and text(f["static"].attrs.get("static_output", "")) == "boundary"
 
 
+def grid_sensitivities():
+    """Whether the file has the grid derivatives of /sensitivities (the
+    schema's "grid": true variables of that group)."""
+    with h5py.File(PATH, "r") as f:
+        return SENSITIVITY_GROUP in f and "d_thrust" in f[SENSITIVITY_GROUP]
+
+
 def needs_grid(test):
     """Skips `test` (a method) on a boundary-only file, which has no grid."""
     def run(self):
@@ -288,7 +295,9 @@ class SensitivityGroup(unittest.TestCase):
 
     def test_interval_derivatives_follow_the_static_intervals_per_parameter(self):
         with open_group(SENSITIVITY_GROUP) as ds, open_group("static") as static:
-            self.assertEqual(set(ds.dims), {"parameter", "interval", "case", "sobol_output", "sobol_parameter", "bound"})
+            grid = {"design", "pitch", "airspeed"} if grid_sensitivities() else set()
+            self.assertEqual(set(ds.dims),
+                             {"parameter", "interval", "case", "sobol_output", "sobol_parameter", "bound"} | grid)
             self.assertEqual(ds.dims["interval"], static.dims["interval"])
             if has_transitions():
                 with open_group("transitions") as cases:
@@ -313,6 +322,33 @@ class SensitivityGroup(unittest.TestCase):
                 self.assertTrue(np.all(np.isfinite(d[~clipped])))
             table = ds[["d_interval_lo", "d_interval_hi"]].to_dataframe()
             self.assertEqual(list(table.index.names), ["interval", "parameter"])
+
+
+class GridSensitivities(unittest.TestCase):
+    """/sensitivities' grid derivatives: at every trimmed point of /static, none elsewhere."""
+
+    def setUp(self):
+        if not grid_sensitivities():
+            self.skipTest("the file has no grid derivatives")
+
+    def test_every_trimmed_point_and_only_those_have_derivatives(self):
+        with open_group(SENSITIVITY_GROUP) as ds, open_group("static") as static:
+            for axis in ("design", "pitch", "airspeed"):
+                np.testing.assert_array_equal(ds[axis].values, static[axis].values)
+            trimmed = static["status"].values == flags("static", "status").index("trimmed")
+            self.assertGreater(trimmed.sum(), 0)
+            # In hover (V = 0) alpha_out is undefined and dR/dy singular: NaN.
+            moving = trimmed & (static["airspeed"].values > 0)[None, None, :]
+            for name in ("d_alpha_out", "d_elevon", "d_thrust"):
+                with self.subTest(variable=name):
+                    d = ds[name].values
+                    self.assertEqual(d.shape, trimmed.shape + (ds.dims["parameter"],))
+                    self.assertTrue(np.all(np.isfinite(d[moving])))
+                    self.assertTrue(np.all(np.isnan(d[~trimmed])))
+            # Parameters outside the trim equations move no trim.
+            symbols = [text(p) for p in ds["parameter"].values]
+            for p in set(symbols) & {"Iyy", "Cmq", "w_T", "w_de", "tau"}:
+                self.assertTrue(np.all(ds["d_thrust"].values[..., symbols.index(p)][moving] == 0))
 
 
 class SobolIndices(unittest.TestCase):
@@ -653,6 +689,8 @@ def main():
     PATH = sys.argv[2]
     if boundary_only():  # the file holds the schema's /static without its grid variables
         SCHEMA["static"] = [v for v in SCHEMA["static"] if not v["grid"]]
+    if not grid_sensitivities():  # no sensitivities.grid: /sensitivities without its grid variables
+        SCHEMA["sensitivities"] = [v for v in SCHEMA["sensitivities"] if not v["grid"]]
     unittest.main(argv=[sys.argv[0]] + sys.argv[3:], verbosity=2)
 
 

@@ -42,6 +42,9 @@ struct Spec {
   /// Parameters (indices into model::parameter_table()) whose design
   /// sensitivities are written, in the spec's order; empty: none (default).
   std::vector<std::size_t> sensitivity_parameters;
+  /// Also the derivatives of alpha_out, elevon and thrust at every trimmed
+  /// grid point (`sensitivities.grid`).
+  bool sensitivity_grid = false;
   nlohmann::ordered_json source;        ///< the spec as written (provenance)
 
   std::size_t design_count() const { return designs.count; }

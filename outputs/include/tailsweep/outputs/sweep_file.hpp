@@ -77,6 +77,14 @@ struct Sensitivities {
   /// loss (m); NaN where a case has none (not converged).
   std::vector<double> d_objective, d_t_final, d_dh_final, d_dh_max_loss;
   std::vector<std::uint8_t> sensitivity_valid;  ///< per case: 1 where the active set is stable
+  /// Grid derivatives (a spec with sensitivities.grid; empty otherwise) over
+  /// `grid_designs` designs and the static axes (degree, m/s): d alpha_out
+  /// (degree), d elevon (degree), d thrust (N) per parameter unit,
+  /// [design][pitch][airspeed][parameter] row-major; NaN where the point did
+  /// not trim or dR/dy is singular.
+  std::size_t grid_designs = 0;
+  std::vector<double> grid_pitch_deg, grid_airspeed_mps;
+  std::vector<double> d_alpha_out, d_elevon, d_thrust;
   /// Sobol indices over a Saltelli design (none for other designs): the
   /// outputs' names, the sampled parameters' symbols; indices
   /// [output][parameter] row-major, intervals [output][parameter][lower,
