@@ -62,6 +62,13 @@ def boundary_only():
         return "static" in f and text(f["static"].attrs.get("static_output", "")) == "boundary"
 
 
+def grid_sensitivities():
+    """Whether the file has the grid derivatives of /sensitivities (the
+    schema's "grid": true variables of that group)."""
+    with h5py.File(PATH, "r") as f:
+        return SENSITIVITY_GROUP in f and "d_thrust" in f[SENSITIVITY_GROUP]
+
+
 def needs_grid(test):
     """Skips `test` (a method) on a boundary-only file, which has no grid."""
     def run(self):
@@ -288,7 +295,9 @@ class SensitivityGroup(unittest.TestCase):
 
     def test_interval_derivatives_follow_the_static_intervals_per_parameter(self):
         with open_group(SENSITIVITY_GROUP) as ds, open_group("static") as static:
-            self.assertEqual(set(ds.dims), {"parameter", "interval", "case"})
+            grid = {"design", "pitch", "airspeed"} if grid_sensitivities() else set()
+            self.assertEqual(set(ds.dims),
+                             {"parameter", "interval", "case", "sobol_output", "sobol_parameter", "bound"} | grid)
             self.assertEqual(ds.dims["interval"], static.dims["interval"])
             if has_transitions():
                 with open_group("transitions") as cases:
@@ -315,6 +324,93 @@ class SensitivityGroup(unittest.TestCase):
             self.assertEqual(list(table.index.names), ["interval", "parameter"])
 
 
+class GridSensitivities(unittest.TestCase):
+    """/sensitivities' grid derivatives: at every trimmed point of /static, none elsewhere."""
+
+    def setUp(self):
+        if not grid_sensitivities():
+            self.skipTest("the file has no grid derivatives")
+
+    def test_every_trimmed_point_and_only_those_have_derivatives(self):
+        with open_group(SENSITIVITY_GROUP) as ds, open_group("static") as static:
+            for axis in ("design", "pitch", "airspeed"):
+                np.testing.assert_array_equal(ds[axis].values, static[axis].values)
+            trimmed = static["status"].values == flags("static", "status").index("trimmed")
+            self.assertGreater(trimmed.sum(), 0)
+            # In hover (V = 0) alpha_out is undefined and dR/dy singular: NaN.
+            moving = trimmed & (static["airspeed"].values > 0)[None, None, :]
+            for name in ("d_alpha_out", "d_elevon", "d_thrust"):
+                with self.subTest(variable=name):
+                    d = ds[name].values
+                    self.assertEqual(d.shape, trimmed.shape + (ds.dims["parameter"],))
+                    self.assertTrue(np.all(np.isfinite(d[moving])))
+                    self.assertTrue(np.all(np.isnan(d[~trimmed])))
+            # Parameters outside the trim equations move no trim.
+            symbols = [text(p) for p in ds["parameter"].values]
+            for p in set(symbols) & {"Iyy", "Cmq", "w_T", "w_de", "tau"}:
+                self.assertTrue(np.all(ds["d_thrust"].values[..., symbols.index(p)][moving] == 0))
+
+
+class SobolIndices(unittest.TestCase):
+    """/sensitivities' Sobol indices of a Saltelli design: Jansen's estimators
+    recomputed here from the file's own results, failed designs counted."""
+
+    def setUp(self):
+        with h5py.File(PATH, "r") as f:
+            if SENSITIVITY_GROUP not in f or f[SENSITIVITY_GROUP]["sobol_output"].size == 0:
+                self.skipTest("the file has no Sobol indices")
+
+    def outputs(self):
+        """{output: value per design} from /static and /transitions, NaN where a design has none."""
+        out = {}
+        with open_group("static") as static:
+            if "v_min" in static:
+                for pitch in (-45, -90):
+                    row = int(np.flatnonzero(np.isclose(static["pitch"].values, pitch))[0])
+                    width = static["v_max"].values[:, row] - static["v_min"].values[:, row]
+                    out[f"corridor_width_m{-pitch}"] = width
+        if has_transitions():
+            with open_group("transitions") as cases:
+                j1 = flags("transitions", "objective").index("forward_J1")
+                first = cases["objective"].values == j1
+                converged = cases["status"].values == flags("transitions", "status").index("converged")
+                design = cases["design"].values[first]
+                # The first forward J1 group: one case per design, in design order.
+                per_design = np.flatnonzero(first)[np.unique(design, return_index=True)[1]]
+                for name, variable in (("t_final", "t_final"), ("dh_max_loss", "dh_max_loss")):
+                    values = np.where(converged, cases[variable].values, np.nan)
+                    out[f"forward_J1_{name}"] = values[per_design]
+        return out
+
+    def test_indices_are_jansens_estimators_of_the_files_results(self):
+        with open_group(SENSITIVITY_GROUP) as ds:
+            names = [text(n) for n in ds["sobol_output"].values]
+            k = ds.dims["sobol_parameter"]
+            results = self.outputs()
+            self.assertEqual(sorted(names), sorted(results))
+            for o, name in enumerate(names):
+                with self.subTest(output=name):
+                    y = results[name]
+                    n = len(y) // (k + 2)
+                    self.assertEqual(len(y), n * (k + 2))
+                    blocks = y.reshape(k + 2, n)
+                    used = ~np.any(np.isnan(blocks), axis=0)
+                    self.assertEqual(ds["sobol_rows_used"].values[o], used.sum())
+                    self.assertEqual(ds["sobol_failed_designs"].values[o], np.isnan(y).sum())
+                    a, b = blocks[0, used], blocks[1, used]
+                    v = np.var(np.concatenate([a, b]), ddof=1)
+                    for i in range(k):
+                        ab = blocks[2 + i, used]
+                        first = (v - np.mean((b - ab) ** 2) / 2) / v
+                        total = np.mean((a - ab) ** 2) / 2 / v
+                        np.testing.assert_allclose(ds["sobol_first"].values[o, i], first, rtol=1e-9, atol=1e-12)
+                        np.testing.assert_allclose(ds["sobol_total"].values[o, i], total, rtol=1e-9, atol=1e-12)
+                        for index in ("first", "total"):
+                            lo, hi = ds[f"sobol_{index}_ci"].values[o, i]
+                            self.assertLessEqual(lo, hi)
+            self.assertEqual([text(b) for b in ds["bound"].values], ["lower", "upper"])
+
+
 class ComparisonGroup(unittest.TestCase):
     """/comparison: static versus dynamic, one row per transition case."""
 
@@ -329,6 +425,10 @@ class ComparisonGroup(unittest.TestCase):
             for name, v in schema_variables("comparison").items():
                 self.assertEqual(cmp[name].attrs["units"], v["units"])
             frac = cmp.outside_fraction.values
+            # A case that failed before it had a trajectory has no comparison (NaN).
+            converged = t["status"].values == flags("transitions", "status").index("converged")
+            self.assertTrue(np.all(np.isfinite(frac[converged])))
+            frac = frac[np.isfinite(frac)]
             self.assertTrue(np.all((frac >= 0) & (frac <= 1)))
             # Inside at the end means no distance to the envelope there.
             inside = cmp.end_inside.values == 1
@@ -589,6 +689,8 @@ def main():
     PATH = sys.argv[2]
     if boundary_only():  # the file holds the schema's /static without its grid variables
         SCHEMA["static"] = [v for v in SCHEMA["static"] if not v["grid"]]
+    if not grid_sensitivities():  # no sensitivities.grid: /sensitivities without its grid variables
+        SCHEMA["sensitivities"] = [v for v in SCHEMA["sensitivities"] if not v["grid"]]
     unittest.main(argv=[sys.argv[0]] + sys.argv[3:], verbosity=2)
 
 

@@ -77,6 +77,21 @@ struct Sensitivities {
   /// loss (m); NaN where a case has none (not converged).
   std::vector<double> d_objective, d_t_final, d_dh_final, d_dh_max_loss;
   std::vector<std::uint8_t> sensitivity_valid;  ///< per case: 1 where the active set is stable
+  /// Grid derivatives (a spec with sensitivities.grid; empty otherwise) over
+  /// `grid_designs` designs and the static axes (degree, m/s): d alpha_out
+  /// (degree), d elevon (degree), d thrust (N) per parameter unit,
+  /// [design][pitch][airspeed][parameter] row-major; NaN where the point did
+  /// not trim or dR/dy is singular.
+  std::size_t grid_designs = 0;
+  std::vector<double> grid_pitch_deg, grid_airspeed_mps;
+  std::vector<double> d_alpha_out, d_elevon, d_thrust;
+  /// Sobol indices over a Saltelli design (none for other designs): the
+  /// outputs' names, the sampled parameters' symbols; indices
+  /// [output][parameter] row-major, intervals [output][parameter][lower,
+  /// upper]; per output the base rows used and the designs left out.
+  std::vector<std::string> sobol_outputs, sobol_parameters;
+  std::vector<double> sobol_first, sobol_total, sobol_first_ci, sobol_total_ci;
+  std::vector<std::int64_t> sobol_rows_used, sobol_failed_designs;
 };
 
 /// Provenance and root attributes written when the file is finished.
