@@ -64,6 +64,7 @@ TEST(JobIdentity, InvariantUnderReorderingAxesAndKeys) {
 TEST(JobIdentity, InvariantUnderWallTimeLimitsAndTheSameValueInOtherUnits) {
   Json limit = base_json();
   limit["transitions"][0]["time_limit"] = 5;
+  limit["trim"]["time_limit"] = 30;  // a static job's wall-time limit
   EXPECT_EQ(ids_of(limit), ids_of(base_json()));
   // An axis given as start/stop/num with the same values.
   Json ranged = base_json();
