@@ -407,7 +407,10 @@ class SobolIndices(unittest.TestCase):
                         np.testing.assert_allclose(ds["sobol_total"].values[o, i], total, rtol=1e-9, atol=1e-12)
                         for index in ("first", "total"):
                             lo, hi = ds[f"sobol_{index}_ci"].values[o, i]
-                            self.assertLessEqual(lo, hi)
+                            if v == 0:  # a constant output has no indices, nor intervals
+                                self.assertTrue(np.isnan(lo) and np.isnan(hi))
+                            else:
+                                self.assertLessEqual(lo, hi)
             self.assertEqual([text(b) for b in ds["bound"].values], ["lower", "upper"])
 
 
