@@ -5,9 +5,10 @@
 # tests: where bad input, damaged journals and the file reader once corrupted
 # memory), libFuzzer (clang) on the spec and vehicle parsers for
 # TAILSWEEP_FUZZ_SECONDS (default 60) over tests/fuzz/corpus, and a TSan run
-# of the journal tests and of the runner tests that run jobs on several
-# threads. The engine's numerical tests and the paper transitions stay out:
-# they run minutes under the sanitizers and touch no parsing or threading.
+# of every journal and runner test (TAILSWEEP_TSAN_REPEAT times, default 1;
+# jobs/src/tsan_edges.hpp tells TSan TBB's task hand-offs). The engine's
+# numerical tests and the paper transitions stay out of ASan: they run
+# minutes under the sanitizers and touch no parsing or threading.
 # Build trees: $TAILSWEEP_BUILD_DIR-asan (clang) and -tsan (gcc), -O1, only
 # the targets run. Each stage prints its start time.
 set -euo pipefail
@@ -22,10 +23,7 @@ asan_targets=(model_dynamics_test model_json_file_test model_vehicle_test output
               outputs_transition_file_test write_synthetic_file jobs_spec_test jobs_journal_test jobs_progress_test
               tailsweep_fuzz_parsers)
 asan_tests='^(model|outputs)\.|^jobs\.(Spec|Journal|Progress)'
-# Not OneAndTwoThreads: its corridor rows run in a tbb::parallel_for, whose
-# task hand-offs inside the uninstrumented libtbb TSan reports now and then
-# as races in operator delete, beyond what tests/tsan.supp can name.
-tsan_tests='^jobs\.(Journal\.|Runner\.(TransitionJobs|AStopRequest|ASecondWriter))'
+tsan_tests='^jobs\.(Journal|Runner)\.'
 
 stage() { echo "== sanitizers: $* ($(date -u +%H:%M:%S))"; }
 
@@ -51,5 +49,6 @@ cmake -S "$root" -B "$base-tsan" "${common[@]}" "${extra[@]}" -DTAILSWEEP_SANITI
 cmake --build "$base-tsan" -j "$jobs" --target jobs_runner_test jobs_journal_test
 stage "TSan runner and journal tests"
 TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan.supp" \
-  ctest --test-dir "$base-tsan" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure -R "$tsan_tests"
+  ctest --test-dir "$base-tsan" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure -R "$tsan_tests" \
+  --repeat until-fail:"${TAILSWEEP_TSAN_REPEAT:-1}"
 stage "done"
