@@ -10,12 +10,7 @@
 set -euo pipefail
 mode=$1 bin=$2 python=$3 small=$4 extended=$5 dir=$6
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-rm -rf "$dir" && mkdir -p "$dir"
-cd "$dir"
-mpi=(mpirun --oversubscribe)
-[ "$(id -u)" != 0 ] || mpi+=(--allow-run-as-root)
-compare() { "$python" "$here/compare_datasets.py" "$1" "$2"; }
-fail() { echo "FAILED: $*"; exit 1; }
+source "$here/mpi_test_setup.sh"
 provenance() { "$python" -c 'import h5py, sys; print(int(h5py.File(sys.argv[1])["provenance/" + sys.argv[2]][()]))' "$1" "$2"; }
 
 "$bin" run "$extended" -o fresh.h5 -q --threads 2

@@ -8,12 +8,7 @@ set -euo pipefail
 bin=$1 python=$2 spec=$3 long_spec=$4 dir=$5
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/kill_helpers.sh"
-rm -rf "$dir" && mkdir -p "$dir"
-cd "$dir"
-mpi=(mpirun --oversubscribe)
-[ "$(id -u)" != 0 ] || mpi+=(--allow-run-as-root)
-compare() { "$python" "$here/compare_datasets.py" "$1" "$2"; }
-fail() { echo "FAILED: $*"; exit 1; }
+source "$here/mpi_test_setup.sh"
 
 "$bin" run "$spec" -o plain.h5 -q --threads 2
 for ranks in 1 2 3; do

@@ -15,7 +15,7 @@ fail() { echo "FAILED: $*"; exit 1; }
 "$bin" run "$extended" -o fresh.h5 -q --threads 2
 "$bin" run "$small" -o small.h5 -q --threads 2
 
-# --reuse: the small spec's 6 columns and 1 case of design m = 0.95 are
+# --reuse: the small spec's 6 columns and 1 case of design m = 0.87 are
 # found again (now design 1 of 2); the other 19 of 26 jobs are computed.
 "$bin" validate "$extended" --reuse small.h5 | tee validate.txt
 grep -q "reusable: 7 of 26 jobs" validate.txt || fail "validate --reuse does not count 7 of 26"

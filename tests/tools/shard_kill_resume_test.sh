@@ -10,11 +10,7 @@ set -euo pipefail
 bin=$1 python=$2 spec=$3 dir=$4 ranks=${5:-} resume_ranks=${6:-}
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/kill_helpers.sh"
-rm -rf "$dir" && mkdir -p "$dir"
-cd "$dir"
-mpi=(mpirun --oversubscribe)
-[ "$(id -u)" != 0 ] || mpi+=(--allow-run-as-root)
-fail() { echo "FAILED: $*"; exit 1; }
+source "$here/mpi_test_setup.sh"
 
 "$bin" run "$spec" --shard 1/2 -o whole.h5 -q --threads 2
 if [ -n "$ranks" ]; then
