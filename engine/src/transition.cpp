@@ -400,23 +400,118 @@ bool near_miss(const TransitionResult& r, const TransitionOptions& o) {
          r.final_error < kEscalation * o.target_tolerance;
 }
 
+/// The multi-start search's bookkeeping: the best result so far and the
+/// work of every solve.
+struct Search {
+  TransitionResult best;
+  bool have = false;
+  bool stopped = false;  ///< a solve was cut short (time limit): no further start
+  int iterations = 0, evaluations = 0, tried = 0;
+};
+
+/// Solves from start `kind` with `guess` (a coarse first solve first where
+/// `coarse` applies) and keeps the answer in `s` if it is better.
+template <class Elapsed>
+void try_start(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup, StartKind kind,
+               const Commands& guess, int coarse, const Elapsed& elapsed, Search& s) {
+  ++s.tried;
+  Commands g = guess;
+  if (coarse > 0 && coarse < o.intervals) {
+    TransitionOptions oc = o;
+    oc.intervals = coarse;
+    oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
+    oc.time_limit_s = 0.5 * o.time_limit_s;
+    const TransitionResult c = optimise(v, oc, setup, resample(guess, coarse), elapsed);
+    s.iterations += c.iterations;
+    s.evaluations += c.evaluations;
+    if (c.status == TransitionStatus::kTimeLimit) {
+      // A guess cut short depends on the machine's speed: refuse to build
+      // on it, so that a converged answer never depends on the time limit.
+      s.best = c;
+      s.best.message = "coarse first solve: " + c.message;
+      s.stopped = true;
+      return;
+    }
+    if (c.status != TransitionStatus::kError) g = resample(c.commands, o.intervals);
+  }
+  TransitionResult t = optimise(v, o, setup, g, elapsed);
+  s.iterations += t.iterations;
+  s.evaluations += t.evaluations;
+  if (t.status == TransitionStatus::kTimeLimit) {  // cut short: never another answer
+    s.best = std::move(t);
+    s.best.best_start = kind;
+    s.stopped = true;
+    return;
+  }
+  if (!s.have || better(t, s.best)) {
+    s.best = std::move(t);
+    s.best.best_start = kind;
+    s.have = true;
+  }
+}
+
+/// Whether another start may begin after `tried` starts of `total`; if not,
+/// `s` says time_limit: fewer starts would depend on the machine's speed.
+template <class Elapsed>
+bool may_start(const TransitionOptions& o, const Elapsed& elapsed, std::size_t total, Search& s) {
+  if (s.stopped) return false;
+  if (s.tried == 0 || elapsed() < o.time_limit_s) return true;
+  s.best.status = TransitionStatus::kTimeLimit;
+  s.best.message = "time limit of " + std::to_string(o.time_limit_s) + " s reached after " + std::to_string(s.tried) +
+                   " of " + std::to_string(total) + " starts";
+  s.stopped = true;
+  return false;
+}
+
+/// A penalty answer can trade a terminal miss for flight time: a near
+/// miss is solved again from its own commands with the terminal weights
+/// raised tenfold, at most kEscalations times, and the answer of the
+/// raised weights is kept once its final error is smaller.
+template <class Elapsed>
+void escalate(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
+              const Elapsed& elapsed, Search& s) {
+  TransitionOptions raised = o;
+  for (int k = 0; k < kEscalations && s.have && !s.stopped && near_miss(s.best, o); ++k) {
+    ObjectiveWeights w = raised.weights.value_or(default_weights(o.objective));
+    for (double& t : w.terminal) t *= kEscalation;
+    raised.weights = w;
+    TransitionResult t = optimise(v, raised, setup, s.best.commands, elapsed);
+    s.iterations += t.iterations;
+    s.evaluations += t.evaluations;
+    if (t.status == TransitionStatus::kTimeLimit || t.status == TransitionStatus::kError) break;
+    if (t.final_error < s.best.final_error) {
+      const StartKind kind = s.best.best_start;
+      s.best = std::move(t);
+      s.best.best_start = kind;
+    }
+  }
+}
+
+/// The target and start trims, or the error result when they fail.
+std::optional<TransitionSetup> setup_or_error(const model::Vehicle& v, const TransitionOptions& o,
+                                              TransitionResult& r) {
+  if (const std::string e = o.validate(); !e.empty()) {
+    r.status = TransitionStatus::kError;
+    r.message = e;
+    return std::nullopt;
+  }
+  try {
+    return transition_setup(v, o);  // target and start trims, once for every start
+  } catch (const std::exception& e) {
+    r.status = TransitionStatus::kError;
+    r.message = e.what();
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   TransitionResult r;
-  if (const std::string e = o.validate(); !e.empty()) {
-    r.status = TransitionStatus::kError;
-    r.message = e;
-    return r;
-  }
-  TransitionSetup setup;
-  try {
-    setup = transition_setup(v, o);  // target and start trims, once for every start
-  } catch (const std::exception& e) {
-    r.status = TransitionStatus::kError;
-    r.message = e.what();
+  const std::optional<TransitionSetup> setup = setup_or_error(v, o, r);
+  if (!setup) {
     r.wall_s = elapsed();
     return r;
   }
@@ -425,79 +520,61 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
   std::vector<std::pair<StartKind, Commands>> starts;
   if (warm_start) starts.emplace_back(StartKind::kWarm, *warm_start);
   for (int k = 0; k < o.starts; ++k) {
-    if (k == 0) starts.emplace_back(StartKind::kDefault, setup.guess);
-    else if (k == 1) starts.emplace_back(StartKind::kPitchPulse, pitch_pulse_guess(v, o, setup));
+    if (k == 0) starts.emplace_back(StartKind::kDefault, setup->guess);
+    else if (k == 1) starts.emplace_back(StartKind::kPitchPulse, pitch_pulse_guess(v, o, *setup));
     else starts.emplace_back(StartKind::kRandom, random_guess(v, o, k));
   }
   // Coarse first solve of every guess but a warm start: the same step size
   // on fewer intervals.
   const int coarse = o.coarse_intervals.value_or(objective_info(o.objective).coarse_intervals);
-  int iterations = 0, evaluations = 0, tried = 0;
-  bool have = false;
+  Search s;
   for (const auto& [kind, guess] : starts) {
-    if (tried > 0 && elapsed() >= o.time_limit_s) {
-      // Fewer starts would depend on the machine's speed: the case is cut short.
-      r.status = TransitionStatus::kTimeLimit;
-      r.message = "time limit of " + std::to_string(o.time_limit_s) + " s reached after " + std::to_string(tried) +
-                  " of " + std::to_string(starts.size()) + " starts";
-      break;
-    }
-    ++tried;
-    Commands g = guess;
-    if (kind != StartKind::kWarm && coarse > 0 && coarse < o.intervals) {
-      TransitionOptions oc = o;
-      oc.intervals = coarse;
-      oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
-      oc.time_limit_s = 0.5 * o.time_limit_s;
-      const TransitionResult c = optimise(v, oc, setup, resample(guess, coarse), elapsed);
-      iterations += c.iterations;
-      evaluations += c.evaluations;
-      if (c.status == TransitionStatus::kTimeLimit) {
-        // A guess cut short depends on the machine's speed: refuse to build
-        // on it, so that a converged answer never depends on the time limit.
-        r = c;
-        r.message = "coarse first solve: " + c.message;
-        break;
-      }
-      if (c.status != TransitionStatus::kError) g = resample(c.commands, o.intervals);
-    }
-    TransitionResult t = optimise(v, o, setup, g, elapsed);
-    iterations += t.iterations;
-    evaluations += t.evaluations;
-    if (t.status == TransitionStatus::kTimeLimit) {  // cut short: never another answer
-      r = std::move(t);
-      r.best_start = kind;
-      break;
-    }
-    if (!have || better(t, r)) {
-      r = std::move(t);
-      r.best_start = kind;
-      have = true;
-    }
+    if (!may_start(o, elapsed, starts.size(), s)) break;
+    try_start(v, o, *setup, kind, guess, kind == StartKind::kWarm ? 0 : coarse, elapsed, s);
   }
-  // A penalty answer can trade a terminal miss for flight time: a near
-  // miss is solved again from its own commands with the
-  // terminal weights raised tenfold, at most kEscalations times, and the
-  // answer of the raised weights is kept once it reaches the target.
-  TransitionOptions raised = o;
-  for (int k = 0; k < kEscalations && have && near_miss(r, o); ++k) {
-    ObjectiveWeights w = raised.weights.value_or(default_weights(o.objective));
-    for (double& t : w.terminal) t *= kEscalation;
-    raised.weights = w;
-    TransitionResult t = optimise(v, raised, setup, r.commands, elapsed);
-    iterations += t.iterations;
-    evaluations += t.evaluations;
-    if (t.status == TransitionStatus::kTimeLimit || t.status == TransitionStatus::kError) break;
-    if (t.final_error < r.final_error) {
-      const StartKind kind = r.best_start;
-      r = std::move(t);
-      r.best_start = kind;
-    }
+  escalate(v, o, *setup, elapsed, s);
+  r = std::move(s.best);
+  r.starts_tried = s.tried;
+  r.iterations = s.iterations;
+  r.evaluations = s.evaluations;
+  r.wall_s = elapsed();
+  return r;
+}
+
+TransitionResult improve_transition(const model::Vehicle& v, const TransitionOptions& o, TransitionResult previous,
+                                    std::span<const WarmStart> warm) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  // An answer cut short or failed is kept as it is: no solve builds on it.
+  if (warm.empty() || previous.status == TransitionStatus::kTimeLimit || previous.status == TransitionStatus::kError)
+    return previous;
+  TransitionResult r;
+  const std::optional<TransitionSetup> setup = setup_or_error(v, o, r);
+  if (!setup) return previous;
+  Search s;
+  for (const WarmStart& w : warm) {
+    if (!may_start(o, elapsed, warm.size(), s)) break;
+    const bool same = static_cast<int>(w.commands.elevon.size()) == o.intervals &&
+                      static_cast<int>(w.commands.thrust.size()) == o.intervals;
+    try_start(v, o, *setup, w.kind, same ? w.commands : resample(w.commands, o.intervals), 0, elapsed, s);
+  }
+  escalate(v, o, *setup, elapsed, s);
+  const int tried = previous.starts_tried + s.tried;
+  const int iterations = previous.iterations + s.iterations, evaluations = previous.evaluations + s.evaluations;
+  const double wall = previous.wall_s + elapsed();
+  if (s.stopped) {
+    // Cut short by the limit: the case's result would depend on the machine's speed.
+    r = std::move(s.best);
+    r.message = "seeded re-solves: " + r.message;
+  } else if (s.have && better(s.best, previous)) {
+    r = std::move(s.best);
+  } else {
+    r = std::move(previous);
   }
   r.starts_tried = tried;
   r.iterations = iterations;
   r.evaluations = evaluations;
-  r.wall_s = elapsed();
+  r.wall_s = wall;
   return r;
 }
 

@@ -6,8 +6,11 @@
 #include <limits>
 #include <string>
 
+#include <tbb/parallel_for.h>
+
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
+#include "tsan_edges.hpp"
 
 namespace tailsweep::jobs::internal {
 namespace {
@@ -36,6 +39,49 @@ outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, cons
     out.result.message = e.what();
   }
   return out;
+}
+
+outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
+                                  std::size_t c, outputs::TransitionCase own,
+                                  const std::vector<outputs::TransitionCase>& group) {
+  const CaseRow row = jobs.cases()[c];
+  const TransitionCaseSpec& cs = spec.transitions[row.transition];
+  const std::vector<std::size_t>& members = jobs.groups()[jobs.group_of(c)];
+  // Spec case k of this design is group member k - (the group's first spec case).
+  const std::size_t first = jobs.cases()[members.front()].transition;
+  std::vector<engine::WarmStart> warm;
+  const auto add = [&](engine::StartKind kind, const std::vector<std::size_t>& from) {
+    for (std::size_t k : from)
+      if (const outputs::TransitionCase& s = group.at(k - first); s.result.status == engine::TransitionStatus::kConverged)
+        warm.push_back({kind, s.result.commands});
+  };
+  add(engine::StartKind::kSibling, cs.siblings);
+  add(engine::StartKind::kNeighbour, cs.neighbours);
+  try {
+    own.result = engine::improve_transition(vehicles[row.design], cs.options, std::move(own.result), warm);
+  } catch (const std::exception& e) {
+    own.result.status = engine::TransitionStatus::kError;
+    own.result.message = std::string("seeded re-solve: ") + e.what();
+  }
+  return own;
+}
+
+std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobList& jobs,
+                                                   const std::vector<model::Vehicle>& vehicles, std::size_t g) {
+  const std::vector<std::size_t>& members = jobs.groups()[g];
+  std::vector<outputs::TransitionCase> own(members.size()), seeded(members.size());
+  // Each phase reads only the one before: the answers do not depend on the order of the cases.
+  TaskEdges solving, seeding;
+  tbb::parallel_for(std::size_t{0}, members.size(), solving.body([&](std::size_t i) {
+    own[i] = compute_case(spec, jobs, vehicles, members[i]);
+  }));
+  solving.joined();
+  if (members.size() == 1) return own;
+  tbb::parallel_for(std::size_t{0}, members.size(), seeding.body([&](std::size_t i) {
+    seeded[i] = seed_case(spec, jobs, vehicles, members[i], own[i], own);
+  }));
+  seeding.joined();
+  return seeded;
 }
 
 JournalColumn compute_column(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,

@@ -11,9 +11,22 @@
 
 namespace tailsweep::jobs::internal {
 
-/// Case c of `jobs`; `vehicles[d]` is design d's vehicle.
+/// Case c of `jobs` from its own starts; `vehicles[d]` is design d's vehicle.
 outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                      std::size_t c);
+
+/// Case c, computed by compute_case as `own`, re-solved from the converged
+/// answers of its siblings and neighbours in `group` (their compute_case
+/// results, by position in jobs.groups()[jobs.group_of(c)]).
+outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
+                                  std::size_t c, outputs::TransitionCase own,
+                                  const std::vector<outputs::TransitionCase>& group);
+
+/// Seed group g of `jobs`, in the order of its cases: every case by
+/// compute_case, then each by seed_case from the others' answers (cases in
+/// parallel on the calling arena; the same results on any thread count).
+std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobList& jobs,
+                                                   const std::vector<model::Vehicle>& vehicles, std::size_t g);
 
 /// Column k of `jobs` (every pitch, in order) and why it failed ("" if not).
 JournalColumn compute_column(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,

@@ -7,6 +7,7 @@
 // (axis order, key order, degrees or the same value in radians).
 #include "tailsweep/jobs/job_identity.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdio>
@@ -82,16 +83,52 @@ JobId fnv1a_128(std::string_view bytes) {
   return {hi, lo};
 }
 
+namespace {
+
+/// The identity of case c's own inputs (its vehicle, options and target), without its group.
+JobId own_case_id(const Spec& spec, const JobList& jobs, std::size_t c) {
+  const CaseRow row = jobs.cases()[c];
+  const TransitionCaseSpec& cs = spec.transitions[row.transition];
+  Canonical h = header(JobKind::kTransition, spec.design_vehicle(row.design));
+  internal::visit_identity(cs.options, h);
+  h("target_value", cs.target_value);
+  return fnv1a_128(h.bytes);
+}
+
+/// Case c's identity from the own identities of its group's members
+/// (`own(c')` for every c' of the group): a case of a group of one is its own.
+template <class Own>
+JobId case_id(const Spec& spec, const JobList& jobs, std::size_t c, const Own& own) {
+  const std::vector<std::size_t>& members = jobs.groups()[jobs.group_of(c)];
+  if (members.size() == 1) return own(c);
+  const TransitionCaseSpec& cs = spec.transitions[jobs.cases()[c].transition];
+  const std::size_t first = jobs.cases()[members.front()].transition;
+  const auto positions = [&](const std::vector<std::size_t>& spec_cases) {
+    std::vector<std::uint64_t> out;
+    for (std::size_t k : spec_cases) out.push_back(k - first);
+    return out;
+  };
+  Canonical h;
+  h("seeding", cs.seeding);
+  std::vector<std::uint64_t> group;
+  for (std::size_t m : members) {
+    const JobId id = own(m);
+    group.push_back(id.hi);
+    group.push_back(id.lo);
+  }
+  h("group", group);
+  h("position", static_cast<std::uint64_t>(std::find(members.begin(), members.end(), c) - members.begin()));
+  h("siblings", positions(cs.siblings));
+  h("neighbours", positions(cs.neighbours));
+  return fnv1a_128(h.bytes);
+}
+
+}  // namespace
+
 JobId job_id(const Spec& spec, const JobList& jobs, std::size_t j) {
   const Job job = jobs[j];
-  if (job.kind == JobKind::kTransition) {
-    const CaseRow row = jobs.cases()[job.index];
-    const TransitionCaseSpec& cs = spec.transitions[row.transition];
-    Canonical c = header(job.kind, spec.design_vehicle(row.design));
-    internal::visit_identity(cs.options, c);
-    c("target_value", cs.target_value);
-    return fnv1a_128(c.bytes);
-  }
+  if (job.kind == JobKind::kTransition)
+    return case_id(spec, jobs, job.index, [&](std::size_t c) { return own_case_id(spec, jobs, c); });
   const ColumnRow row = jobs.columns()[job.index];
   Canonical c = header(job.kind, spec.design_vehicle(row.design));
   c("airspeed", spec.airspeed_mps[row.airspeed]);
@@ -106,8 +143,13 @@ JobId job_id(const Spec& spec, const JobList& jobs, std::size_t j) {
 }
 
 std::vector<JobId> job_ids(const Spec& spec, const JobList& jobs) {
+  std::vector<JobId> own(jobs.cases().size());
+  for (std::size_t c = 0; c < own.size(); ++c) own[c] = own_case_id(spec, jobs, c);
   std::vector<JobId> out(jobs.size());
-  for (std::size_t j = 0; j < jobs.size(); ++j) out[j] = job_id(spec, jobs, j);
+  for (std::size_t j = 0; j < jobs.size(); ++j)
+    out[j] = jobs[j].kind == JobKind::kTransition
+                 ? case_id(spec, jobs, jobs[j].index, [&](std::size_t c) { return own[c]; })
+                 : job_id(spec, jobs, j);
   return out;
 }
 

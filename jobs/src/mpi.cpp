@@ -282,6 +282,7 @@ void serve_jobs(int threads) {
   Spec spec = parse_spec(nlohmann::ordered_json::parse(resolved), SpecOptions{.allow_large = true});
   spec.source = nlohmann::ordered_json::parse(source);
   const JobList jobs(spec);
+  const std::vector<JobId> ids = job_ids(spec, jobs);
   std::vector<model::Vehicle> vehicles;
   for (std::size_t d = 0; d < spec.design_count(); ++d) vehicles.push_back(spec.design_vehicle(d));
   const int n_threads = threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
@@ -298,19 +299,25 @@ void serve_jobs(int threads) {
         workers.run(edges.body([&] {
           while (const std::optional<std::uint64_t> j = queue.take()) {
             const Job job = jobs[*j];
-            const JobId id = job_id(spec, jobs, *j);
-            std::string payload;
-            if (job.kind == JobKind::kTransition) {
-              payload = encode_transition_record(id, internal::compute_case(spec, jobs, vehicles, job.index));
+            std::string result;
+            const auto add = [&](std::uint64_t job_index, bool transition, const std::string& payload) {
+              put<std::uint64_t>(result, job_index);
+              put<std::uint8_t>(result, transition ? 1 : 0);
+              put<std::uint64_t>(result, payload.size());
+              result += payload;
+            };
+            if (job.kind == JobKind::kTransition) {  // the seed group of its first case, one result per case
+              const std::size_t g = jobs.group_of(job.index);
+              const std::vector<outputs::TransitionCase> cases = internal::compute_group(spec, jobs, vehicles, g);
+              for (std::size_t i = 0; i < cases.size(); ++i) {
+                const std::size_t cj = jobs.case_job(jobs.groups()[g][i]);
+                add(cj, true, encode_transition_record(ids[cj], cases[i]));
+              }
             } else {
               const JournalColumn c = internal::compute_column(spec, jobs, vehicles, job.index);
-              payload = encode_column_record(id, c.points, c.message);
+              add(*j, false, encode_column_record(ids[*j], c.points, c.message));
             }
-            std::string result;
-            put<std::uint64_t>(result, *j);
-            put<std::uint8_t>(result, job.kind == JobKind::kTransition ? 1 : 0);
-            put<std::uint64_t>(result, payload.size());
-            queue.finished(result + payload);
+            queue.finished(std::move(result));
           }
         }));
       workers.wait();

@@ -207,23 +207,32 @@ class Execution {
   std::size_t shard_jobs() const { return shard_jobs_; }
 
   /// Copies every unfinished job of the shard found in `pool` by identity
-  /// (journalled, as if computed now); returns how many.
+  /// (journalled, as if computed now), seed groups only whole; returns how many.
   std::size_t reuse(const internal::ReusePool& pool) {
     std::size_t n = 0;
-    for (std::size_t j = 0; j < jobs_.size(); ++j) {
-      if (finished_[j] || !in_shard_[j]) continue;
-      const Job job = jobs_[j];
-      if (job.kind == JobKind::kTransition) {
-        const outputs::TransitionCase* found = pool.transition(ids_[j]);
-        if (!found) continue;
-        outputs::TransitionCase c = *found;
-        c.design = jobs_.cases()[job.index].design;  // the same inputs, maybe another place in the sweep
-        record_case(job.index, c, Source::kReused, 0);
-      } else {
-        const JournalColumn* found = pool.column(ids_[j]);
-        if (!found) continue;
-        record_column(job.index, found->points, found->message, Source::kReused, 0);
+    for (const std::vector<std::size_t>& members : jobs_.groups()) {
+      std::vector<const outputs::TransitionCase*> found;
+      for (std::size_t c : members) {
+        const std::size_t j = jobs_.case_job(c);
+        if (finished_[j] || !in_shard_[j]) break;
+        found.push_back(pool.transition(ids_[j]));
+        if (!found.back()) break;
       }
+      if (found.size() < members.size() || !found.back()) continue;
+      for (std::size_t i = 0; i < members.size(); ++i) {
+        outputs::TransitionCase c = *found[i];
+        c.design = jobs_.cases()[members[i]].design;  // the same inputs, maybe another place in the sweep
+        record_case(members[i], c, Source::kReused, 0);
+        finished_[jobs_.case_job(members[i])] = 1;
+      }
+      n += members.size();
+    }
+    for (std::size_t k = 0; k < jobs_.columns().size(); ++k) {
+      const std::size_t j = jobs_.column_job(k);
+      if (finished_[j] || !in_shard_[j]) continue;
+      const JournalColumn* found = pool.column(ids_[j]);
+      if (!found) continue;
+      record_column(k, found->points, found->message, Source::kReused, 0);
       finished_[j] = 1;
       ++n;
     }
@@ -243,14 +252,30 @@ class Execution {
       return job < jobs_.size() && jobs_[job].kind == kind && in_shard_[job] && !finished_[job] &&
              id != preloaded.ids.end() && id->second == ids_[job];
     };
+    // A seed group is reloaded whole or not at all (a run stopped while
+    // journalling its cases): its cases depend on each other.
+    std::vector<char> fit(jobs_.cases().size(), 0);
     for (auto& [job, c] : preloaded.transitions)
-      if (fits(job, JobKind::kTransition) && c.design == jobs_.cases()[jobs_[job].index].design) {
-        record_case(jobs_[job].index, c, Source::kReloaded, 0);
-        finished_[job] = 1;
+      if (fits(job, JobKind::kTransition) && c.design == jobs_.cases()[jobs_[job].index].design) fit[jobs_[job].index] = 1;
+      else ++misfits;
+    std::size_t partial = 0;
+    for (const std::vector<std::size_t>& members : jobs_.groups()) {
+      const bool whole = std::all_of(members.begin(), members.end(), [&](std::size_t c) { return fit[c] != 0; });
+      for (std::size_t c : members) {
+        if (!fit[c]) continue;
+        if (!whole) {
+          ++partial;
+          continue;
+        }
+        const std::size_t j = jobs_.case_job(c);
+        record_case(c, preloaded.transitions.at(j), Source::kReloaded, 0);
+        finished_[j] = 1;
         ++n;
-      } else {
-        ++misfits;
       }
+    }
+    if (partial > 0)
+      notices << "tailsweep: " << partial << " journal record(s) of seed groups the run left unfinished: dropped, "
+              << "their groups run again whole\n";
     for (auto& [job, column] : preloaded.columns)
       if (fits(job, JobKind::kStaticColumn) && column.points.size() == spec_.pitch_rad.size()) {
         record_column(jobs_[job].index, std::move(column.points), std::move(column.message), Source::kReloaded, 0);
@@ -290,11 +315,8 @@ class Execution {
         workers.run(edges.body([&] {
           for (std::size_t j = next++; j < jobs_.size(); j = next++) {
             if (stop && stop->load()) return;
-            if (finished_[j] || !in_shard_[j]) continue;
-            const Job job = jobs_[j];
-            if (job.kind == JobKind::kTransition) run_case(job.index);
-            else run_column(job.index);
-            done_.fetch_add(1, std::memory_order_relaxed);
+            if (finished_[j] || !in_shard_[j] || !jobs_.scheduled(j)) continue;
+            run_job(j);
           }
         }));
       workers.wait();
@@ -379,12 +401,7 @@ class Execution {
     std::vector<std::size_t> order;
     for (std::size_t j : internal::longest_first(spec_, jobs_))
       if (!finished_[j] && in_shard_[j]) order.push_back(j);
-    const auto compute_local = [&](std::size_t j) {
-      const Job job = jobs_[j];
-      if (job.kind == JobKind::kTransition) run_case(job.index);
-      else run_column(job.index);
-      done_.fetch_add(1, std::memory_order_relaxed);
-    };
+    const auto compute_local = [&](std::size_t j) { run_job(j); };
     const auto receive = [&](std::size_t j, bool transition, std::string_view payload) {
       const JobKind kind = transition ? JobKind::kTransition : JobKind::kStaticColumn;
       if (j >= jobs_.size() || jobs_[j].kind != kind || finished_[j] || !in_shard_[j])
@@ -503,10 +520,21 @@ class Execution {
     }
   }
 
-  void run_case(std::size_t c) {
+  /// Scheduled job j: a column, or the seed group of its first case, every case recorded.
+  void run_job(std::size_t j) {
+    const Job job = jobs_[j];
+    if (job.kind == JobKind::kStaticColumn) {
+      run_column(job.index);
+      done_.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
     const auto t_job = std::chrono::steady_clock::now();
-    const outputs::TransitionCase out = internal::compute_case(spec_, jobs_, vehicles_, c);
-    record_case(c, out, Source::kComputed, seconds_since(t_job));
+    const std::size_t g = jobs_.group_of(job.index);
+    const std::vector<outputs::TransitionCase> out = internal::compute_group(spec_, jobs_, vehicles_, g);
+    const std::vector<std::size_t>& members = jobs_.groups()[g];
+    const double busy_s = seconds_since(t_job) / static_cast<double>(members.size());
+    for (std::size_t i = 0; i < members.size(); ++i) record_case(members[i], out[i], Source::kComputed, busy_s);
+    done_.fetch_add(members.size(), std::memory_order_relaxed);
   }
 
   void run_column(std::size_t k) {
@@ -637,11 +665,13 @@ ReuseCount count_reusable(const Spec& spec, const std::vector<std::string>& file
   out.jobs = jobs.size();
   if (!pool) return out;
   out.skipped = pool->skipped();
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    const JobId id = job_id(spec, jobs, j);
-    if (jobs[j].kind == JobKind::kTransition ? pool->transition(id) != nullptr : pool->column(id) != nullptr)
-      ++out.reusable;
-  }
+  const std::vector<JobId> ids = job_ids(spec, jobs);
+  for (const std::vector<std::size_t>& members : jobs.groups())  // seed groups only whole
+    if (std::all_of(members.begin(), members.end(),
+                    [&](std::size_t c) { return pool->transition(ids[jobs.case_job(c)]) != nullptr; }))
+      out.reusable += members.size();
+  for (std::size_t k = 0; k < jobs.columns().size(); ++k)
+    if (pool->column(ids[jobs.column_job(k)]) != nullptr) ++out.reusable;
   return out;
 }
 

@@ -19,7 +19,12 @@ const std::vector<std::string> kGroupKeys{
     "coarse_intervals", "u0", "w0", "q0", "x0", "z0", "theta0",
     "substeps", "weights", "pitch_min", "pitch_max", "hover_pitch_limit", "max_iterations", "time_limit",
     "tolerance", "target_tolerance", "hard_terminal", "barrier", "barrier_weight", "starts",
-    "optimality_tolerance", "solver"};
+    "optimality_tolerance", "solver", "seeding"};
+
+/// Combinations of a group's lists (actuator, initial state, targets) per
+/// seed group at most: a larger group is cut into blocks of this many, so
+/// that one job never holds an unbounded share of a sweep.
+constexpr std::size_t kSeedBlock = 256;
 
 /// A value or a non-empty list of values, as a list.
 std::vector<Json> as_list(const Json& j, const std::string& key) {
@@ -109,6 +114,62 @@ double target_value(const engine::TransitionOptions& o) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+/// The seed groups of one transition group's cases out[first, ...): the
+/// cases of objective k are out[first + k * combinations + i], i over the
+/// product of (actuator, initial state, final airspeed, climb speed,
+/// altitude gain), the initial states themselves the product of the
+/// `initial` list (`n_given` entries) and the component axes u0 ... theta0.
+/// A seed group is a block of kSeedBlock combinations i with every
+/// objective. Siblings: the same combination, another objective of the
+/// same direction and the same initial state. Neighbours: the same
+/// objective and combination but for the initial state, one step away
+/// along one axis of initial states (the `initial` list in its order
+/// counting as one axis).
+void link_seed_group(const Json& g, std::size_t n_given, std::size_t first, std::size_t combinations,
+                     const std::array<std::size_t, 3>& target_sizes, std::vector<TransitionCaseSpec>& out) {
+  const std::size_t next_group = first == 0 ? 0 : out[first - 1].seed_group + 1;
+  const Seeding seeding = out.back().seeding;
+  if (seeding == Seeding::kNone) {
+    for (std::size_t c = first; c < out.size(); ++c) out[c].seed_group = next_group + (c - first);
+    return;
+  }
+  const std::size_t n_objectives = (out.size() - first) / combinations;
+  // Initial-state axes, slowest first: the list, then u0 ... theta0.
+  std::vector<std::size_t> axes{n_given};
+  for (const char* c : {"u0", "w0", "q0", "x0", "z0", "theta0"})
+    if (g.contains(c)) axes.push_back(g[c].is_array() ? g[c].size() : 1);
+  const std::size_t n_states = product_size(axes);
+  const std::size_t stride = target_sizes[0] * target_sizes[1] * target_sizes[2];  // of the state in i
+  const bool siblings = seeding != Seeding::kNeighbours, neighbours = seeding != Seeding::kSiblings;
+  for (std::size_t k = 0; k < n_objectives; ++k)
+    for (std::size_t i = 0; i < combinations; ++i) {
+      TransitionCaseSpec& c = out[first + k * combinations + i];
+      const std::size_t block = i / kSeedBlock;
+      c.seed_group = next_group + block;
+      const auto same_block = [&](std::size_t j) { return j / kSeedBlock == block; };
+      if (siblings)
+        for (std::size_t m = 0; m < n_objectives; ++m) {
+          const TransitionCaseSpec& s = out[first + m * combinations + i];
+          if (m != k && engine::objective_info(s.options.objective).direction ==
+                            engine::objective_info(c.options.objective).direction &&
+              s.options.initial == c.options.initial)
+            c.siblings.push_back(first + m * combinations + i);
+        }
+      if (!neighbours) continue;
+      const std::size_t state = (i / stride) % n_states;
+      std::size_t axis_stride = n_states;
+      for (std::size_t a : axes) {
+        axis_stride /= a;
+        const std::size_t digit = state / axis_stride % a;
+        for (const bool up : {false, true}) {
+          if (up ? digit + 1 >= a : digit == 0) continue;
+          const std::size_t j = up ? i + axis_stride * stride : i - axis_stride * stride;
+          if (same_block(j)) c.neighbours.push_back(first + k * combinations + j);
+        }
+      }
+    }
+}
+
 void parse_group(const Json& g, const std::string& key, const engine::TrimOptions& trim,
                  std::vector<TransitionCaseSpec>& out) {
   if (!g.is_object()) fail(key, "a transition group must be an object");
@@ -160,6 +221,13 @@ void parse_group(const Json& g, const std::string& key, const engine::TrimOption
     if (!m) fail(key + ".solver", x.dump() + ": unknown solver; accepted: " + names(enum_names<engine::TransitionSolver>()));
     base.solver = *m;
   }
+  Seeding seeding = Seeding::kSiblingsNeighbours;
+  if (g.contains("seeding")) {
+    const Json& x = g["seeding"];
+    const auto m = x.is_string() ? parse_enum<Seeding>(x.get<std::string>()) : std::nullopt;
+    if (!m) fail(key + ".seeding", x.dump() + ": unknown seeding; accepted: " + names(enum_names<Seeding>()));
+    seeding = *m;
+  }
   for (auto [k, field] : {std::pair{"hard_terminal", &base.hard_terminal}, {"barrier", &base.barrier}})
     if (g.contains(k)) {
       if (!g[k].is_boolean()) fail(key + "." + k, "must be true or false");
@@ -182,6 +250,8 @@ void parse_group(const Json& g, const std::string& key, const engine::TrimOption
   if (cases > kMaxTransitionCases)
     fail(key, "gives more than " + std::to_string(static_cast<long long>(kMaxTransitionCases)) +
                   " transition cases (the product of its lists)");
+  const std::size_t first = out.size();
+  std::size_t combinations = 0;  // per objective
   for (Objective ob : objectives) {
     const engine::ObjectiveInfo& info = engine::objective_info(ob);
     if (!has_initial && info.initial_required)
@@ -190,7 +260,8 @@ void parse_group(const Json& g, const std::string& key, const engine::TrimOption
     starts = with_component_axes(g, key, starts);
     // Every combination of the lists, the actuator mode varying slowest.
     const std::array<std::size_t, 5> sizes{modes.size(), starts.size(), finals.size(), climbs.size(), gains.size()};
-    for (std::size_t i = 0; i < product_size(sizes); ++i) {
+    combinations = product_size(sizes);
+    for (std::size_t i = 0; i < combinations; ++i) {
       const auto element = [&](std::size_t k) { return product_element(sizes, k, i); };
       TransitionCaseSpec c;
       c.options = base;
@@ -203,9 +274,12 @@ void parse_group(const Json& g, const std::string& key, const engine::TrimOption
       if (g.contains("weights")) c.options.weights = weights(g["weights"], key + ".weights", ob);
       if (const std::string e = c.options.validate(); !e.empty()) fail(key, e);
       c.target_value = target_value(c.options);
+      c.seeding = seeding;
       out.push_back(c);
     }
   }
+  link_seed_group(g, has_initial ? given.size() : 1, first, combinations, {finals.size(), climbs.size(), gains.size()},
+                  out);
 }
 
 }  // namespace

@@ -127,6 +127,41 @@ TEST(JobIdentity, ChangesWithEveryResultChangingInput) {
   }
 }
 
+/// The identity of the transition case of `j` from initial state u0 = 0 (its first case).
+JobId first_case(const Json& j) {
+  const Spec spec = parse_spec(j);
+  const JobList jobs(spec);
+  const JobId id = job_id(spec, jobs, jobs.case_job(0));
+  EXPECT_EQ(id, job_ids(spec, jobs)[jobs.case_job(0)]);  // one job and all jobs agree
+  return id;
+}
+
+TEST(JobIdentity, ASeededCaseChangesWithItsSeedGroupAndAnUnseededOneDoesNot) {
+  Json j = base_json();
+  j["transitions"][0].erase("time_limit");
+  const JobId seeded = first_case(j);
+  // The neighbour's start changes, the case's own inputs do not.
+  Json moved = j;
+  moved["transitions"][0]["u0"] = Json::array({0, 3});
+  EXPECT_NE(first_case(moved), seeded);
+  // A sibling added to the group.
+  Json sibling = j;
+  sibling["transitions"][0]["objective"] = Json::array({"forward_J1", "forward_J2"});
+  EXPECT_NE(first_case(sibling), seeded);
+  // Another seeding, the same group.
+  Json siblings_only = j;
+  siblings_only["transitions"][0]["seeding"] = "siblings";
+  EXPECT_NE(first_case(siblings_only), seeded);
+  // Without seeding a case is its own group: its neighbours do not matter.
+  Json none = j, none_moved = moved;
+  none["transitions"][0]["seeding"] = "none";
+  none_moved["transitions"][0]["seeding"] = "none";
+  EXPECT_EQ(first_case(none), first_case(none_moved));
+  Json alone = j;
+  alone["transitions"][0]["u0"] = 0;
+  EXPECT_EQ(first_case(none), first_case(alone));  // a group of one: the same case as unseeded
+}
+
 TEST(JobIdentity, PaperMethodColumnsDependOnTheirPlaceInTheGrid) {
   // The paper method seeds each point's search by its index in the grid:
   // the same column at another place is another job.

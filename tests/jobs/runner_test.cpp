@@ -6,6 +6,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,9 @@
 
 #include <gtest/gtest.h>
 
+#include "../../jobs/src/reuse.hpp"
+#include "tailsweep/engine/transition.hpp"
+#include "tailsweep/jobs/journal.hpp"
 #include "tailsweep/outputs/file_info.hpp"
 #include "tailsweep/outputs/h5.hpp"
 
@@ -79,15 +83,22 @@ TEST(Runner, OneAndTwoThreadsWriteIdenticalDatasets) {
   EXPECT_FALSE(fs::exists(one.string() + ".part"));
 }
 
+/// Two designs, forward J1 and J2 (siblings) and the hover climb, two
+/// actuator modes, two neighbouring initial states: per design one seed
+/// group of 12 cases; `seeding` as given.
+Spec seeded_spec(const std::string& seeding = "siblings+neighbours") {
+  return parse_spec(Json::parse(R"({"axes": {"m": [0.8, 0.9]}, "transitions": [
+      {"objective": ["forward_J1", "forward_J2", "hover_climb"], "actuator": ["lag", "delay"], "u0": [0, 1],
+       "intervals": 6, "starts": 3, "seeding": ")" + seeding + R"("}]})"));
+}
+
 TEST(Runner, TransitionJobsGiveIdenticalDatasetsOnAnyThreadCount) {
-  const Spec s = parse_spec(Json::parse(R"({"axes": {"m": [0.8, 0.9]}, "transitions": [
-      {"objective": ["forward_J1", "hover_climb"], "actuator": ["lag", "delay"], "intervals": 6,
-       "starts": 3}]})"));
+  const Spec s = seeded_spec();
   const fs::path one = temp_file("tr_one.h5"), two = temp_file("tr_two.h5");
   const RunSummary a = run(s, one, 1);
   const RunSummary b = run(s, two, 2);
   EXPECT_EQ(a.case_counts, b.case_counts);
-  EXPECT_EQ(a.jobs, 8u);
+  EXPECT_EQ(a.jobs, 24u);
   for (const char* name : {"/transitions/t_final", "/transitions/status", "/transitions/design",
                            "/transitions/iterations", "/transitions/final_error", "/transitions/objective_value",
                            "/transitions/best_start", "/transitions/starts_tried", "/trajectories/row_size",
@@ -98,7 +109,67 @@ TEST(Runner, TransitionJobsGiveIdenticalDatasetsOnAnyThreadCount) {
     EXPECT_TRUE(bitwise_equal(x, read(two, name)));
   }
   // Cases are design-major: the second design's cases follow the first's.
-  EXPECT_EQ(read(one, "/transitions/design"), (std::vector<double>{0, 0, 0, 0, 1, 1, 1, 1}));
+  std::vector<double> designs(24, 0.0);
+  std::fill(designs.begin() + 12, designs.end(), 1.0);
+  EXPECT_EQ(read(one, "/transitions/design"), designs);
+}
+
+TEST(Runner, ASeededCaseIsNeverWorseThanItsOwnStarts) {
+  const fs::path seeded = temp_file("seeded.h5"), alone = temp_file("unseeded.h5");
+  run(seeded_spec(), seeded, 2);
+  run(seeded_spec("none"), alone, 2);
+  const auto status = read(seeded, "/transitions/status"), status0 = read(alone, "/transitions/status");
+  const auto J = read(seeded, "/transitions/objective_value"), J0 = read(alone, "/transitions/objective_value");
+  const auto tried = read(seeded, "/transitions/starts_tried"), tried0 = read(alone, "/transitions/starts_tried");
+  const auto best = read(seeded, "/transitions/best_start");
+  ASSERT_EQ(status.size(), 24u);
+  std::size_t seeds_tried = 0;
+  for (std::size_t c = 0; c < status.size(); ++c) {
+    SCOPED_TRACE(c);
+    // Status codes rank the results (converged 1 before not_converged 2 ...).
+    EXPECT_LE(status[c], status0[c]);
+    if (status[c] == status0[c]) {
+      EXPECT_LE(J[c], J0[c]);
+    }
+    // A case's own starts are the unseeded run's, bit for bit: where no
+    // seed won, the answer is the same.
+    const bool seed_won = best[c] == static_cast<double>(engine::StartKind::kSibling) ||
+                          best[c] == static_cast<double>(engine::StartKind::kNeighbour);
+    if (!seed_won) {
+      EXPECT_EQ(J[c], J0[c]);
+    }
+    EXPECT_GE(tried[c], tried0[c]);
+    seeds_tried += static_cast<std::size_t>(tried[c] - tried0[c]);
+  }
+  EXPECT_GT(seeds_tried, 0u);
+}
+
+TEST(Runner, AResumeRunsASeedGroupJournalledInPartAgainWhole) {
+  const fs::path ref = temp_file("group_ref.h5"), out = temp_file("group_part.h5");
+  run(seeded_spec(), ref, 2);
+  // The journal of a run stopped after the first record of a group.
+  const internal::FileJobs done = internal::read_file_jobs(ref.string());
+  {
+    Journal journal(journal_path(out.string()), done.contents.spec_source, done.contents.spec_resolved);
+    const auto& [job, c] = *done.contents.transitions.begin();
+    journal.append_transition(job, done.contents.ids.at(job), c);
+  }
+  std::ostringstream notices;
+  RunOptions o;
+  o.threads = 2;
+  o.progress = false;
+  o.notice_stream = &notices;
+  const RunSummary r = resume_sweep(out.string(), o);
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.jobs_reloaded, 0u);
+  EXPECT_NE(notices.str().find("1 journal record(s) of seed groups the run left unfinished"), std::string::npos)
+      << notices.str();
+  for (const char* name : {"/transitions/t_final", "/transitions/status", "/transitions/objective_value",
+                           "/transitions/best_start", "/transitions/starts_tried", "/trajectories/u",
+                           "/trajectories/theta"}) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(bitwise_equal(read(ref, name), read(out, name)));
+  }
 }
 
 TEST(Runner, FileIsCompleteWithProvenance) {

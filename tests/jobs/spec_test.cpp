@@ -244,6 +244,42 @@ TEST(Spec, InitialStateComponentAxesMultiplyTheStarts) {
   EXPECT_DOUBLE_EQ(s.transitions[8].options.initial[model::kTheta], model::deg_to_rad(-85));  // the default start's
 }
 
+TEST(Spec, SeedGroupsLinkSiblingObjectivesAndNeighbouringInitialStates) {
+  // Forward J1 and J2 (siblings) and the hover climb (another direction)
+  // over a 3 x 2 grid of (u0, w0); the second group is its own seed group.
+  const Spec s = parse_spec(Json::parse(R"({"transitions": [
+      {"objective": ["forward_J1", "forward_J2", "hover_climb"], "u0": [-2, 0, 2], "w0": [0, 1]},
+      {"objective": "forward_J1", "u0": [0, 1], "seeding": "none"}]})"));
+  ASSERT_EQ(s.transitions.size(), 3u * 6 + 2);
+  const auto& t = s.transitions;
+  for (std::size_t k = 0; k < 18; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(t[k].seed_group, 0u);
+    EXPECT_EQ(t[k].seeding, Seeding::kSiblingsNeighbours);
+    const std::size_t objective = k / 6, state = k % 6, u = state / 2, w = state % 2;
+    // Siblings: the other forward objective from the same start; none for the climb.
+    if (objective < 2) EXPECT_EQ(t[k].siblings, (std::vector<std::size_t>{(1 - objective) * 6 + state}));
+    else EXPECT_TRUE(t[k].siblings.empty());
+    for (std::size_t n : t[k].siblings) EXPECT_EQ(t[n].options.initial, t[k].options.initial);
+    // Neighbours: one step along u0 or w0, same objective.
+    std::vector<std::size_t> expected;
+    if (u > 0) expected.push_back(k - 2);
+    if (u < 2) expected.push_back(k + 2);
+    if (w > 0) expected.push_back(k - 1);
+    if (w < 1) expected.push_back(k + 1);
+    EXPECT_EQ(t[k].neighbours, expected);
+  }
+  EXPECT_EQ(t[18].seed_group, 1u);
+  EXPECT_EQ(t[19].seed_group, 2u);  // "none": every case alone
+  EXPECT_TRUE(t[19].neighbours.empty() && t[19].siblings.empty());
+  const Spec siblings_only = parse_spec(Json::parse(R"({"transitions": [
+      {"objective": ["forward_J1", "forward_J3"], "u0": [0, 1], "seeding": "siblings"}]})"));
+  for (const auto& c : siblings_only.transitions) {
+    EXPECT_EQ(c.siblings.size(), 1u);
+    EXPECT_TRUE(c.neighbours.empty());
+  }
+}
+
 TEST(Spec, RejectsBadTransitionInputNamingTheKey) {
   struct Case {
     std::string group;
@@ -260,6 +296,7 @@ TEST(Spec, RejectsBadTransitionInputNamingTheKey) {
       {R"({"objective": "forward_J1", "interval": 5})", "spec: transitions[0].interval: unknown key (did you mean 'intervals'?)"},
       {R"({"objective": "forward_flight"})", "spec: transitions[0].initial: missing"},
       {R"({"actuator": "lag"})", "spec: transitions[0].objective: missing"},
+      {R"({"objective": "forward_J1", "seeding": "all"})", "spec: transitions[0].seeding: \"all\": unknown seeding; accepted: none, siblings, neighbours, siblings+neighbours"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.group);

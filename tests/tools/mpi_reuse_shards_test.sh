@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Job identity over MPI ranks, against fresh single-process runs
 # (tests/tools/compare_datasets.py):
-#   reuse:  mpirun -n 2 run EXTENDED --reuse SMALL.h5 reuses exactly the 7
-#           jobs of SMALL, computes the other 19, identical to a fresh run;
+#   reuse:  mpirun -n 2 run EXTENDED --reuse SMALL.h5 reuses exactly the 8
+#           jobs of SMALL, computes the other 22, identical to a fresh run;
 #   shards: shard 1/3 over 2 ranks, 2/3 over 3 ranks, 3/3 without MPI: each
 #           part identical to the same shard run in one process, and their
 #           merge identical to a fresh run.
@@ -19,11 +19,11 @@ case "$mode" in
     "$bin" run "$small" -o small.h5 -q --threads 2
     "${mpi[@]}" -n 2 "$bin" run "$extended" -o reused.h5 -q --threads 1 --reuse small.h5 2> reuse.txt
     cat reuse.txt
-    grep -q "26 jobs (7 reused)" reuse.txt || fail "run --reuse over 2 ranks did not reuse exactly 7 of 26 jobs"
-    [ "$(provenance reused.h5 jobs_reused)" = 7 ] || fail "/provenance/jobs_reused is not 7"
+    grep -q "30 jobs (8 reused)" reuse.txt || fail "run --reuse over 2 ranks did not reuse exactly 8 of 30 jobs"
+    [ "$(provenance reused.h5 jobs_reused)" = 8 ] || fail "/provenance/jobs_reused is not 8"
     [ "$(provenance reused.h5 ranks)" = 2 ] || fail "/provenance/ranks is not 2"
     compare fresh.h5 reused.h5
-    echo "MPI --reuse: 7 of 26 jobs reused, identical to a fresh run"
+    echo "MPI --reuse: 8 of 30 jobs reused, identical to a fresh run"
     ;;
   shards)
     "${mpi[@]}" -n 2 "$bin" run "$extended" --shard 1/3 -o part-1.h5 -q --threads 1

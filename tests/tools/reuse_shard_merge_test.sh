@@ -15,17 +15,19 @@ fail() { echo "FAILED: $*"; exit 1; }
 "$bin" run "$extended" -o fresh.h5 -q --threads 2
 "$bin" run "$small" -o small.h5 -q --threads 2
 
-# --reuse: the small spec's 6 columns and 1 case of design m = 0.87 are
-# found again (now design 1 of 2); the other 19 of 26 jobs are computed.
+# --reuse: the small spec's 6 columns and the 2 cases of its forward J1/J3
+# seed group of design m = 0.87 are found again (now design 1 of 2); its
+# forward J1 case from u0 = 0 is not: in the extended spec its seed group
+# also holds the neighbour u0 = 5. The other 22 of 30 jobs are computed.
 "$bin" validate "$extended" --reuse small.h5 | tee validate.txt
-grep -q "reusable: 7 of 26 jobs" validate.txt || fail "validate --reuse does not count 7 of 26"
+grep -q "reusable: 8 of 30 jobs" validate.txt || fail "validate --reuse does not count 8 of 30"
 "$bin" run "$extended" -o reused.h5 --threads 2 --reuse small.h5 2> reuse.txt  # with its progress line
 cat reuse.txt
-grep -q "26 jobs (7 reused)" reuse.txt || fail "run --reuse did not reuse exactly 7 jobs"
-grep -q "^26/26 jobs .* 7 reused" reuse.txt || fail "the progress line does not show the 7 reused jobs"
-[ "$("$python" -c 'import h5py, sys; print(int(h5py.File(sys.argv[1])["provenance/jobs_reused"][()]))' reused.h5)" = 7 ] ||
-  fail "/provenance/jobs_reused is not 7"
-"$bin" info reused.h5 | grep -q "jobs_reused: 7" || fail "info does not show the reused count"
+grep -q "30 jobs (8 reused)" reuse.txt || fail "run --reuse did not reuse exactly 8 jobs"
+grep -q "^30/30 jobs .* 8 reused" reuse.txt || fail "the progress line does not show the 8 reused jobs"
+[ "$("$python" -c 'import h5py, sys; print(int(h5py.File(sys.argv[1])["provenance/jobs_reused"][()]))' reused.h5)" = 8 ] ||
+  fail "/provenance/jobs_reused is not 8"
+"$bin" info reused.h5 | grep -q "jobs_reused: 8" || fail "info does not show the reused count"
 compare fresh.h5 reused.h5
 
 # Another engine result version: nothing matches, and --reuse says so.
@@ -60,7 +62,7 @@ PY
 "$python" other_version.py small.h5 other-version.h5
 "$bin" run "$extended" -o stale.h5 -q --threads 2 --reuse other-version.h5 2> stale.txt
 cat stale.txt
-grep -q "7 job(s) skipped: computed by engine result version" stale.txt || fail "--reuse did not say why it skipped"
+grep -q "9 job(s) skipped: computed by engine result version" stale.txt || fail "--reuse did not say why it skipped"
 grep -q "reused" <(grep "^wrote" stale.txt) && fail "jobs of another engine version were reused"
 compare fresh.h5 stale.h5
 

@@ -473,6 +473,8 @@ class TransitionGroups(unittest.TestCase):
         with open_group("transitions", mask_and_scale=False) as raw:
             status = raw["status"]
             self.assertEqual(status.attrs["flag_meanings"].split(), flags("transitions", "status"))
+            # The seeded starts of a seed group (docs/model.md section 6) are kinds of their own.
+            self.assertEqual(raw["best_start"].attrs["flag_meanings"].split()[-2:], ["sibling", "neighbour"])
             for name in (n for n, v in schema_variables("transitions").items() if v["flag_meanings"]):
                 with self.subTest(variable=name):
                     values = np.asarray(raw[name].attrs["flag_values"])

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -132,14 +133,17 @@ enum class StartKind : std::int8_t {
   kDefault = 0,     ///< the objective's default guess (after the coarse first solve)
   kPitchPulse = 1,  ///< full thrust with a pitch pulse towards the target pitch
   kRandom = 2,      ///< a seeded random guess
-  kWarm = 3,        ///< a given warm start (a sibling's or neighbour's answer)
+  kWarm = 3,        ///< a warm start given to solve_transition
+  kSibling = 4,     ///< the answer of another objective of the same design, initial state and actuator
+  kNeighbour = 5,   ///< the answer of the neighbouring initial state of the sweep (same objective)
 };
 
 }  // namespace tailsweep::engine
 
 template <>
 struct tailsweep::EnumNames<tailsweep::engine::StartKind> {
-  static constexpr std::array<std::string_view, 4> names{"default", "pitch_pulse", "random", "warm"};
+  static constexpr std::array<std::string_view, 6> names{"default", "pitch_pulse", "random",
+                                                         "warm",    "sibling",     "neighbour"};
 };
 
 namespace tailsweep::engine {
@@ -187,5 +191,23 @@ TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOption
 /// first solve. Never throws for an expected failure: the status says.
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o,
                                   const Commands* warm_start = nullptr);
+
+/// A warm start of a seeded re-solve: another case's answer and its kind
+/// (kSibling, kNeighbour or kWarm).
+struct WarmStart {
+  StartKind kind = StartKind::kWarm;
+  Commands commands;  ///< resampled onto o.intervals (by interval midpoint) if its count differs
+};
+
+/// Solves the case of `previous` (solve_transition's result for the same
+/// vehicle and options) again from each of `warm`, in order, without a
+/// coarse first solve, and keeps the best of all (converged before not
+/// converged, then the lower objective; ties keep `previous`). The
+/// re-solves have their own wall-time limit of o.time_limit_s; reaching it
+/// makes the case time_limit. starts_tried, iterations, evaluations and
+/// wall_s add up over both calls. A `previous` that is time_limit or error
+/// is returned as it is.
+TransitionResult improve_transition(const model::Vehicle& v, const TransitionOptions& o, TransitionResult previous,
+                                    std::span<const WarmStart> warm);
 
 }  // namespace tailsweep::engine

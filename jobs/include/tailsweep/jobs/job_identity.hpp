@@ -3,7 +3,10 @@
 // result-changing option, the engine's result version), never its index in
 // the sweep, wall-time limits or thread counts. Two jobs with the same
 // identity compute the same result bit for bit, which is what run --reuse,
-// shards and merge rely on (docs/cluster.md).
+// shards and merge rely on (docs/cluster.md). A seeded transition case
+// (docs/model.md section 6) depends on its whole seed group: its identity
+// also holds every member's inputs, the seeding and its links in the group,
+// so that a case is reused only where its group is unchanged.
 #pragma once
 
 #include <compare>

@@ -2,7 +2,10 @@
 // per design and spec case) and the static columns (one per design and
 // airspeed), in the order the runner takes them: every transition first
 // (the long jobs start first), then the columns. Job j is the journal's
-// record key; nothing else computes job indices.
+// record key; nothing else computes job indices. The cases of one seed
+// group of one design (docs/model.md section 6) are computed together, by
+// the job of the group's first case: only that job and the columns are
+// scheduled.
 #pragma once
 
 #include <array>
@@ -50,9 +53,20 @@ class JobList {
   std::size_t column_job(std::size_t k) const { return cases_.size() + k; }
   /// The column of design d at airspeed index a.
   std::size_t column_of(std::size_t design, std::size_t airspeed) const { return design * n_airspeed_ + airspeed; }
+  /// The seed groups of every design: each its cases in increasing order.
+  const std::vector<std::vector<std::size_t>>& groups() const { return groups_; }
+  /// The group of case c.
+  std::size_t group_of(std::size_t c) const { return group_of_[c]; }
+  /// Whether job j is scheduled: a column or the first case of its group
+  /// (which computes the whole group).
+  bool scheduled(std::size_t j) const {
+    return j >= cases_.size() || groups_[group_of_[j]].front() == j;
+  }
 
  private:
   std::vector<CaseRow> cases_;
+  std::vector<std::vector<std::size_t>> groups_;
+  std::vector<std::size_t> group_of_;
   std::vector<ColumnRow> columns_;
   std::size_t n_airspeed_;
 };

@@ -3,8 +3,10 @@
 // angles, m/s for speeds); inside, every angle is in radians.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -13,15 +15,40 @@
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
 #include "tailsweep/jobs/designs.hpp"
+#include "tailsweep/model/enum_names.hpp"
 #include "tailsweep/model/vehicle.hpp"
 
 namespace tailsweep::jobs {
 
-/// One transition case of every design: its options (angles in rad) and the
-/// objective's target value in file units (m/s or m; NaN for backward).
+/// Which answers of its seed group re-solve a case from (a transition
+/// group's `seeding`; docs/model.md section 6).
+enum class Seeding : std::uint8_t {
+  kNone = 0,                ///< its own starts only; every case its own seed group
+  kSiblings = 1,            ///< the other objectives' answers of the same initial state
+  kNeighbours = 2,          ///< the answers of the neighbouring initial states, same objective
+  kSiblingsNeighbours = 3,  ///< both (default)
+};
+
+}  // namespace tailsweep::jobs
+
+template <>
+struct tailsweep::EnumNames<tailsweep::jobs::Seeding> {
+  static constexpr std::array<std::string_view, 4> names{"none", "siblings", "neighbours", "siblings+neighbours"};
+};
+
+namespace tailsweep::jobs {
+
+/// One transition case of every design: its options (angles in rad), the
+/// objective's target value in file units (m/s or m; NaN for backward) and
+/// its seed group: the cases of the spec that one job per design solves
+/// together, each seeding the others (docs/model.md section 6).
 struct TransitionCaseSpec {
   engine::TransitionOptions options;
   double target_value = 0;
+  Seeding seeding = Seeding::kSiblingsNeighbours;
+  std::size_t seed_group = 0;           ///< its seed group, numbered in spec order
+  std::vector<std::size_t> siblings;    ///< spec cases of its group whose answers seed it: other objectives
+  std::vector<std::size_t> neighbours;  ///< ... and the neighbouring initial states, same objective
 };
 
 /// A checked sweep spec.
