@@ -46,13 +46,11 @@ outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const s
                                   const std::vector<outputs::TransitionCase>& group) {
   const CaseRow row = jobs.cases()[c];
   const TransitionCaseSpec& cs = spec.transitions[row.transition];
-  const std::vector<std::size_t>& members = jobs.groups()[jobs.group_of(c)];
-  // Spec case k of this design is group member k - (the group's first spec case).
-  const std::size_t first = jobs.cases()[members.front()].transition;
   std::vector<engine::WarmStart> warm;
   const auto add = [&](engine::StartKind kind, const std::vector<std::size_t>& from) {
     for (std::size_t k : from)
-      if (const outputs::TransitionCase& s = group.at(k - first); s.result.status == engine::TransitionStatus::kConverged)
+      if (const outputs::TransitionCase& s = group.at(jobs.place_in_group(jobs.case_of(row.design, k)));
+          s.result.status == engine::TransitionStatus::kConverged)
         warm.push_back({kind, s.result.commands});
   };
   add(engine::StartKind::kSibling, cs.siblings);

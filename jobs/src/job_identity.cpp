@@ -7,7 +7,6 @@
 // (axis order, key order, degrees or the same value in radians).
 #include "tailsweep/jobs/job_identity.hpp"
 
-#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdio>
@@ -101,11 +100,11 @@ template <class Own>
 JobId case_id(const Spec& spec, const JobList& jobs, std::size_t c, const Own& own) {
   const std::vector<std::size_t>& members = jobs.groups()[jobs.group_of(c)];
   if (members.size() == 1) return own(c);
-  const TransitionCaseSpec& cs = spec.transitions[jobs.cases()[c].transition];
-  const std::size_t first = jobs.cases()[members.front()].transition;
-  const auto positions = [&](const std::vector<std::size_t>& spec_cases) {
+  const CaseRow row = jobs.cases()[c];
+  const TransitionCaseSpec& cs = spec.transitions[row.transition];
+  const auto places = [&](const std::vector<std::size_t>& spec_cases) {
     std::vector<std::uint64_t> out;
-    for (std::size_t k : spec_cases) out.push_back(k - first);
+    for (std::size_t k : spec_cases) out.push_back(jobs.place_in_group(jobs.case_of(row.design, k)));
     return out;
   };
   Canonical h;
@@ -117,9 +116,9 @@ JobId case_id(const Spec& spec, const JobList& jobs, std::size_t c, const Own& o
     group.push_back(id.lo);
   }
   h("group", group);
-  h("position", static_cast<std::uint64_t>(std::find(members.begin(), members.end(), c) - members.begin()));
-  h("siblings", positions(cs.siblings));
-  h("neighbours", positions(cs.neighbours));
+  h("position", static_cast<std::uint64_t>(jobs.place_in_group(c)));
+  h("siblings", places(cs.siblings));
+  h("neighbours", places(cs.neighbours));
   return fnv1a_128(h.bytes);
 }
 

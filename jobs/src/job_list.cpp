@@ -1,9 +1,11 @@
 // The job list (job_list.hpp).
 #include "tailsweep/jobs/job_list.hpp"
 
+#include <algorithm>
+
 namespace tailsweep::jobs {
 
-JobList::JobList(const Spec& spec) : n_airspeed_(spec.airspeed_mps.size()) {
+JobList::JobList(const Spec& spec) : n_transitions_(spec.transitions.size()), n_airspeed_(spec.airspeed_mps.size()) {
   // Case design * transitions.size() + k is spec case k of that design.
   // Seed groups are numbered in spec order, so design d's group g is d * n_group + g.
   const std::size_t n_group = spec.transitions.empty() ? 0 : spec.transitions.back().seed_group + 1;
@@ -18,6 +20,11 @@ JobList::JobList(const Spec& spec) : n_airspeed_(spec.airspeed_mps.size()) {
   if (spec.has_static())
     for (std::size_t d = 0; d < spec.design_count(); ++d)
       for (std::size_t a = 0; a < n_airspeed_; ++a) columns_.push_back({d, a});
+}
+
+std::size_t JobList::place_in_group(std::size_t c) const {
+  const std::vector<std::size_t>& members = groups_[group_of_[c]];
+  return static_cast<std::size_t>(std::lower_bound(members.begin(), members.end(), c) - members.begin());
 }
 
 Job JobList::operator[](std::size_t j) const {

@@ -3,7 +3,7 @@
 // replayed through an independent integrator that clips the thrust command
 // to the current limit before the lag end where the result says, a restart
 // from the answer does not improve it, and backward J2 lands in its
-// low-climb basin.
+// low-climb basin, also seeded by its siblings.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,6 +13,7 @@
 #include <string>
 #include <tuple>
 
+#include "../../jobs/src/compute.hpp"
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
 #include "tailsweep/jobs/spec.hpp"
@@ -168,13 +169,20 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(PaperTransitions, BackwardJ2ClimbsLessThanAThirdOfBackwardJ1) {
+  // As a run computes them: the example's seed group, each objective also
+  // re-solved from the others' answers (J1's climb-out among them).
   const jobs::Spec spec = jobs::load_spec(std::string(TAILSWEEP_SOURCE_DIR) + "/examples/paper-backward.json");
+  const jobs::JobList list(spec);
+  ASSERT_EQ(list.groups().size(), 1u);
+  const std::vector<outputs::TransitionCase> cases =
+      jobs::internal::compute_group(spec, list, {spec.base_vehicle}, 0);
   double dh_j1 = 0, dh_j2 = 0;
-  for (const auto& c : spec.transitions) {
-    const engine::TransitionResult r = engine::solve_transition(spec.base_vehicle, c.options);
+  for (const outputs::TransitionCase& c : cases) {
+    const engine::TransitionResult& r = c.result;
     ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
-    if (c.options.objective == Objective::kBackwardJ1) dh_j1 = r.dh_final;
-    if (c.options.objective == Objective::kBackwardJ2) dh_j2 = r.dh_final;
+    EXPECT_EQ(r.starts_tried, spec.transitions.front().options.starts + 2);  // its own and two siblings
+    if (c.objective == Objective::kBackwardJ1) dh_j1 = r.dh_final;
+    if (c.objective == Objective::kBackwardJ2) dh_j2 = r.dh_final;
   }
   EXPECT_LT(std::abs(dh_j2), std::abs(dh_j1) / 3);
 }

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tailsweep/jobs/job_list.hpp"
 #include "tailsweep/model/units.hpp"
 
 namespace tailsweep::jobs {
@@ -278,6 +279,31 @@ TEST(Spec, SeedGroupsLinkSiblingObjectivesAndNeighbouringInitialStates) {
     EXPECT_EQ(c.siblings.size(), 1u);
     EXPECT_TRUE(c.neighbours.empty());
   }
+}
+
+TEST(Spec, LargeGroupsAreCutIntoSeedBlocksOf256Combinations) {
+  // 300 initial states, two objectives: combinations 0-255 and 256-299 of
+  // both objectives form two seed groups; neighbours across the cut are not linked.
+  Json u0 = Json::array();
+  for (int i = 0; i < 300; ++i) u0.push_back(0.01 * i);
+  Json j = Json::parse(R"({"transitions": [{"objective": ["forward_J1", "forward_J2"]}]})");
+  j["transitions"][0]["u0"] = u0;
+  const Spec s = parse_spec(j);
+  ASSERT_EQ(s.transitions.size(), 600u);
+  EXPECT_EQ(s.transitions[255].seed_group, 0u);
+  EXPECT_EQ(s.transitions[256].seed_group, 1u);
+  EXPECT_EQ(s.transitions[300 + 255].seed_group, 0u);
+  EXPECT_EQ(s.transitions[255].neighbours, (std::vector<std::size_t>{254}));
+  EXPECT_EQ(s.transitions[256].neighbours, (std::vector<std::size_t>{257}));
+  EXPECT_EQ(s.transitions[300 + 256].siblings, (std::vector<std::size_t>{256}));
+  // The job list: per design one job per block, its cases in order, not contiguous.
+  const JobList jobs(s);
+  ASSERT_EQ(jobs.groups().size(), 2u);
+  EXPECT_EQ(jobs.groups()[0].size(), 512u);
+  EXPECT_EQ(jobs.groups()[0][256], 300u);
+  EXPECT_EQ(jobs.place_in_group(300 + 255), 511u);
+  EXPECT_EQ(jobs.place_in_group(256), 0u);
+  EXPECT_TRUE(jobs.scheduled(0) && jobs.scheduled(256) && !jobs.scheduled(300));
 }
 
 TEST(Spec, RejectsBadTransitionInputNamingTheKey) {

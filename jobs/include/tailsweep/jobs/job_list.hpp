@@ -57,6 +57,12 @@ class JobList {
   const std::vector<std::vector<std::size_t>>& groups() const { return groups_; }
   /// The group of case c.
   std::size_t group_of(std::size_t c) const { return group_of_[c]; }
+  /// The case of spec case `transition` on design `design`.
+  std::size_t case_of(std::size_t design, std::size_t transition) const {
+    return design * n_transitions_ + transition;
+  }
+  /// The place of case c in its group (groups()[group_of(c)][place] == c).
+  std::size_t place_in_group(std::size_t c) const;
   /// Whether job j is scheduled: a column or the first case of its group
   /// (which computes the whole group).
   bool scheduled(std::size_t j) const {
@@ -67,6 +73,7 @@ class JobList {
   std::vector<CaseRow> cases_;
   std::vector<std::vector<std::size_t>> groups_;
   std::vector<std::size_t> group_of_;
+  std::size_t n_transitions_;
   std::vector<ColumnRow> columns_;
   std::size_t n_airspeed_;
 };
