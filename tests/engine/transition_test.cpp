@@ -247,6 +247,41 @@ TEST(Transition, ATimeLimitNeverChangesAConvergedAnswer) {
   }
 }
 
+TEST(Transition, ASeededReSolveKeepsTheBetterAnswerAndCountsItsStarts) {
+  // Forward J2 from one start, seeded by forward J1's answer on another
+  // interval count (resampled): never worse than its own answer, and the
+  // counts add up; its own answer as the seed cannot win (ties keep it).
+  const model::Vehicle v;
+  TransitionOptions o = options(Objective::kForwardJ2);
+  o.intervals = 8;
+  o.starts = 1;
+  TransitionOptions sibling = options(Objective::kForwardJ1);
+  sibling.intervals = 6;
+  sibling.starts = 1;
+  const TransitionResult own = solve_transition(v, o);
+  const TransitionResult j1 = solve_transition(v, sibling);
+  ASSERT_EQ(own.status, TransitionStatus::kConverged) << own.message;
+  ASSERT_EQ(j1.status, TransitionStatus::kConverged) << j1.message;
+  const std::vector<WarmStart> warm{{StartKind::kSibling, j1.commands}};
+  const TransitionResult seeded = improve_transition(v, o, own, warm);
+  ASSERT_EQ(seeded.status, TransitionStatus::kConverged) << seeded.message;
+  EXPECT_LE(seeded.objective_value, own.objective_value);
+  EXPECT_EQ(seeded.commands.elevon.size(), 8u);
+  EXPECT_EQ(seeded.starts_tried, own.starts_tried + 1);
+  EXPECT_GT(seeded.iterations, own.iterations);
+  EXPECT_GE(seeded.wall_s, own.wall_s);
+  EXPECT_TRUE(seeded.best_start == StartKind::kSibling || seeded.best_start == own.best_start);
+  if (seeded.best_start != StartKind::kSibling) {
+    EXPECT_EQ(seeded.commands.thrust, own.commands.thrust);
+  }
+  // An answer cut short or failed is returned as it is: nothing builds on it.
+  TransitionResult cut = own;
+  cut.status = TransitionStatus::kTimeLimit;
+  const TransitionResult kept = improve_transition(v, o, cut, warm);
+  EXPECT_EQ(kept.status, TransitionStatus::kTimeLimit);
+  EXPECT_EQ(kept.starts_tried, own.starts_tried);
+}
+
 TEST(Transition, AnImpossibleCaseFailsWithAMessage) {
   // Far too little thrust to leave hover: the forward target cannot be met.
   model::Vehicle v;
