@@ -1,5 +1,5 @@
-// Micro-benchmarks of the transition path: one simulation with and without
-// sensitivities, one forward J1 solve from hover (n = 20, one start) per
+// Micro-benchmarks of the transition path: the set-up of a forward J1 case
+// (start and target trims), one simulation with and without sensitivities, one forward J1 solve from hover (n = 20, one start) per
 // actuator mode, and whole multi-start cases of examples/paper-forward.json
 // (the default starts; report the median with --benchmark_repetitions); the
 // solver argument: 0 SLSQP, 1 Gauss-Newton SQP.
@@ -12,6 +12,13 @@
 namespace {
 
 using namespace tailsweep;
+
+void BM_Setup(benchmark::State& state) {
+  const model::Vehicle v;
+  const engine::TransitionOptions o;
+  for (auto _ : state) benchmark::DoNotOptimize(engine::transition_setup(v, o).thrust0);
+}
+BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond);
 
 void BM_Simulation(benchmark::State& state) {
   const model::Vehicle v;

@@ -2,6 +2,7 @@
 // checks, target states, start actuators and default initial guesses.
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -9,6 +10,9 @@
 #include "tailsweep/engine/trim.hpp"
 #include "tailsweep/model/propulsion.hpp"
 #include "tailsweep/model/units.hpp"
+#include "trim_curve.hpp"
+#include "trim_deadline.hpp"
+#include "trim_fast.hpp"
 
 namespace tailsweep::engine {
 namespace {
@@ -21,10 +25,17 @@ using model::kZ;
 
 /// Level-flight trim (flight-path angle 0) at airspeed V: the pitch whose
 /// trim has alpha_out = theta + 90 deg, found by secant iteration on the
-/// flight-path angle of the trim engine's result.
+/// flight-path angle of the trim engine's result. With the `fast` method
+/// the trim curve of V is traced once and every secant pitch is trimmed on
+/// it (the same trims as trim_point, which traces it again per pitch).
 TrimPoint level_flight_trim(const model::Vehicle& v, double V, const TrimOptions& o) {
+  const bool fast = o.method == TrimMethod::kFast;
+  const internal::TrimCurve curve = fast ? internal::trace_trim_curve(v, V, o) : internal::TrimCurve{};
   const auto gamma = [&](double theta, TrimPoint& p) {
-    p = trim_point(v, V, theta, o);
+    p = fast ? internal::trim_column_on_curve(v, V, curve, std::span<const double>(&theta, 1), o,
+                                              internal::deadline_after(o.time_limit_s))
+                   .front()
+             : trim_point(v, V, theta, o);
     return p.status == TrimStatus::kTrimmed ? p.flight_path : std::numeric_limits<double>::quiet_NaN();
   };
   TrimPoint p0, p1;

@@ -5,7 +5,7 @@
 #include "../../engine/src/transition_sqp.hpp"
 
 #include <cmath>
-#include <iostream>
+#include <string>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -56,15 +56,17 @@ TEST(TransitionSqp, ForwardJ1FromHoverReachesAStationaryPoint) {
   const internal::SqpResult r = internal::gauss_newton_sqp(p, p.pack(p.setup.guess), 3000, 60.0);
   internal::Evaluation e;
   internal::evaluate(p, r.x, false, e);
-  std::cout << "SQP: iterations " << r.iterations << ", gradient evaluations " << r.gradient_evaluations
-            << ", simulations " << r.evaluations << ", J " << e.cost << ", optimality " << r.optimality << "\n";
-  EXPECT_TRUE(r.stationary);
-  EXPECT_LE(r.optimality, o.optimality_tolerance);
+  const std::string counts = "SQP: iterations " + std::to_string(r.iterations) + ", gradient evaluations " +
+                             std::to_string(r.gradient_evaluations) + ", simulations " +
+                             std::to_string(r.evaluations) + ", J " + std::to_string(e.cost);
+  EXPECT_TRUE(r.stationary) << counts;
+  EXPECT_LE(r.optimality, o.optimality_tolerance) << counts;
   // A restart from its own answer does not improve it by 0.1 %.
   const internal::SqpResult again = internal::gauss_newton_sqp(p, r.x, 3000, 60.0);
   internal::Evaluation e2;
   internal::evaluate(p, again.x, false, e2);
-  EXPECT_GT(e2.cost, (1 - 1e-3) * e.cost);
+  EXPECT_GT(e2.cost, (1 - 1e-3) * e.cost) << counts << "; restart: J " << e2.cost << " after "
+                                          << again.iterations << " iterations";
 }
 
 }  // namespace
