@@ -22,6 +22,7 @@
 #include "tailsweep/model/dynamics.hpp"
 #include "tailsweep/model/propulsion.hpp"
 #include "tailsweep/model/units.hpp"
+#include "nnls.hpp"
 
 namespace tailsweep::engine::internal {
 namespace {
@@ -475,10 +476,11 @@ Trajectory simulate(const Problem& p, const std::vector<double>& x) {
 }
 
 /// First-order optimality of x (docs/model.md section 6): the Lagrangian
-/// gradient g + sum lambda_i grad c_i with least-squares multipliers of the
-/// active path constraints (lambda >= 0) and of the hard terminal
-/// equalities, projected on the bounds (a variable at a bound keeps only the
-/// component pointing into the box), infinity norm over the scaled
+/// gradient g + sum lambda_i grad c_i with the multipliers of the active
+/// path constraints (lambda >= 0) and of the hard terminal equalities that
+/// minimise it on the free variables (nonnegative least squares),
+/// projected on the bounds (a variable at a bound keeps only the component
+/// pointing into the box), infinity norm over the scaled
 /// variables, relative to max(1, |J|). `grad`: the cost gradient handed to
 /// the optimiser, unscaled. +inf if a constraint is violated.
 double optimality_measure(const Problem& p, const std::vector<double>& x, const Evaluation& e,
@@ -507,25 +509,27 @@ double optimality_measure(const Problem& p, const std::vector<double>& x, const 
   for (int c = 0; c < nv; ++c)
     if (x[c] - lb[c] > kAtBound && ub[c] - x[c] > kAtBound) free.push_back(c);
   Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(grad.data(), nv);
-  // Multipliers by least squares on the free variables; inequality
-  // multipliers that come out negative leave the active set, and it is solved again.
-  for (int pass = 0; pass < 8 && !rows.empty() && !free.empty(); ++pass) {
-    Eigen::MatrixXd G(free.size(), rows.size());
+  // Multipliers >= 0 of the active path rows (a hard terminal equality as
+  // a pair of opposite columns) that minimise the Lagrangian gradient on the
+  // free variables: nonnegative least squares, so that nearly parallel rows
+  // (neighbouring sub-steps on one bound) share a multiplier instead of
+  // taking ones of both signs.
+  if (!rows.empty() && !free.empty()) {
+    std::vector<std::pair<int, double>> cols;  // (row, sign)
+    for (int row : rows) {
+      cols.emplace_back(row, 1.0);
+      if (row < 0) cols.emplace_back(row, -1.0);
+    }
+    Eigen::MatrixXd G(free.size(), cols.size());
     Eigen::VectorXd g(free.size());
     for (std::size_t i = 0; i < free.size(); ++i) {
       g(i) = grad[free[i]];
-      for (std::size_t k = 0; k < rows.size(); ++k) G(i, k) = jac(rows[k], free[i]);
+      for (std::size_t k = 0; k < cols.size(); ++k) G(i, k) = cols[k].second * jac(cols[k].first, free[i]);
     }
-    const Eigen::VectorXd lambda = G.completeOrthogonalDecomposition().solve(-g);
-    std::vector<int> keep;
-    for (std::size_t k = 0; k < rows.size(); ++k)
-      if (rows[k] < 0 || lambda(k) >= 0) keep.push_back(rows[k]);
-    if (keep.size() == rows.size()) {
-      for (std::size_t k = 0; k < rows.size(); ++k)
-        for (int c = 0; c < nv; ++c) r(c) += lambda(k) * jac(rows[k], c);
-      break;
-    }
-    rows = std::move(keep);
+    const Eigen::VectorXd lambda = nonnegative_least_squares(G, g, 3 * static_cast<int>(cols.size()));
+    for (std::size_t k = 0; k < cols.size(); ++k)
+      if (lambda(k) > 0)
+        for (int c = 0; c < nv; ++c) r(c) += lambda(k) * cols[k].second * jac(cols[k].first, c);
   }
   double worst = 0;
   for (int c = 0; c < nv; ++c) {

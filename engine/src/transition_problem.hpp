@@ -77,7 +77,7 @@ void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradient
               bool with_residuals = false);
 
 /// First-order optimality of x (docs/model.md section 6): the projected
-/// gradient of the Lagrangian with least-squares multipliers of the active
+/// gradient of the Lagrangian with nonnegative least-squares multipliers of the active
 /// path constraints, infinity norm over the scaled variables, relative to
 /// max(1, |cost|). `grad`: the gradient of `cost` at x (e's cost gradient,
 /// or it plus the barrier's); +inf if a path constraint is violated.
