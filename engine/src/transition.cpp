@@ -407,7 +407,22 @@ struct Search {
   bool have = false;
   bool stopped = false;  ///< a solve was cut short (time limit): no further start
   int iterations = 0, evaluations = 0, tried = 0;
+  std::vector<Commands> coarse_answers;  ///< of the starts solved so far, in order
 };
+
+/// Coarse answers this close (in units of the elevon bound, the static
+/// thrust limit and the final time) lie in one basin: the fine solve of the
+/// later start is skipped, as it would end at the earlier start's minimum.
+/// Different basins of the paper cases differ by 0.1 to 0.7 in these units;
+/// the starts of one basin by 1e-10 to 3e-5.
+constexpr double kSameBasin = 1e-3;
+
+bool same_basin(const Commands& a, const Commands& b, double elevon_unit, double thrust_unit) {
+  double d = std::abs(a.final_time - b.final_time) / std::max(1.0, std::abs(a.final_time));
+  for (std::size_t k = 0; k < a.elevon.size(); ++k)
+    d = std::max({d, std::abs(a.elevon[k] - b.elevon[k]) / elevon_unit, std::abs(a.thrust[k] - b.thrust[k]) / thrust_unit});
+  return d < kSameBasin;
+}
 
 /// Solves from start `kind` with `guess` (a coarse first solve first where
 /// `coarse` applies) and keeps the answer in `s` if it is better.
@@ -432,7 +447,13 @@ void try_start(const model::Vehicle& v, const TransitionOptions& o, const Transi
       s.stopped = true;
       return;
     }
-    if (c.status != TransitionStatus::kError) g = resample(c.commands, o.intervals);
+    if (c.status != TransitionStatus::kError) {
+      const double elevon_unit = o.trim.elevon_limit_rad, thrust_unit = model::static_thrust_limit(v);
+      for (const Commands& a : s.coarse_answers)
+        if (same_basin(a, c.commands, elevon_unit, thrust_unit)) return;
+      s.coarse_answers.push_back(c.commands);
+      g = resample(c.commands, o.intervals);
+    }
   }
   TransitionResult t = optimise(v, o, setup, g, elapsed);
   s.iterations += t.iterations;
