@@ -1,7 +1,6 @@
 // Sensitivities of the corridor's interval ends and of trims to the vehicle
-// parameters (sensitivity.hpp): one AD evaluation of the trim residual with
-// derivative slots for (alpha_out, elevon, throttle, V) and every parameter,
-// then one small linear solve.
+// parameters (sensitivity.hpp): the trim residual's exact partials
+// (trim_partials.hpp), then one small linear solve.
 #include "tailsweep/engine/sensitivity.hpp"
 
 #include <cmath>
@@ -10,44 +9,14 @@
 #include <Eigen/Dense>
 
 #include "tailsweep/model/parameter_ad.hpp"
-#include "tailsweep/model/propulsion.hpp"
-
-#include "trim_residual.hpp"
+#include "trim_partials.hpp"
 
 namespace tailsweep::engine {
 namespace {
 
 constexpr int kP = model::kParameterCount;
-constexpr int kSlots = 4 + kP;  // alpha_out, elevon, throttle, V, then the parameters
-using Ad = model::Dual<kSlots>;
 using Row = std::array<double, kP>;
-
-/// dR/d(alpha_out, elevon, throttle, V) and dR/dp (per struct unit) at a point.
-struct Partials {
-  Eigen::Matrix<double, 3, 4> state;
-  Eigen::Matrix<double, 3, kP> parameters;
-};
-
-struct Seeded {
-  model::BasicVehicle<Ad> vehicle;
-  Ad alpha, elevon, throttle, airspeed;
-};
-
-Seeded seed(const model::Vehicle& v, double airspeed, const TrimVariables& x) {
-  return {model::parameter_seeded<kSlots>(v, 4), Ad(x.alpha_out, kSlots, 0), Ad(x.elevon, kSlots, 1),
-          Ad(x.throttle, kSlots, 2), Ad(airspeed, kSlots, 3)};
-}
-
-Partials partials(const model::Vehicle& v, double airspeed, double pitch, const TrimVariables& x) {
-  const Seeded s = seed(v, airspeed, x);
-  const std::array<Ad, 3> r = internal::trim_residual_t(s.vehicle, s.airspeed, pitch, s.alpha, s.elevon, s.throttle);
-  Partials out;
-  for (int i = 0; i < 3; ++i) {
-    out.state.row(i) = r[i].derivatives().head<4>().transpose();
-    out.parameters.row(i) = r[i].derivatives().tail<kP>().transpose();
-  }
-  return out;
-}
+using internal::trim_partials;
 
 /// Per struct unit to per file unit, NaN throughout if anything is not finite.
 Row to_file_units(const Eigen::Matrix<double, 1, kP>& d) {
@@ -79,7 +48,7 @@ bool singular(const M& a) {
 std::array<double, model::kParameterCount> end_sensitivity(const model::Vehicle& v, double pitch_rad,
                                                            const EndPoint& end) {
   if (end.kind == EndKind::kUnresolved) return nan_row();
-  const Partials d = partials(v, end.airspeed, pitch_rad, end.trim);
+  const internal::TrimPartials d = trim_partials(v, end.airspeed, pitch_rad, end.trim);
   if (end.kind == EndKind::kBound) {
     // Unknowns z = (V, the two free variables): J_z dz/dp = -R_p.
     Eigen::Matrix3d jz;
@@ -102,14 +71,12 @@ std::array<double, model::kParameterCount> end_sensitivity(const model::Vehicle&
 std::array<std::array<double, model::kParameterCount>, 3> trim_sensitivity(const model::Vehicle& v,
                                                                            double airspeed_mps, double pitch_rad,
                                                                            const TrimVariables& trim) {
-  const Partials d = partials(v, airspeed_mps, pitch_rad, trim);
+  const internal::TrimPartials d = trim_partials(v, airspeed_mps, pitch_rad, trim);
   const Eigen::Matrix3d ry = d.state.leftCols<3>();
   if (singular(ry)) return {nan_row(), nan_row(), nan_row()};
   const Eigen::Matrix<double, 3, kP> dy = ry.partialPivLu().solve(-d.parameters);
   // T = s T_max(V cos alpha_out; p): through alpha_out, s and p.
-  const Seeded s = seed(v, airspeed_mps, trim);
-  const Ad thrust = s.throttle * model::thrust_limit(s.vehicle, Ad(s.airspeed * cos(s.alpha)));
-  const auto& g = thrust.derivatives();
+  const auto g = internal::trim_thrust(internal::trim_seeded(v, airspeed_mps, trim)).derivatives();
   Eigen::Matrix<double, 1, kP> dthrust = g.tail<kP>().transpose();
   for (int k = 0; k < 3; ++k) dthrust += g[k] * dy.row(k);
   return {to_file_units(dy.row(0)), to_file_units(dy.row(1)), to_file_units(dthrust)};

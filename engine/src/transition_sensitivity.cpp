@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include <Eigen/Dense>
 
 #include "tailsweep/engine/sensitivity.hpp"
 #include "tailsweep/model/parameter_ad.hpp"
+#include "setup_sensitivity.hpp"
 #include "transition_problem.hpp"
 
 namespace tailsweep::engine {
@@ -24,6 +26,7 @@ constexpr double kAtBound = 1e-9;    // scaled units: a variable this close to a
 constexpr double kHessianStep = 1e-6;  // scaled units: central differences of the exact gradients
 constexpr double kParameterStep = 1e-5;  // relative step of the parameter partials
 constexpr double kWeak = 1e-9;       // scaled: a candidate this close to its constraint without a multiplier is weakly active
+constexpr double kStays = 1e-6;      // relative first-order motion below which a weakly active row stays on its constraint
 constexpr double kStrict = 1e-7;     // multipliers below this (relative to max(1, |J|)) are not strictly active
 
 /// A problem for a vehicle it owns (Problem keeps a pointer to its vehicle).
@@ -32,9 +35,9 @@ struct OwnedProblem {
   std::unique_ptr<Problem> problem;
 };
 
-OwnedProblem make_problem(const model::Vehicle& v, const TransitionOptions& o) {
+OwnedProblem make_problem(const model::Vehicle& v, const TransitionOptions& o, TransitionSetup setup) {
   OwnedProblem p{std::make_unique<model::Vehicle>(v), nullptr};
-  p.problem = std::make_unique<Problem>(*p.vehicle, o, transition_setup(*p.vehicle, o));
+  p.problem = std::make_unique<Problem>(*p.vehicle, o, std::move(setup));
   return p;
 }
 
@@ -118,7 +121,7 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
   for (auto* d : {&out.d_objective, &out.d_t_final, &out.d_dh_final, &out.d_dh_max_loss}) d->assign(np, nan);
   if (r.status != TransitionStatus::kConverged || o.barrier || o.hard_terminal) return out;
 
-  const OwnedProblem base = make_problem(v, o);
+  const OwnedProblem base = make_problem(v, o, transition_setup(v, o));
   const Problem& p = *base.problem;
   const int n = p.layout.size();
   const std::vector<double> x = p.pack(r.commands);
@@ -142,15 +145,14 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
   // on their constraint (weakly active: the active set may change).
   const VectorXd grad = Eigen::Map<const VectorXd>(e.cost_grad.data(), n);
   const VectorXd all = nonnegative_least_squares(active_jacobian(e, active, n).transpose(), -grad);
-  std::vector<Active> binding;
+  std::vector<Active> binding, weak;
   std::vector<double> kept;
-  bool weak = false;
   for (std::size_t i = 0; i < active.size(); ++i) {
     if (all[i] > 0) {
       binding.push_back(active[i]);
       kept.push_back(all[i]);
-    } else {
-      weak = weak || (active[i].row < 0 || e.constraints[active[i].row] > -kWeak);
+    } else if (active[i].row < 0 || e.constraints[active[i].row] > -kWeak) {
+      weak.push_back(active[i]);
     }
   }
   active = std::move(binding);
@@ -184,9 +186,11 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
   // Parameter partials at the same scaled x: f, the active rows and the
   // Lagrangian's gradient, by central differences of whole problems.
   const auto table = model::parameter_table();
+  const internal::SetupDerivatives setup = internal::setup_derivatives(v, p.setup);
   MatrixXd rhs(n + m, static_cast<Eigen::Index>(np));
   std::vector<OwnedProblem> plus(np), minus(np);
-  std::vector<double> step(np);
+  std::vector<Evaluation> ep(np), em(np);
+  std::vector<double> step(np), up_offset(np), down_offset(np);  // file units
   for (std::size_t k = 0; k < np; ++k) {
     const model::ParameterInfo& info = table[parameters[k]];
     const double p0 = model::get_file_value(v, info);
@@ -199,37 +203,57 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
     model::Vehicle vp = v, vm = v;
     model::set_file_value(vp, info, up);
     model::set_file_value(vm, info, down);
-    plus[k] = make_problem(vp, o);
-    minus[k] = make_problem(vm, o);
-    Evaluation ep, em;
-    internal::evaluate(*plus[k].problem, x, true, ep);
-    internal::evaluate(*minus[k].problem, x, true, em);
+    up_offset[k] = up - p0;
+    down_offset[k] = down - p0;
+    const double unit = model::struct_per_file_unit(info);
+    plus[k] = make_problem(vp, o, internal::moved_setup(p.setup, setup, parameters[k], (up - p0) * unit));
+    minus[k] = make_problem(vm, o, internal::moved_setup(p.setup, setup, parameters[k], (down - p0) * unit));
+    internal::evaluate(*plus[k].problem, x, true, ep[k]);
+    internal::evaluate(*minus[k].problem, x, true, em[k]);
     double dg_lambda = 0;
     for (int i = 0; i < m; ++i) {
-      const double dg = active[i].row >= 0 ? (ep.constraints[active[i].row] - em.constraints[active[i].row]) / (2 * step[k])
+      const double dg = active[i].row >= 0 ? (ep[k].constraints[active[i].row] - em[k].constraints[active[i].row]) / (2 * step[k])
                                           : 0.0;  // bounds do not move with the vehicle
       rhs(n + i, k) = -dg;
       dg_lambda += lambda[i] * dg;
     }
     rhs.col(k).head(n) =
-        -(lagrangian_gradient(ep, active, lambda, n) - lagrangian_gradient(em, active, lambda, n)) / (2 * step[k]);
-    out.d_objective[k] = (ep.cost - em.cost) / (2 * step[k]) + dg_lambda;
+        -(lagrangian_gradient(ep[k], active, lambda, n) - lagrangian_gradient(em[k], active, lambda, n)) / (2 * step[k]);
+    out.d_objective[k] = (ep[k].cost - em[k].cost) / (2 * step[k]) + dg_lambda;
   }
   if (!regular) return out;
   const MatrixXd dz = lu.solve(rhs);
   for (std::size_t k = 0; k < np; ++k) {
     out.d_t_final[k] = dz(n - 1, k);
-    // Altitudes: the total derivative along (dx/dp, p) in one central difference.
+    // Altitudes: the total derivative along (dx/dp, p) in one difference
+    // quotient, at the parameter values of the two problems.
     std::vector<double> xp = x, xm = x;
     for (int j = 0; j < n; ++j) {
-      xp[j] += step[k] * dz(j, k);
-      xm[j] -= step[k] * dz(j, k);
+      xp[j] += up_offset[k] * dz(j, k);
+      xm[j] += down_offset[k] * dz(j, k);
     }
     const auto hp = altitudes(*plus[k].problem, xp), hm = altitudes(*minus[k].problem, xm);
     out.d_dh_final[k] = (hp[0] - hm[0]) / (2 * step[k]);
     out.d_dh_max_loss[k] = (hp[1] - hm[1]) / (2 * step[k]);
   }
-  out.valid = !weak && strict && stationarity <= 10 * o.optimality_tolerance * scale;
+  const auto finite = [](const std::vector<double>& d) {
+    return std::all_of(d.begin(), d.end(), [](double y) { return std::isfinite(y); });
+  };
+  // A weakly active row (on its constraint, no multiplier) keeps the
+  // derivatives valid only if it stays on its constraint to first order for
+  // every parameter (a duplicate of an active row, say); else a small change
+  // of the parameter one way or the other changes the active set.
+  const MatrixXd aw = active_jacobian(e, weak, n);
+  bool stays = true;
+  for (std::size_t k = 0; k < np && stays; ++k)
+    for (std::size_t i = 0; i < weak.size() && stays; ++i) {
+      const int row = weak[i].row;
+      const double dc_dp = row >= 0 ? (ep[k].constraints[row] - em[k].constraints[row]) / (2 * step[k]) : 0.0;
+      const double along = aw.row(static_cast<Eigen::Index>(i)).dot(dz.col(k).head(n));
+      stays = std::abs(along + dc_dp) <= kStays * (std::abs(along) + std::abs(dc_dp) + dz.col(k).head(n).norm());
+    }
+  out.valid = stays && finite(out.d_objective) && finite(out.d_t_final) && finite(out.d_dh_final) &&
+              finite(out.d_dh_max_loss) && strict && stationarity <= 10 * o.optimality_tolerance * scale;
   return out;
 }
 

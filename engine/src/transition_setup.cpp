@@ -102,17 +102,19 @@ TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOption
   const model::State<double>& x0 = o.initial;
   // Start actuators: the static trim of the initial airspeed and pitch when
   // it trims, else the hover trim.
-  const double V0 = std::hypot(x0[kU], x0[kW]);
-  TrimPoint start = trim_point(v, V0, x0[kTheta], o.trim);
-  if (start.status != TrimStatus::kTrimmed) start = trim_point(v, 0.0, 0.0, o.trim);
+  double V0 = std::hypot(x0[kU], x0[kW]), theta0 = x0[kTheta];
+  TrimPoint start = trim_point(v, V0, theta0, o.trim);
+  if (start.status != TrimStatus::kTrimmed) start = trim_point(v, V0 = 0.0, theta0 = 0.0, o.trim);
   s.thrust0 = start.status == TrimStatus::kTrimmed ? start.thrust : v.m * model::kGravity;
   s.elevon0 = start.status == TrimStatus::kTrimmed ? start.elevon : 0.0;
+  if (start.status == TrimStatus::kTrimmed) s.start_trim = {V0, theta0, trim_variables(v, V0, start)};
 
   const ObjectiveInfo& info = objective_info(o.objective);
   s.target = {};
   if (info.final_state == FinalState::kLevelFlight || info.final_state == FinalState::kLevelFlightAtAltitude) {
     const TrimPoint level = level_flight_trim(v, o.final_airspeed, o.trim);
     s.target = trim_state(o.final_airspeed, level, level.alpha_out - 0.5 * std::numbers::pi);
+    s.level_trim = {o.final_airspeed, s.target[kTheta], trim_variables(v, o.final_airspeed, level)};
   } else if (info.final_state == FinalState::kVerticalClimb) {
     s.target[kW] = o.climb_speed;
   }

@@ -8,6 +8,7 @@
 
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
+#include "sensitivities.hpp"
 
 namespace tailsweep::jobs::internal {
 namespace {
@@ -28,13 +29,15 @@ outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, cons
   const CaseRow row = jobs.cases()[c];
   const TransitionCaseSpec& cs = spec.transitions[row.transition];
   outputs::TransitionCase out{row.design, cs.options.objective, cs.options.actuator, cs.options.initial,
-                              cs.target_value, {}};
+                              cs.target_value, {}, {}};
   try {
     out.result = engine::solve_transition(vehicles[row.design], cs.options);
   } catch (const std::exception& e) {
     out.result.status = engine::TransitionStatus::kError;
     out.result.message = e.what();
   }
+  if (!spec.sensitivity_parameters.empty())
+    out.sensitivity = case_sensitivity(spec, vehicles[row.design], row.transition, out.result);
   return out;
 }
 

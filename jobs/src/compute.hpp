@@ -11,7 +11,8 @@
 
 namespace tailsweep::jobs::internal {
 
-/// Case c of `jobs`; `vehicles[d]` is design d's vehicle.
+/// Case c of `jobs`, with its sensitivities where the spec asks for them;
+/// `vehicles[d]` is design d's vehicle.
 outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                      std::size_t c);
 

@@ -24,7 +24,7 @@ void visit_fields(Point& p, Visitor&& v) {
   v("status", p.status);
 }
 
-/// A transition case with its result, commands and trajectory.
+/// A transition case with its result, commands, trajectory and sensitivities.
 template <class Case, class Visitor>
   requires std::is_same_v<std::remove_const_t<Case>, outputs::TransitionCase>
 void visit_fields(Case& c, Visitor&& v) {
@@ -69,6 +69,13 @@ void visit_fields(Case& c, Visitor&& v) {
   v("trajectory.alpha_in", t.alpha_in);
   v("trajectory.alpha_out", t.alpha_out);
   v("trajectory.airspeed", t.airspeed);
+  auto& s = c.sensitivity;
+  v("sensitivity.valid", s.valid);
+  v("sensitivity.active", s.active);
+  v("sensitivity.d_objective", s.d_objective);
+  v("sensitivity.d_t_final", s.d_t_final);
+  v("sensitivity.d_dh_final", s.d_dh_final);
+  v("sensitivity.d_dh_max_loss", s.d_dh_max_loss);
 }
 
 }  // namespace tailsweep::jobs::internal

@@ -218,6 +218,12 @@ class Execution {
         if (!found) continue;
         outputs::TransitionCase c = *found;
         c.design = jobs_.cases()[job.index].design;  // the same inputs, maybe another place in the sweep
+        // Another run's sensitivities may be of other parameters (or none).
+        if (!spec_.sensitivity_parameters.empty())
+          c.sensitivity = internal::case_sensitivity(spec_, vehicles_[c.design], jobs_.cases()[job.index].transition,
+                                                     c.result);
+        else
+          c.sensitivity = {};
         record_case(job.index, c, Source::kReused, 0);
       } else {
         const JournalColumn* found = pool.column(ids_[j]);
@@ -471,10 +477,7 @@ class Execution {
     tally_.record_case(c, out);
     if (out.result.status == engine::TransitionStatus::kConverged)
       case_outputs_[c] = {out.result.final_time, out.result.dh_max_loss};
-    if (!spec_.sensitivity_parameters.empty()) {  // from the stored answer: the same on a resume
-      const CaseRow row = jobs_.cases()[c];
-      case_sensitivities_[c] = internal::case_sensitivity(spec_, vehicles_[row.design], row.transition, out.result);
-    }
+    case_sensitivities_[c] = out.sensitivity;  // computed with the case, journalled with it
     const std::size_t j = jobs_.case_job(c);
     if (source != Source::kReloaded) journal_.append_transition(j, ids_[j], out);
     writer_.submit_transition(c, out);

@@ -80,7 +80,7 @@ TEST(Runner, OneAndTwoThreadsWriteIdenticalDatasets) {
 }
 
 TEST(Runner, TransitionJobsGiveIdenticalDatasetsOnAnyThreadCount) {
-  const Spec s = parse_spec(Json::parse(R"({"axes": {"m": [0.8, 0.9]}, "transitions": [
+  const Spec s = parse_spec(Json::parse(R"({"axes": {"m": [0.8, 0.9]}, "sensitivities": ["m", "CD0"], "transitions": [
       {"objective": ["forward_J1", "hover_climb"], "actuator": ["lag", "delay"], "intervals": 6,
        "starts": 3}]})"));
   const fs::path one = temp_file("tr_one.h5"), two = temp_file("tr_two.h5");
@@ -91,7 +91,9 @@ TEST(Runner, TransitionJobsGiveIdenticalDatasetsOnAnyThreadCount) {
   for (const char* name : {"/transitions/t_final", "/transitions/status", "/transitions/design",
                            "/transitions/iterations", "/transitions/final_error", "/transitions/objective_value",
                            "/transitions/best_start", "/transitions/starts_tried", "/trajectories/row_size",
-                           "/trajectories/u", "/trajectories/theta", "/trajectories/thrust"}) {
+                           "/trajectories/u", "/trajectories/theta", "/trajectories/thrust",
+                           "/sensitivities/d_objective", "/sensitivities/d_t_final", "/sensitivities/d_dh_final",
+                           "/sensitivities/d_dh_max_loss", "/sensitivities/sensitivity_valid"}) {
     SCOPED_TRACE(name);
     const auto x = read(one, name);
     EXPECT_FALSE(x.empty());

@@ -110,7 +110,7 @@ add_test(NAME tools.kill_9_then_resume_gives_identical_datasets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
                  ${_data}/resume-spec.json ${CMAKE_CURRENT_BINARY_DIR}/kill-resume)
 set_tests_properties(tools.kill_9_then_resume_gives_identical_datasets PROPERTIES TIMEOUT 300)
-# Design sensitivities are recomputed from the journaled answers on a resume.
+# Design sensitivities are journalled with their cases and reloaded on a resume.
 add_test(NAME tools.kill_9_then_resume_keeps_the_sensitivities
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:tailsweep> ${TAILSWEEP_PYTHON}
                  ${_data}/sensitivity-envelope.json ${CMAKE_CURRENT_BINARY_DIR}/kill-resume-sensitivities)
@@ -240,6 +240,12 @@ add_test(NAME tools.figures_of_sensitivities
                  ${_sens} ${CMAKE_CURRENT_BINARY_DIR}/figures-sensitivities ${_model} fig07-envelope
                  fig07-envelopes-by-design fig17-forward-J1 fig24-conceptual fig25-static-dynamic sensitivity-tornado)
 set_tests_properties(tools.figures_of_sensitivities PROPERTIES FIXTURES_REQUIRED tools_sensitivity_file)
+
+# A Saltelli file's sixteen designs: the tornado draws the first few and says so.
+add_test(NAME tools.tornado_of_many_designs_is_capped
+         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_tornado_cap.py $<TARGET_FILE:tailsweep> ${_sobol}
+                 ${CMAKE_CURRENT_BINARY_DIR}/figures-tornado-cap)
+set_tests_properties(tools.tornado_of_many_designs_is_capped PROPERTIES FIXTURES_REQUIRED tools_sobol_file)
 
 add_test(NAME tools.figures_of_sobol_indices
          COMMAND tailsweep figures ${_sobol} -o ${CMAKE_CURRENT_BINARY_DIR}/figures-sobol --only sensitivity-sobol)

@@ -4,7 +4,9 @@ corridor ends v_min and v_max at theta = -90 degree (the outermost interval
 ends of that pitch row) and of one transition's t_f and largest altitude
 loss (forward J1 where the design has one). A quantity without valid data
 (a derivative that is NaN, a case whose sensitivity_valid is 0, a zero value
-that leaves the logarithm undefined) is not drawn; the figure says why."""
+that leaves the logarithm undefined) is not drawn; the figure says why.
+A file of many designs (a sampled or Saltelli design space: hundreds) draws
+its first MAX_DESIGNS designs and says how many it left out."""
 import json
 
 import numpy as np
@@ -15,6 +17,7 @@ import tailsweep_io
 
 LEVEL_PITCH = -90.0  # degree: the pitch row of the corridor ends drawn
 BARS = 10  # largest normalised sensitivities drawn per quantity
+MAX_DESIGNS = 4  # designs drawn, one panel row each
 POSITIVE, NEGATIVE = "tab:blue", "tab:red"
 READS = {"sensitivities": ("parameter", "d_interval_lo", "d_interval_hi", "d_t_final", "d_dh_max_loss",
                            "sensitivity_valid"),
@@ -114,7 +117,8 @@ def tornado(sweep, out, name):
     sens = sweep.group("sensitivities")
     symbols = [tailsweep_io.text(s) for s in sens["parameter"].values]
     values = parameter_values(sweep, symbols)
-    count = values.shape[0]
+    total = values.shape[0]
+    count = min(total, MAX_DESIGNS)
     panels = [corridor(sweep, sens, d, values[d]) + transition(sweep, sens, d, values[d]) for d in range(count)]
     width = max(1, max(sum(v is not None for _, v, _ in p) for p in panels))
     fig = figure(figsize=(3.6 * width + 1, 3.4 * count + 0.8))
@@ -128,6 +132,7 @@ def tornado(sweep, out, name):
             ax.axis("off")
         heading = f"design {d}" + (f" — not drawn: {'; '.join(notes)}" if notes else "")
         sub.suptitle(heading, fontsize=9, color="k" if not notes else "tab:red")
+    left_out = f"\nthe first {count} of {total} designs drawn" if count < total else ""
     fig.suptitle(f"Normalised design sensitivities d ln y / d ln p, the {BARS} largest per quantity "
-                 f"(blue: y grows with p, red: y falls)")
+                 f"(blue: y grows with p, red: y falls){left_out}")
     return save(fig, out, name)

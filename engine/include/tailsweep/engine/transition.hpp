@@ -179,6 +179,15 @@ struct TransitionSetup {
   model::State<double> target{};
   double thrust0 = 0, elevon0 = 0;
   Commands guess;  ///< the objective's default initial guess
+  /// A trim the set-up came from: airspeed (m/s), pitch (rad) and root.
+  struct Trim {
+    double airspeed = 0, pitch = 0;
+    TrimVariables root;
+  };
+  /// The start actuators' trim (none: thrust0 = m g, elevon0 = 0) and the
+  /// target's level-flight trim (none for a hover or climb target), for the
+  /// set-up's parameter derivatives (transition_sensitivity).
+  std::optional<Trim> start_trim, level_trim;
 };
 TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOptions& o);
 

@@ -16,6 +16,7 @@
 
 #include "tailsweep/engine/comparison.hpp"
 #include "tailsweep/engine/envelope.hpp"
+#include "tailsweep/engine/sensitivity.hpp"
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
 #include "tailsweep/model/actuators.hpp"
@@ -60,6 +61,9 @@ struct TransitionCase {
   /// altitude gain (m) for forward_J3; not used by the backward objectives.
   double target_value = 0;
   engine::TransitionResult result;            ///< commands, trajectory and summary
+  /// Its design sensitivities, computed with the result where the spec asks
+  /// (empty rows otherwise), per file unit of the spec's parameters.
+  engine::TransitionSensitivity sensitivity;
 };
 
 /// Design sensitivities of the sweep (/sensitivities): derivatives per file
