@@ -23,8 +23,8 @@ using Eigen::VectorXd;
 
 constexpr double kActive = 1e-6;     // scaled constraint value above which a path constraint is active
 constexpr double kAtBound = 1e-9;    // scaled units: a variable this close to a bound sits on it
-constexpr double kHessianStep = 1e-6;  // scaled units: central differences of the exact gradients
-constexpr double kParameterStep = 1e-5;  // relative step of the parameter partials
+constexpr double kHessianStep = 1e-7;  // scaled units: central differences of the exact gradients
+constexpr double kParameterStep = 1e-7;  // relative step of the parameter partials (see docs/analysis.md)
 constexpr double kWeak = 1e-9;       // scaled: a candidate this close to its constraint without a multiplier is weakly active
 constexpr double kStays = 1e-6;      // relative first-order motion below which a weakly active row stays on its constraint
 constexpr double kStrict = 1e-7;     // multipliers below this (relative to max(1, |J|)) are not strictly active
