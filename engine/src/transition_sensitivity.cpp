@@ -163,18 +163,21 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
   const double stationarity = lagrangian_gradient(e, active, lambda, n).lpNorm<Eigen::Infinity>();
   const bool strict = m == 0 || lambda.minCoeff() > kStrict * scale;
 
-  // Hessian of the Lagrangian: central differences of its exact gradient.
-  MatrixXd h(n, n);
-  for (int j = 0; j < n; ++j) {
+  // Hessian of the Lagrangian: central differences of its exact gradient
+  // at steps 2 delta and delta, extrapolated (Richardson: (4 H(delta) -
+  // H(2 delta)) / 3 cancels the step's second-order error, which on an
+  // unstable trajectory is large while rounding still matters at delta).
+  const auto difference = [&](int j, double step) -> VectorXd {
     std::vector<double> xp = x, xm = x;
-    xp[j] += kHessianStep;
-    xm[j] -= kHessianStep;
+    xp[j] += step;
+    xm[j] -= step;
     Evaluation ep, em;
     internal::evaluate(p, xp, true, ep);
     internal::evaluate(p, xm, true, em);
-    h.col(j) = (lagrangian_gradient(ep, active, lambda, n) - lagrangian_gradient(em, active, lambda, n)) /
-               (2 * kHessianStep);
-  }
+    return (lagrangian_gradient(ep, active, lambda, n) - lagrangian_gradient(em, active, lambda, n)) / (2 * step);
+  };
+  MatrixXd h(n, n);
+  for (int j = 0; j < n; ++j) h.col(j) = (4 * difference(j, kHessianStep) - difference(j, 2 * kHessianStep)) / 3;
   h = 0.5 * (h + h.transpose()).eval();
   MatrixXd kkt = MatrixXd::Zero(n + m, n + m);
   kkt.topLeftCorner(n, n) = h;

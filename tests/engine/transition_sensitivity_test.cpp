@@ -3,8 +3,7 @@
 // vehicle, with the default Gauss-Newton SQP: a forward (J1, from hover to
 // level flight: the least-squares start trim and the level-flight target
 // trim) and a backward case (J1, from level flight at 15 m/s to hover: the
-// start trim; its optimal value only), for the mass and the zero-lift drag.
-// Ten intervals (the
+// start trim), for the mass and the zero-lift drag. Ten intervals (the
 // default 20 takes four times as long per solve; the sensitivity's algebra
 // does not depend on n) and one start keep each case to about a second.
 #include <cmath>
@@ -54,8 +53,7 @@ std::array<double, 4> quantities(const TransitionResult& r) {
   return {r.objective_value, r.final_time, r.dh_final, r.dh_max_loss};
 }
 
-/// The first `checked` of the four quantities against the re-solves.
-void expect_matches_re_solves(const TransitionOptions& o, std::size_t checked) {
+void expect_matches_re_solves(const TransitionOptions& o) {
   const model::Vehicle v;
   const TransitionResult r = solve_transition(v, o);
   ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
@@ -78,7 +76,7 @@ void expect_matches_re_solves(const TransitionOptions& o, std::size_t checked) {
     ASSERT_EQ(b.status, TransitionStatus::kConverged) << b.message;
     const std::array<double, 4> ya = quantities(a), yb = quantities(b);
     const std::array<double, 4> d{s.d_objective[k], s.d_t_final[k], s.d_dh_final[k], s.d_dh_max_loss[k]};
-    for (std::size_t q = 0; q < checked; ++q) {
+    for (std::size_t q = 0; q < 4; ++q) {
       const double fd = (ya[q] - yb[q]) / (2 * h);
       const double floor = kNormalisedFloor * std::max(std::abs(y0[q]), 1e-3) / std::abs(p0);
       EXPECT_NEAR(d[q], fd, kRelative * std::abs(fd) + floor) << names[q] << " / " << keys[k];
@@ -86,15 +84,9 @@ void expect_matches_re_solves(const TransitionOptions& o, std::size_t checked) {
   }
 }
 
-TEST(TransitionSensitivity, ForwardMatchesCentralDifferencesOfReSolves) { expect_matches_re_solves(forward_j1(), 4); }
+TEST(TransitionSensitivity, ForwardMatchesCentralDifferencesOfReSolves) { expect_matches_re_solves(forward_j1()); }
 
-// Backward J1: the optimal value's derivative only. Its t_f and altitude
-// derivatives (from the KKT system, whose Hessian is central differences
-// of the exact gradients) miss the re-solves (d t_f / d m 2.65 against
-// 2.72 s/kg, d t_f / d CD0 -0.09 against +0.04 s): docs/analysis.md.
-TEST(TransitionSensitivity, BackwardOptimalValueMatchesCentralDifferencesOfReSolves) {
-  expect_matches_re_solves(backward_j1(), 1);
-}
+TEST(TransitionSensitivity, BackwardMatchesCentralDifferencesOfReSolves) { expect_matches_re_solves(backward_j1()); }
 
 TEST(TransitionSensitivity, ACaseThatDidNotConvergeHasNone) {
   TransitionResult r;
