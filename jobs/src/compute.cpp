@@ -10,6 +10,7 @@
 
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
+#include "sensitivities.hpp"
 #include "tsan_edges.hpp"
 
 namespace tailsweep::jobs::internal {
@@ -31,7 +32,7 @@ outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, cons
   const CaseRow row = jobs.cases()[c];
   const TransitionCaseSpec& cs = spec.transitions[row.transition];
   outputs::TransitionCase out{row.design, cs.options.objective, cs.options.actuator, cs.options.initial,
-                              cs.target_value, {}};
+                              cs.target_value, {}, {}};
   try {
     out.result = engine::solve_transition(vehicles[row.design], cs.options);
   } catch (const std::exception& e) {
@@ -69,14 +70,24 @@ std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobLi
   const std::vector<std::size_t>& members = jobs.groups()[g];
   std::vector<outputs::TransitionCase> own(members.size()), seeded(members.size());
   // Each phase reads only the one before: the answers do not depend on the order of the cases.
+  // The sensitivities are of each case's final answer, computed with it.
+  const auto finish = [&](std::size_t i, outputs::TransitionCase c) {
+    if (!spec.sensitivity_parameters.empty()) {
+      const CaseRow row = jobs.cases()[members[i]];
+      c.sensitivity = case_sensitivity(spec, vehicles[row.design], row.transition, c.result);
+    }
+    return c;
+  };
+  const bool seeds = members.size() > 1;
   TaskEdges solving, seeding;
   tbb::parallel_for(std::size_t{0}, members.size(), solving.body([&](std::size_t i) {
     own[i] = compute_case(spec, jobs, vehicles, members[i]);
+    if (!seeds) own[i] = finish(i, std::move(own[i]));
   }));
   solving.joined();
-  if (members.size() == 1) return own;
+  if (!seeds) return own;
   tbb::parallel_for(std::size_t{0}, members.size(), seeding.body([&](std::size_t i) {
-    seeded[i] = seed_case(spec, jobs, vehicles, members[i], own[i], own);
+    seeded[i] = finish(i, seed_case(spec, jobs, vehicles, members[i], own[i], own));
   }));
   seeding.joined();
   return seeded;

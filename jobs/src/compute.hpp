@@ -11,7 +11,8 @@
 
 namespace tailsweep::jobs::internal {
 
-/// Case c of `jobs` from its own starts; `vehicles[d]` is design d's vehicle.
+/// Case c of `jobs` from its own starts (no sensitivities); `vehicles[d]`
+/// is design d's vehicle.
 outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                      std::size_t c);
 
@@ -24,7 +25,8 @@ outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const s
 
 /// Seed group g of `jobs`, in the order of its cases: every case by
 /// compute_case, then each by seed_case from the others' answers (cases in
-/// parallel on the calling arena; the same results on any thread count).
+/// parallel on the calling arena; the same results on any thread count),
+/// each with its sensitivities of its final answer where the spec asks.
 std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobList& jobs,
                                                    const std::vector<model::Vehicle>& vehicles, std::size_t g);
 

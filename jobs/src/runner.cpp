@@ -222,6 +222,11 @@ class Execution {
       for (std::size_t i = 0; i < members.size(); ++i) {
         outputs::TransitionCase c = *found[i];
         c.design = jobs_.cases()[members[i]].design;  // the same inputs, maybe another place in the sweep
+        // Another run's sensitivities may be of other parameters (or none).
+        c.sensitivity = spec_.sensitivity_parameters.empty()
+                            ? engine::TransitionSensitivity{}
+                            : internal::case_sensitivity(spec_, vehicles_[c.design],
+                                                         jobs_.cases()[members[i]].transition, c.result);
         record_case(members[i], c, Source::kReused, 0);
         finished_[jobs_.case_job(members[i])] = 1;
       }
@@ -488,10 +493,7 @@ class Execution {
     tally_.record_case(c, out);
     if (out.result.status == engine::TransitionStatus::kConverged)
       case_outputs_[c] = {out.result.final_time, out.result.dh_max_loss};
-    if (!spec_.sensitivity_parameters.empty()) {  // from the stored answer: the same on a resume
-      const CaseRow row = jobs_.cases()[c];
-      case_sensitivities_[c] = internal::case_sensitivity(spec_, vehicles_[row.design], row.transition, out.result);
-    }
+    case_sensitivities_[c] = out.sensitivity;  // computed with the case, journalled with it
     const std::size_t j = jobs_.case_job(c);
     if (source != Source::kReloaded) journal_.append_transition(j, ids_[j], out);
     writer_.submit_transition(c, out);

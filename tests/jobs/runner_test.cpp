@@ -85,15 +85,16 @@ TEST(Runner, OneAndTwoThreadsWriteIdenticalDatasets) {
 
 /// Two designs, forward J1 and J2 (siblings) and the hover climb, two
 /// actuator modes, two neighbouring initial states: per design one seed
-/// group of 12 cases; `seeding` as given.
-Spec seeded_spec(const std::string& seeding = "siblings+neighbours") {
-  return parse_spec(Json::parse(R"({"axes": {"m": [0.8, 0.9]}, "transitions": [
+/// group of 12 cases; `seeding` as given; `top`: more top-level keys,
+/// each followed by a comma.
+Spec seeded_spec(const std::string& seeding = "siblings+neighbours", const std::string& top = "") {
+  return parse_spec(Json::parse(R"({"axes": {"m": [0.8, 0.9]}, )" + top + R"("transitions": [
       {"objective": ["forward_J1", "forward_J2", "hover_climb"], "actuator": ["lag", "delay"], "u0": [0, 1],
        "intervals": 6, "starts": 3, "seeding": ")" + seeding + R"("}]})"));
 }
 
 TEST(Runner, TransitionJobsGiveIdenticalDatasetsOnAnyThreadCount) {
-  const Spec s = seeded_spec();
+  const Spec s = seeded_spec("siblings+neighbours", R"("sensitivities": ["m", "CD0"], )");
   const fs::path one = temp_file("tr_one.h5"), two = temp_file("tr_two.h5");
   const RunSummary a = run(s, one, 1);
   const RunSummary b = run(s, two, 2);
@@ -102,7 +103,9 @@ TEST(Runner, TransitionJobsGiveIdenticalDatasetsOnAnyThreadCount) {
   for (const char* name : {"/transitions/t_final", "/transitions/status", "/transitions/design",
                            "/transitions/iterations", "/transitions/final_error", "/transitions/objective_value",
                            "/transitions/best_start", "/transitions/starts_tried", "/trajectories/row_size",
-                           "/trajectories/u", "/trajectories/theta", "/trajectories/thrust"}) {
+                           "/trajectories/u", "/trajectories/theta", "/trajectories/thrust",
+                           "/sensitivities/d_objective", "/sensitivities/d_t_final", "/sensitivities/d_dh_final",
+                           "/sensitivities/d_dh_max_loss", "/sensitivities/sensitivity_valid"}) {
     SCOPED_TRACE(name);
     const auto x = read(one, name);
     EXPECT_FALSE(x.empty());
