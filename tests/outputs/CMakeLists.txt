@@ -12,7 +12,9 @@ add_executable(write_synthetic_file write_synthetic_file.cpp)
 target_link_libraries(write_synthetic_file PRIVATE tailsweep::outputs tailsweep_settings GTest::gtest)
 set(_synthetic_file ${CMAKE_CURRENT_BINARY_DIR}/synthetic.h5)
 add_test(NAME outputs.write_synthetic_file COMMAND write_synthetic_file ${_synthetic_file})
-set_tests_properties(outputs.write_synthetic_file PROPERTIES FIXTURES_SETUP outputs_synthetic_file)
+# A C++ test of the writer: labelled `unit` with the GoogleTest cases.
+set_tests_properties(outputs.write_synthetic_file PROPERTIES FIXTURES_SETUP outputs_synthetic_file LABELS unit)
+set_property(GLOBAL APPEND PROPERTY TAILSWEEP_UNIT_TESTS write_synthetic_file)
 if(TAILSWEEP_PYTHON)
   add_test(NAME outputs.python_reads_file
            COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../tools/test_envelope_file.py
