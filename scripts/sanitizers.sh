@@ -1,28 +1,50 @@
 #!/usr/bin/env bash
 # Sanitizer and fuzzing stage of CI (scripts/test.sh runs it after the
-# Release tests): an ASan+UBSan build of the unit tests of the layers that
-# parse, journal and write (model, outputs, jobs' spec, journal and progress
-# tests: where bad input, damaged journals and the file reader once corrupted
-# memory), libFuzzer (clang) on the spec and vehicle parsers for
-# TAILSWEEP_FUZZ_SECONDS (default 60) over tests/fuzz/corpus, and a TSan run
-# of every journal and runner test (TAILSWEEP_TSAN_REPEAT times, default 1;
-# jobs/src/tsan_edges.hpp tells TSan TBB's task hand-offs). The engine's
-# numerical tests and the paper transitions stay out of ASan: they run
-# minutes under the sanitizers and touch no parsing or threading.
-# Build trees: $TAILSWEEP_BUILD_DIR-asan (clang) and -tsan (gcc), -O1, only
-# the targets run. Each stage prints its start time.
+# Release tests):
+# * ASan+UBSan (clang, leaks checked, UBSan halts on the first error) over
+#   every unit test: every CTest test labelled `unit` (each GoogleTest
+#   executable registered by tailsweep_test() in tests/CMakeLists.txt and
+#   outputs.write_synthetic_file), built by the target tailsweep_unit_tests,
+#   so that a new test executable is never left out. Left out: the Python,
+#   CLI and example tests (tests/tools, outputs' Python readers), which run
+#   the same library code on the big examples through the `tailsweep`
+#   binary (the runner, journal, writer and parsers are covered by the unit
+#   tests; the examples would take hours under ASan).
+#   Smaller problems under ASan (this tree runs the solvers about 40 times
+#   slower than Release): the paper transitions try the first case of each
+#   example and mode (TAILSWEEP_TEST_PAPER_CASES=1), and $asan_long leaves
+#   out the longest unit tests under ASan (one to five minutes each on a
+#   loaded two-core machine), long only because they repeat full transition
+#   or corridor solves (or trim the whole paper grid:
+#   TrimDecided.NoPointOfThePaperGridIsUndecided) whose code a shorter test
+#   of the stage runs (the paper transitions, TransitionSqp, the transition
+#   failure and gradient tests, Runner.FileIsCompleteWithProvenance), or
+#   that assert wall-clock time (Transition.ATimeLimitStopsTheJobWithAStatus:
+#   under 1 s). The backward paper cases are left out too: one backward J1
+#   solve reaches the 120 s wall-time limit of a case under ASan, so their
+#   result would depend on the machine's load. The two long runner tests
+#   also run under TSan below.
+# * libFuzzer (clang) on the spec and vehicle parsers for
+#   TAILSWEEP_FUZZ_SECONDS (default 60) over tests/fuzz/corpus.
+# * TSan over every journal and runner test (TAILSWEEP_TSAN_REPEAT times,
+#   default 1; jobs/src/tsan_edges.hpp tells TSan TBB's task hand-offs).
+# Build trees: $TAILSWEEP_BUILD_DIR-asan (clang, also the fuzz target) and
+# -tsan (gcc), -O1, only the targets run. Each stage prints its start time.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 base="${TAILSWEEP_BUILD_DIR:-$root/build}"
 jobs="$(nproc)"
-# -O1: sanitizer builds compile faster and still run the tests quickly.
+# -O1: sanitizer builds compile faster. (-O2 without the fuzzer's coverage
+# ran one trim test 2.1 times faster under ASan; not measured on the whole
+# stage's build.)
 common=(-G Ninja -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1" -DTAILSWEEP_BUILD_BENCH=OFF)
 # shellcheck disable=SC2206
 extra=(${TAILSWEEP_CMAKE_ARGS:-})
-asan_targets=(model_dynamics_test model_json_file_test model_vehicle_test outputs_h5_test outputs_sweep_file_test
-              outputs_transition_file_test write_synthetic_file jobs_spec_test jobs_journal_test jobs_progress_test
-              tailsweep_fuzz_parsers)
-asan_tests='^(model|outputs)\.|^jobs\.(Spec|Journal|Progress)'
+asan_long='^engine\.Transition\.(ATimeLimit|HoverClimbTakesLonger|HalvingTheStep|BackwardJ1EndsInHover|TheLogBarrier|AltitudePenalty|ForwardFlightAccelerates|ClimbToFifteen|ForwardJ1Reaches|ANearMiss)'
+asan_long+='|^engine\.StaticFacts\.TopSpeed|^engine\.TrimDecided\.NoPointOfThePaperGrid|^engine\.Corridor\.IntervalEndsAgreeWithBisection'
+asan_long+='|^engine\.CorridorSensitivity\.EndsMatchCentralDifferences|^engine\.TransitionSensitivity\.OptimalValueMatches'
+asan_long+='|^jobs\.Runner\.(TransitionJobsGiveIdenticalDatasets|OneAndTwoThreadsWriteIdenticalDatasets)'
+asan_long+='|^jobs\.PaperTransitions\.BackwardJ2|^jobs\.Examples/PaperTransitions\..*/paper_backward_'
 tsan_tests='^jobs\.(Journal|Runner)\.'
 
 stage() { echo "== sanitizers: $* ($(date -u +%H:%M:%S))"; }
@@ -30,13 +52,13 @@ stage() { echo "== sanitizers: $* ($(date -u +%H:%M:%S))"; }
 # One clang tree serves the ASan+UBSan tests and the fuzz target (its
 # libraries carry libFuzzer's coverage instrumentation, which the tests
 # ignore): one library build fewer than two trees.
-stage "clang ASan+UBSan build of the unit tests and the fuzz target"
+stage "clang ASan+UBSan build of every unit test and the fuzz target"
 CC=clang CXX=clang++ cmake -S "$root" -B "$base-asan" "${common[@]}" "${extra[@]}" -DTAILSWEEP_FUZZ=ON \
   -DTAILSWEEP_SANITIZE=address,undefined >/dev/null
-cmake --build "$base-asan" -j "$jobs" --target "${asan_targets[@]}"
+cmake --build "$base-asan" -j "$jobs" --target tailsweep_unit_tests tailsweep_fuzz_parsers
 stage "ASan+UBSan unit tests"
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$base-asan" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure -R "$asan_tests" -E 'python|figures'
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TAILSWEEP_TEST_PAPER_CASES=1 \
+  ctest --test-dir "$base-asan" -j "${TAILSWEEP_TEST_JOBS:-2}" --output-on-failure -L '^unit$' -E "$asan_long"
 
 stage "fuzzing for ${TAILSWEEP_FUZZ_SECONDS:-60} s"
 found="$(mktemp -d)"  # new inputs go here, never into the repository's corpus
