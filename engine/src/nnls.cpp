@@ -16,6 +16,7 @@ namespace tailsweep::engine::internal {
 
 Eigen::VectorXd nonnegative_least_squares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_iterations) {
   const Eigen::Index k = A.cols();
+  if (k == 0) return Eigen::VectorXd();  // no columns: nothing to solve (Eigen's decompositions need one)
   // The unconstrained (minimum-norm) least squares: where it is already
   // nonnegative it is a minimiser; otherwise its positive part and support
   // start the active-set iterations (fewer columns to move in).

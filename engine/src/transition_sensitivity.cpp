@@ -11,7 +11,6 @@
 #include "tailsweep/engine/sensitivity.hpp"
 #include "tailsweep/model/parameter_ad.hpp"
 #include "setup_sensitivity.hpp"
-#include "nnls.hpp"
 #include "transition_problem.hpp"
 
 namespace tailsweep::engine {
@@ -40,6 +39,43 @@ OwnedProblem make_problem(const model::Vehicle& v, const TransitionOptions& o, T
   OwnedProblem p{std::make_unique<model::Vehicle>(v), nullptr};
   p.problem = std::make_unique<Problem>(*p.vehicle, o, std::move(setup));
   return p;
+}
+
+/// min |C l - d| over l >= 0 (Lawson and Hanson's active-set method).
+VectorXd nonnegative_least_squares(const MatrixXd& c, const VectorXd& d) {
+  const Eigen::Index m = c.cols();
+  VectorXd l = VectorXd::Zero(m);
+  std::vector<bool> in(static_cast<std::size_t>(m), false);
+  const double tol = 1e-12 * std::max(1.0, c.norm() * d.norm());
+  for (int outer = 0; outer < 3 * m + 3; ++outer) {
+    const VectorXd w = c.transpose() * (d - c * l);
+    Eigen::Index t = -1;
+    for (Eigen::Index j = 0; j < m; ++j)
+      if (!in[j] && w[j] > tol && (t < 0 || w[j] > w[t])) t = j;
+    if (t < 0) break;
+    in[t] = true;
+    for (int inner = 0; inner < 3 * m + 3; ++inner) {
+      std::vector<Eigen::Index> cols;
+      for (Eigen::Index j = 0; j < m; ++j)
+        if (in[j]) cols.push_back(j);
+      MatrixXd cp(c.rows(), static_cast<Eigen::Index>(cols.size()));
+      for (std::size_t k = 0; k < cols.size(); ++k) cp.col(k) = c.col(cols[k]);
+      const VectorXd sp = cp.colPivHouseholderQr().solve(d);
+      VectorXd s = VectorXd::Zero(m);
+      for (std::size_t k = 0; k < cols.size(); ++k) s[cols[k]] = sp[k];
+      double alpha = 1.0;
+      for (const Eigen::Index j : cols)
+        if (s[j] <= 0) alpha = std::min(alpha, l[j] / (l[j] - s[j]));
+      l += alpha * (s - l);
+      if (alpha == 1.0) break;
+      for (const Eigen::Index j : cols)
+        if (l[j] <= tol) {
+          in[j] = false;
+          l[j] = 0;
+        }
+    }
+  }
+  return l;
 }
 
 /// An active row: a path constraint (index >= 0) or a bound of variable j
@@ -108,8 +144,7 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
   // candidates left without a multiplier are not binding, unless they sit
   // on their constraint (weakly active: the active set may change).
   const VectorXd grad = Eigen::Map<const VectorXd>(e.cost_grad.data(), n);
-  const VectorXd all = internal::nonnegative_least_squares(active_jacobian(e, active, n).transpose(), grad,
-                                                             3 * static_cast<int>(active.size()) + 3);
+  const VectorXd all = nonnegative_least_squares(active_jacobian(e, active, n).transpose(), -grad);
   std::vector<Active> binding, weak;
   std::vector<double> kept;
   for (std::size_t i = 0; i < active.size(); ++i) {
