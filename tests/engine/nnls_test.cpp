@@ -22,6 +22,12 @@ TEST(Nnls, NegativeLeastSquaresComponentIsHeldAtZero) {
   EXPECT_EQ(y(1), 0.0);
 }
 
+TEST(Nnls, NoColumnsGiveNoMultipliers) {
+  // No active row at all (a case whose answer touches no constraint).
+  const Eigen::MatrixXd A(3, 0);
+  EXPECT_EQ(nonnegative_least_squares(A, Eigen::Vector3d(1, 2, 3), 10).size(), 0);
+}
+
 TEST(Nnls, RandomProblemsMeetTheKktConditions) {
   std::mt19937 rng(11);
   std::normal_distribution<double> N(0, 1);
