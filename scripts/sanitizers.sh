@@ -42,7 +42,7 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1" -DTAILSWEEP_BUI
 extra=(${TAILSWEEP_CMAKE_ARGS:-})
 asan_long='^engine\.Transition\.(ATimeLimit|HoverClimbTakesLonger|HalvingTheStep|BackwardJ1EndsInHover|TheLogBarrier|AltitudePenalty|ForwardFlightAccelerates|ClimbToFifteen|ForwardJ1Reaches|ANearMiss)'
 asan_long+='|^engine\.StaticFacts\.TopSpeed|^engine\.TrimDecided\.NoPointOfThePaperGrid|^engine\.Corridor\.IntervalEndsAgreeWithBisection'
-asan_long+='|^engine\.CorridorSensitivity\.EndsMatchCentralDifferences|^engine\.TransitionSensitivity\.OptimalValueMatches'
+asan_long+='|^engine\.CorridorSensitivity\.EndsMatchCentralDifferences'
 asan_long+='|^jobs\.Runner\.(TransitionJobsGiveIdenticalDatasets|OneAndTwoThreadsWriteIdenticalDatasets)'
 asan_long+='|^jobs\.PaperTransitions\.BackwardJ2|^jobs\.Examples/PaperTransitions\..*/paper_backward_'
 tsan_tests='^jobs\.(Journal|Runner)\.'

@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include "tailsweep/engine/transition.hpp"
 #include "tailsweep/engine/trim.hpp"
@@ -79,17 +79,22 @@ std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobLi
     return c;
   };
   const bool seeds = members.size() > 1;
-  TaskEdges solving, seeding;
-  tbb::parallel_for(std::size_t{0}, members.size(), solving.body([&](std::size_t i) {
+  // One task per case (task_group, not parallel_for: a group's job is itself
+  // a task of the runner, and nested parallel_for range trees add TBB
+  // bookkeeping that the sanitizer run cannot see; the cases are few and long).
+  const auto each = [&](const auto& body) {
+    TaskEdges edges;
+    tbb::task_group tasks;
+    for (std::size_t i = 0; i < members.size(); ++i) tasks.run(edges.body([&body, i] { body(i); }));
+    tasks.wait();
+    edges.joined();
+  };
+  each([&](std::size_t i) {
     own[i] = compute_case(spec, jobs, vehicles, members[i]);
     if (!seeds) own[i] = finish(i, std::move(own[i]));
-  }));
-  solving.joined();
+  });
   if (!seeds) return own;
-  tbb::parallel_for(std::size_t{0}, members.size(), seeding.body([&](std::size_t i) {
-    seeded[i] = finish(i, seed_case(spec, jobs, vehicles, members[i], own[i], own));
-  }));
-  seeding.joined();
+  each([&](std::size_t i) { seeded[i] = finish(i, seed_case(spec, jobs, vehicles, members[i], own[i], own)); });
   return seeded;
 }
 
