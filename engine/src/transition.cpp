@@ -195,12 +195,16 @@ Commands resample(const Commands& c, int n) {
 constexpr int kMaxRestarts = 20;
 constexpr double kSettled = 1e-6;
 
-/// SLSQP solves of the discretised problem from `guess`, restarted from
-/// its answer until first-order optimality holds; `elapsed` counts the
-/// job's time so far (for the wall-time limit).
+/// The Gauss-Newton SQP, then SLSQP solves of the discretised problem from
+/// its answer, restarted until first-order optimality holds; `elapsed`
+/// counts the job's time so far (for the wall-time limit). `bar`: the best
+/// converged objective of the case so far; a solve that cannot end within
+/// kPruneMargin above it is abandoned (the SQP's pruning, and no SLSQP
+/// continuation above it), not converged.
 template <class Elapsed>
 TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
-                          const Commands& guess, const Elapsed& elapsed) {
+                          const Commands& guess, const Elapsed& elapsed,
+                          double bar = std::numeric_limits<double>::infinity()) {
   TransitionResult r;
   try {
     const Problem p(v, o, setup);
@@ -216,16 +220,18 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
     int quiet = 0;         // fresh runs in a row that gained less than kSettled
     // The Gauss-Newton SQP first (penalty form, constraints as rows); SLSQP
     // takes over from its answer where it stops short of optimality.
-    bool sqp_done = false;
+    bool sqp_done = false, abandoned = false;
     if (o.solver == TransitionSolver::kGaussNewton && !o.barrier && !o.hard_terminal) {
       const internal::SqpResult s =
-          internal::gauss_newton_sqp(p, x, o.max_iterations, std::max(o.time_limit_s - elapsed(), 1e-3));
+          internal::gauss_newton_sqp(p, x, o.max_iterations, std::max(o.time_limit_s - elapsed(), 1e-3), bar);
       ctx.evaluations += s.evaluations;
       ctx.gradient_evaluations += s.gradient_evaluations;
       x = s.x;
       sqp_done = s.stationary;
+      abandoned = !sqp_done && (s.pruned || ctx.at(x.data(), false).cost > bar * (1 + internal::kPruneMargin));
+      if (abandoned) stop_message = "abandoned: it cannot end within 1 % of a better start's objective";
     }
-    for (int run = 0; run <= kMaxRestarts && !sqp_done; ++run) {
+    for (int run = 0; run <= kMaxRestarts && !sqp_done && !abandoned; ++run) {
       // SLSQP's line search fails on objectives of order 1e4 (a far guess):
       // hand it the objective relative to its value where the run starts.
       ctx.scale = 1.0 / std::max(1.0, ctx.at(x.data(), false).cost);
@@ -408,6 +414,14 @@ struct Search {
   bool stopped = false;  ///< a solve was cut short (time limit): no further start
   int iterations = 0, evaluations = 0, tried = 0;
   std::vector<Commands> coarse_answers;  ///< of the starts solved so far, in order
+  /// The best converged objective so far, the bar of the next solve (a
+  /// seeded re-solve starts with the case's own answer).
+  double bar() const {
+    const double own = have && best.status == TransitionStatus::kConverged ? best.objective_value
+                                                                            : std::numeric_limits<double>::infinity();
+    return std::min(own, incumbent);
+  }
+  double incumbent = std::numeric_limits<double>::infinity();  ///< an answer found before the search
 };
 
 /// Coarse answers this close (in units of the elevon bound, the static
@@ -455,7 +469,7 @@ void try_start(const model::Vehicle& v, const TransitionOptions& o, const Transi
       g = resample(c.commands, o.intervals);
     }
   }
-  TransitionResult t = optimise(v, o, setup, g, elapsed);
+  TransitionResult t = optimise(v, o, setup, g, elapsed, s.bar());
   s.iterations += t.iterations;
   s.evaluations += t.evaluations;
   if (t.status == TransitionStatus::kTimeLimit) {  // cut short: never another answer
@@ -573,6 +587,7 @@ TransitionResult improve_transition(const model::Vehicle& v, const TransitionOpt
   const std::optional<TransitionSetup> setup = setup_or_error(v, o, r);
   if (!setup) return previous;
   Search s;
+  if (previous.status == TransitionStatus::kConverged) s.incumbent = previous.objective_value;
   for (const WarmStart& w : warm) {
     if (!may_start(o, elapsed, warm.size(), s)) break;
     const bool same = static_cast<int>(w.commands.elevon.size()) == o.intervals &&

@@ -31,14 +31,30 @@ constexpr double kNearRow = 0.5;           // a path row enters the QP above -kN
 constexpr double kArmijo = 1e-4;
 constexpr int kBacktracks = 8;
 constexpr int kMaxIterations = 200;
+// Pruning (transition_sqp.hpp): the pace is measured over kPruneWindow
+// iterations, from iteration kPruneAfter on (on static-vs-dynamic, windows
+// of 5 and 10 changed no case's answer; 10 is kept).
+constexpr int kPruneWindow = 10, kPruneAfter = 3 * kPruneWindow;
 // lambda after a full step and after one shortened below a quarter (forward
 // J1 from hover: 66 iterations with 2 and 10, 102 with 10 and 4, 200+ with 3 and 4).
 constexpr double kDown = 2, kUp = 10;
 constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, mean diag of the Gauss-Newton H)
 
+/// Whether a feasible iterate of cost `cost` after `history` (the costs of
+/// every iteration so far, `cost` last) cannot reach bar (1 + kPruneMargin)
+/// by the iteration limit at its pace over the last kPruneWindow iterations.
+bool cannot_reach(const std::vector<double>& history, double bar) {
+  const int k = static_cast<int>(history.size());
+  const double cost = history.back(), goal = bar * (1 + kPruneMargin);
+  if (k <= kPruneAfter || !(cost > goal)) return false;
+  const double pace = (history[k - 1 - kPruneWindow] - cost) / kPruneWindow;
+  return pace * (kMaxIterations - k) < cost - goal;
+}
+
 }  // namespace
 
-SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s) {
+SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s,
+                           double bar) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const int nv = p.layout.size();
@@ -53,6 +69,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
   Eigen::MatrixXd H(nv, nv), C;
   Eigen::VectorXd b;
   std::vector<int> rows;
+  std::vector<double> history;  // cost at every iterate
   while (true) {
     out.optimality = optimality_measure(p, x, e, e.cost_grad, e.cost);
     if (out.optimality <= p.options.optimality_tolerance) {
@@ -60,6 +77,11 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
       break;
     }
     if (out.iterations >= kMaxIterations || out.evaluations >= max_evaluations || elapsed() >= time_left_s) break;
+    history.push_back(e.cost);
+    if (violation(e) <= kViolation && cannot_reach(history, bar)) {
+      out.pruned = true;
+      break;
+    }
     ++out.iterations;
     const Eigen::Index nr = static_cast<Eigen::Index>(e.residuals.size());
     const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(

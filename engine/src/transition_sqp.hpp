@@ -6,6 +6,7 @@
 // optimality and feasibility.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "transition_problem.hpp"
@@ -19,13 +20,22 @@ struct SqpResult {
   int iterations = 0;            ///< QP subproblems solved
   int gradient_evaluations = 0;  ///< simulations with sensitivities
   int evaluations = 0;           ///< simulations in all
+  bool pruned = false;           ///< stopped early: at its pace it could not come within kPruneMargin of the bar
 };
+
+/// A start is pruned or abandoned once it cannot end within this fraction
+/// above the bar (the best converged objective of the case so far).
+inline constexpr double kPruneMargin = 0.01;
 
 /// Runs from x (within the bounds) until optimality_measure <= the
 /// problem's optimality_tolerance with every path constraint held, or the
 /// iterate stalls, or `max_evaluations` simulations or `time_left_s`
-/// seconds are spent. Throws std::runtime_error if the simulation diverges
-/// at the start.
-SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s);
+/// seconds are spent, or (`pruned`) the iterate is feasible, its cost lies
+/// above bar (1 + kPruneMargin) after at least kPruneAfter iterations, and
+/// its decrease over the last kPruneWindow iterations, continued at the
+/// same pace to the iteration limit, would not bring it there. Throws
+/// std::runtime_error if the simulation diverges at the start.
+SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s,
+                           double bar = std::numeric_limits<double>::infinity());
 
 }  // namespace tailsweep::engine::internal

@@ -1,7 +1,8 @@
 // The Gauss-Newton SQP of the transition problem: its least-squares form of
 // the cost (residuals and their Jacobian) matches the cost and its
 // gradient, and the solver reaches a first-order stationary point of
-// forward J1 from hover that a restart does not improve.
+// forward J1 from hover that a restart does not improve, and it prunes a
+// start that cannot come near a better start's objective.
 #include "../../engine/src/transition_sqp.hpp"
 
 #include <cmath>
@@ -67,6 +68,33 @@ TEST(TransitionSqp, ForwardJ1FromHoverReachesAStationaryPoint) {
   internal::evaluate(p, again.x, false, e2);
   EXPECT_GT(e2.cost, (1 - 1e-3) * e.cost) << counts << "; restart: J " << e2.cost << " after "
                                           << again.iterations << " iterations";
+}
+
+TEST(TransitionSqp, PrunesAStartThatCannotReachTheBar) {
+  const model::Vehicle v;
+  TransitionOptions o;  // forward J1, lag, n = 20
+  const internal::Problem p(v, o, transition_setup(v, o));
+  const std::vector<double> guess = p.pack(p.setup.guess);
+  const internal::SqpResult free = internal::gauss_newton_sqp(p, guess, 3000, 60.0);
+  ASSERT_TRUE(free.stationary);
+  internal::Evaluation e;
+  internal::evaluate(p, free.x, false, e);
+  const double minimum = e.cost;
+  // A bar at the start's own minimum: it gets there, unpruned, on the same path.
+  const internal::SqpResult reach = internal::gauss_newton_sqp(p, guess, 3000, 60.0, minimum);
+  EXPECT_FALSE(reach.pruned);
+  EXPECT_TRUE(reach.stationary);
+  EXPECT_EQ(reach.x, free.x);
+  // A bar it cannot come within 1 % of: stopped once its pace says so,
+  // feasible, above the bar, before the work of the free solve.
+  const double bar = 0.5 * minimum;
+  const internal::SqpResult pruned = internal::gauss_newton_sqp(p, guess, 3000, 60.0, bar);
+  EXPECT_TRUE(pruned.pruned);
+  EXPECT_FALSE(pruned.stationary);
+  EXPECT_LT(pruned.iterations, free.iterations);
+  internal::evaluate(p, pruned.x, false, e);
+  EXPECT_GT(e.cost, bar * (1 + internal::kPruneMargin));
+  for (double c : e.constraints) EXPECT_LE(c, 1e-8);
 }
 
 }  // namespace
