@@ -2,12 +2,18 @@ cmake_minimum_required(VERSION 3.22)
 project(tailsweep VERSION 0.1.0 LANGUAGES C CXX)
 
 # Build type and flags are the including project's business when tailsweep
-# is a subproject; on its own it defaults to Release at -O3.
+# is a subproject; on its own it defaults to Release at -O3, portable to any
+# x86-64 (or, with TAILSWEEP_NATIVE, tuned to the building machine's CPU:
+# docs/solvers.md, "Native builds").
+option(TAILSWEEP_NATIVE "Release builds for the building machine's CPU only (-march=native)" OFF)
 if(PROJECT_IS_TOP_LEVEL)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
   endif()
   set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+  if(TAILSWEEP_NATIVE)
+    string(APPEND CMAKE_CXX_FLAGS_RELEASE " -march=native")
+  endif()
   set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 endif()
 

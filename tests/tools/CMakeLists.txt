@@ -167,12 +167,16 @@ foreach(_example paper-envelope paper-forward paper-backward paper-hover)
   set_tests_properties(tools.example_${_example}_runs PROPERTIES FIXTURES_SETUP tools_example_${_example})
   list(APPEND _example_fixtures tools_example_${_example})
 endforeach()
-add_test(NAME tools.examples_match_their_digests
-         COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/example_digests.py check
-                 ${_data}/example-digests.json ${_examples}/paper-envelope.h5 ${_examples}/paper-forward.h5
-                 ${_examples}/paper-backward.h5 ${_examples}/paper-hover.h5 ${_concept} ${_svd})
-set_tests_properties(tools.examples_match_their_digests PROPERTIES FIXTURES_REQUIRED "${_example_fixtures}"
-                     PASS_REGULAR_EXPRESSION "6 examples identical")
+# The digests are the portable build's: a TAILSWEEP_NATIVE build rounds
+# differently (vector widths, fused multiply-adds) and is not compared.
+if(NOT TAILSWEEP_NATIVE)
+  add_test(NAME tools.examples_match_their_digests
+           COMMAND ${TAILSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/example_digests.py check
+                   ${_data}/example-digests.json ${_examples}/paper-envelope.h5 ${_examples}/paper-forward.h5
+                   ${_examples}/paper-backward.h5 ${_examples}/paper-hover.h5 ${_concept} ${_svd})
+  set_tests_properties(tools.examples_match_their_digests PROPERTIES FIXTURES_REQUIRED "${_example_fixtures}"
+                       PASS_REGULAR_EXPRESSION "6 examples identical")
+endif()
 
 # A full disk: one line, exit 1, no crash, resumable.
 add_test(NAME tools.disk_full_is_one_line_and_resumable
