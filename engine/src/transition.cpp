@@ -501,7 +501,9 @@ bool may_start(const TransitionOptions& o, const Elapsed& elapsed, std::size_t t
 /// A penalty answer can trade a terminal miss for flight time: a near
 /// miss is solved again from its own commands with the terminal weights
 /// raised tenfold, at most kEscalations times, and the answer of the
-/// raised weights is kept once its final error is smaller.
+/// raised weights is kept once its final error is smaller, with its
+/// objective value under the objective's own weights (so that it compares
+/// with other starts and seeds; its optimality stays that of the solve).
 template <class Elapsed>
 void escalate(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
               const Elapsed& elapsed, Search& s) {
@@ -518,6 +520,10 @@ void escalate(const model::Vehicle& v, const TransitionOptions& o, const Transit
       const StartKind kind = s.best.best_start;
       s.best = std::move(t);
       s.best.best_start = kind;
+      const Problem own(v, o, setup);
+      Evaluation e;
+      internal::evaluate(own, own.pack(s.best.commands), false, e);
+      s.best.objective_value = e.cost;
     }
   }
 }

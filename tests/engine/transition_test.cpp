@@ -164,16 +164,29 @@ TEST(Transition, ClimbToFifteenMetresPerSecondIsReportedAsNotReached) {
 
 TEST(Transition, ANearMissOfTheTargetIsSolvedAgainUntilItArrivesWithoutPitchRate) {
   // Forward J3 from a tail-first descent: with the default weights the
-  // penalty trades a pitch rate of 0.06 rad/s at t_f (still rotating) for
+  // penalty trades a pitch rate of 0.08 rad/s at t_f (still rotating) for
   // flight time; the raised terminal weights reach the target trim.
   const model::Vehicle v;
   TransitionOptions o = options(Objective::kForwardJ3);
-  o.initial = {-5, 5, 0, 0, 0, 0};
+  o.initial = {-5, 0, 0, 0, 0, 0};
   const TransitionResult r = solve_transition(v, o);
   ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
   EXPECT_LE(r.final_error, o.target_tolerance);
   EXPECT_LE(std::abs(r.trajectory.state.back()[model::kQ] - r.target[model::kQ]), o.target_tolerance);
   EXPECT_NEAR(r.dh_final, o.altitude_gain, o.target_tolerance);
+  // Its objective value is J under the objective's own weights, not the raised ones.
+  const internal::Problem own(v, o, transition_setup(v, o));
+  internal::Evaluation e;
+  internal::evaluate(own, own.pack(r.commands), false, e);
+  EXPECT_NEAR(r.objective_value, e.cost, 1e-12 * e.cost);
+  TransitionOptions raised = o;
+  ObjectiveWeights w = default_weights(o.objective);
+  for (double& t : w.terminal) t *= 10;
+  raised.weights = w;
+  const internal::Problem high(v, raised, transition_setup(v, raised));
+  internal::Evaluation eh;
+  internal::evaluate(high, high.pack(r.commands), false, eh);
+  EXPECT_GT(eh.cost, e.cost);
 }
 
 TEST(Transition, AltitudePenaltyReducesTheAltitudeChange) {
