@@ -195,16 +195,25 @@ Commands resample(const Commands& c, int n) {
 constexpr int kMaxRestarts = 20;
 constexpr double kSettled = 1e-6;
 
+/// What lets a solve stop before it converges: the best converged
+/// objective of the case so far, and the answers (decision vectors of the
+/// solve's layout) of earlier starts; `joined` says the solve stopped in
+/// the basin of one of them.
+struct Guards {
+  double bar = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> basins;
+  bool joined = false;
+};
+
 /// The Gauss-Newton SQP, then SLSQP solves of the discretised problem from
 /// its answer, restarted until first-order optimality holds; `elapsed`
-/// counts the job's time so far (for the wall-time limit). `bar`: the best
-/// converged objective of the case so far; a solve that cannot end within
-/// kPruneMargin above it is abandoned (the SQP's pruning, and no SLSQP
-/// continuation above it), not converged.
+/// counts the job's time so far (for the wall-time limit). A solve that
+/// cannot end within kPruneMargin above `guards.bar`, or that joins the
+/// basin of one of `guards.basins`, is abandoned (stopped by the SQP, and
+/// no SLSQP continuation), not converged.
 template <class Elapsed>
 TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
-                          const Commands& guess, const Elapsed& elapsed,
-                          double bar = std::numeric_limits<double>::infinity()) {
+                          const Commands& guess, const Elapsed& elapsed, Guards& guards) {
   TransitionResult r;
   try {
     const Problem p(v, o, setup);
@@ -223,13 +232,18 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
     bool sqp_done = false, abandoned = false;
     if (o.solver == TransitionSolver::kGaussNewton && !o.barrier && !o.hard_terminal) {
       const internal::SqpResult s =
-          internal::gauss_newton_sqp(p, x, o.max_iterations, std::max(o.time_limit_s - elapsed(), 1e-3), bar);
+          internal::gauss_newton_sqp(p, x, o.max_iterations, std::max(o.time_limit_s - elapsed(), 1e-3),
+                                     guards.bar, guards.basins);
       ctx.evaluations += s.evaluations;
       ctx.gradient_evaluations += s.gradient_evaluations;
       x = s.x;
       sqp_done = s.stationary;
-      abandoned = !sqp_done && (s.pruned || ctx.at(x.data(), false).cost > bar * (1 + internal::kPruneMargin));
-      if (abandoned) stop_message = "abandoned: it cannot end within 1 % of a better start's objective";
+      guards.joined = s.joined;
+      abandoned = !sqp_done && (s.pruned || s.joined ||
+                                ctx.at(x.data(), false).cost > guards.bar * (1 + internal::kPruneMargin));
+      if (abandoned)
+        stop_message = s.joined ? "abandoned: it joined an earlier start's basin"
+                                : "abandoned: it cannot end within 1 % of a better start's objective";
     }
     for (int run = 0; run <= kMaxRestarts && !sqp_done && !abandoned; ++run) {
       // SLSQP's line search fails on objectives of order 1e4 (a far guess):
@@ -413,7 +427,7 @@ struct Search {
   bool have = false;
   bool stopped = false;  ///< a solve was cut short (time limit): no further start
   int iterations = 0, evaluations = 0, tried = 0;
-  std::vector<Commands> coarse_answers;  ///< of the starts solved so far, in order
+  std::vector<std::vector<double>> coarse_answers;  ///< of the starts solved so far, in order (decision vectors)
   /// The best converged objective so far, the bar of the next solve (a
   /// seeded re-solve starts with the case's own answer).
   double bar() const {
@@ -424,22 +438,11 @@ struct Search {
   double incumbent = std::numeric_limits<double>::infinity();  ///< an answer found before the search
 };
 
-/// Coarse answers this close (in units of the elevon bound, the static
-/// thrust limit and the final time) lie in one basin: the fine solve of the
-/// later start is skipped, as it would end at the earlier start's minimum.
-/// Different basins of the paper cases differ by 0.1 to 0.7 in these units;
-/// the starts of one basin by 1e-10 to 3e-5.
-constexpr double kSameBasin = 1e-3;
-
-bool same_basin(const Commands& a, const Commands& b, double elevon_unit, double thrust_unit) {
-  double d = std::abs(a.final_time - b.final_time) / std::max(1.0, std::abs(a.final_time));
-  for (std::size_t k = 0; k < a.elevon.size(); ++k)
-    d = std::max({d, std::abs(a.elevon[k] - b.elevon[k]) / elevon_unit, std::abs(a.thrust[k] - b.thrust[k]) / thrust_unit});
-  return d < kSameBasin;
-}
-
 /// Solves from start `kind` with `guess` (a coarse first solve first where
-/// `coarse` applies) and keeps the answer in `s` if it is better.
+/// `coarse` applies) and keeps the answer in `s` if it is better. A coarse
+/// solve that comes within kSameBasin of an earlier start's coarse answer
+/// ends there, and the start's fine solve is skipped: it would end at the
+/// earlier start's minimum.
 template <class Elapsed>
 void try_start(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup, StartKind kind,
                const Commands& guess, int coarse, const Elapsed& elapsed, Search& s) {
@@ -450,7 +453,8 @@ void try_start(const model::Vehicle& v, const TransitionOptions& o, const Transi
     oc.intervals = coarse;
     oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
     oc.time_limit_s = 0.5 * o.time_limit_s;
-    const TransitionResult c = optimise(v, oc, setup, resample(guess, coarse), elapsed);
+    Guards coarse_guards{std::numeric_limits<double>::infinity(), s.coarse_answers, false};
+    const TransitionResult c = optimise(v, oc, setup, resample(guess, coarse), elapsed, coarse_guards);
     s.iterations += c.iterations;
     s.evaluations += c.evaluations;
     if (c.status == TransitionStatus::kTimeLimit) {
@@ -462,14 +466,17 @@ void try_start(const model::Vehicle& v, const TransitionOptions& o, const Transi
       return;
     }
     if (c.status != TransitionStatus::kError) {
-      const double elevon_unit = o.trim.elevon_limit_rad, thrust_unit = model::static_thrust_limit(v);
-      for (const Commands& a : s.coarse_answers)
-        if (same_basin(a, c.commands, elevon_unit, thrust_unit)) return;
-      s.coarse_answers.push_back(c.commands);
+      if (coarse_guards.joined) return;
+      const internal::Problem pc(v, oc, setup);
+      const std::vector<double> xc = pc.pack(c.commands);
+      for (const std::vector<double>& a : s.coarse_answers)
+        if (internal::basin_distance(a, xc) < internal::kSameBasin) return;
+      s.coarse_answers.push_back(xc);
       g = resample(c.commands, o.intervals);
     }
   }
-  TransitionResult t = optimise(v, o, setup, g, elapsed, s.bar());
+  Guards guards{s.bar(), {}, false};
+  TransitionResult t = optimise(v, o, setup, g, elapsed, guards);
   s.iterations += t.iterations;
   s.evaluations += t.evaluations;
   if (t.status == TransitionStatus::kTimeLimit) {  // cut short: never another answer
@@ -512,7 +519,8 @@ void escalate(const model::Vehicle& v, const TransitionOptions& o, const Transit
     ObjectiveWeights w = raised.weights.value_or(default_weights(o.objective));
     for (double& t : w.terminal) t *= kEscalation;
     raised.weights = w;
-    TransitionResult t = optimise(v, raised, setup, s.best.commands, elapsed);
+    Guards none;
+    TransitionResult t = optimise(v, raised, setup, s.best.commands, elapsed, none);
     s.iterations += t.iterations;
     s.evaluations += t.evaluations;
     if (t.status == TransitionStatus::kTimeLimit || t.status == TransitionStatus::kError) break;

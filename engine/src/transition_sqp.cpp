@@ -53,8 +53,15 @@ bool cannot_reach(const std::vector<double>& history, double bar) {
 
 }  // namespace
 
+double basin_distance(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::size_t tf = a.size() - 1;
+  double d = std::abs(a[tf] - b[tf]) / std::max(1.0, std::abs(a[tf]));
+  for (std::size_t c = 0; c < tf; ++c) d = std::max(d, std::abs(a[c] - b[c]));
+  return d;
+}
+
 SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s,
-                           double bar) {
+                           double bar, const std::vector<std::vector<double>>& known) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const int nv = p.layout.size();
@@ -80,6 +87,10 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     history.push_back(e.cost);
     if (violation(e) <= kViolation && cannot_reach(history, bar)) {
       out.pruned = true;
+      break;
+    }
+    if (std::any_of(known.begin(), known.end(), [&](const auto& k) { return basin_distance(k, x) < kSameBasin; })) {
+      out.joined = true;
       break;
     }
     ++out.iterations;

@@ -21,11 +21,20 @@ struct SqpResult {
   int gradient_evaluations = 0;  ///< simulations with sensitivities
   int evaluations = 0;           ///< simulations in all
   bool pruned = false;           ///< stopped early: at its pace it could not come within kPruneMargin of the bar
+  bool joined = false;           ///< stopped within kSameBasin of a known answer
 };
 
 /// A start is pruned or abandoned once it cannot end within this fraction
 /// above the bar (the best converged objective of the case so far).
 inline constexpr double kPruneMargin = 0.01;
+
+/// Two decision vectors of one layout this close lie in one basin: the
+/// infinity norm of their difference in scaled commands (units of the
+/// elevon bound and the static thrust limit), t_f relative to max(1, t_f
+/// of a). Different basins of the paper cases differ by 0.1 to 0.7; the
+/// coarse answers of the starts of one basin by 1e-10 to 3e-5.
+inline constexpr double kSameBasin = 1e-3;
+double basin_distance(const std::vector<double>& a, const std::vector<double>& b);
 
 /// Runs from x (within the bounds) until optimality_measure <= the
 /// problem's optimality_tolerance with every path constraint held, or the
@@ -33,9 +42,11 @@ inline constexpr double kPruneMargin = 0.01;
 /// seconds are spent, or (`pruned`) the iterate is feasible, its cost lies
 /// above bar (1 + kPruneMargin) after at least kPruneAfter iterations, and
 /// its decrease over the last kPruneWindow iterations, continued at the
-/// same pace to the iteration limit, would not bring it there. Throws
+/// same pace to the iteration limit, would not bring it there, or
+/// (`joined`) an iterate comes within kSameBasin of one of `known`. Throws
 /// std::runtime_error if the simulation diverges at the start.
 SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s,
-                           double bar = std::numeric_limits<double>::infinity());
+                           double bar = std::numeric_limits<double>::infinity(),
+                           const std::vector<std::vector<double>>& known = {});
 
 }  // namespace tailsweep::engine::internal

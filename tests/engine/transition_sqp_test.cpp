@@ -2,10 +2,12 @@
 // the cost (residuals and their Jacobian) matches the cost and its
 // gradient, and the solver reaches a first-order stationary point of
 // forward J1 from hover that a restart does not improve, and it prunes a
-// start that cannot come near a better start's objective.
+// start that cannot come near a better start's objective or that reaches
+// the basin of a known answer.
 #include "../../engine/src/transition_sqp.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <random>
 
@@ -70,13 +72,19 @@ TEST(TransitionSqp, ForwardJ1FromHoverReachesAStationaryPoint) {
                                           << again.iterations << " iterations";
 }
 
-TEST(TransitionSqp, PrunesAStartThatCannotReachTheBar) {
+/// Forward J1 from hover (lag, n = 20) from its default guess, and that
+/// guess's free solve.
+class TransitionSqpFromHover : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(free.stationary); }
   const model::Vehicle v;
-  TransitionOptions o;  // forward J1, lag, n = 20
-  const internal::Problem p(v, o, transition_setup(v, o));
+  const TransitionOptions o;
+  const internal::Problem p{v, o, transition_setup(v, o)};
   const std::vector<double> guess = p.pack(p.setup.guess);
   const internal::SqpResult free = internal::gauss_newton_sqp(p, guess, 3000, 60.0);
-  ASSERT_TRUE(free.stationary);
+};
+
+TEST_F(TransitionSqpFromHover, PrunesAStartThatCannotReachTheBar) {
   internal::Evaluation e;
   internal::evaluate(p, free.x, false, e);
   const double minimum = e.cost;
@@ -95,6 +103,25 @@ TEST(TransitionSqp, PrunesAStartThatCannotReachTheBar) {
   internal::evaluate(p, pruned.x, false, e);
   EXPECT_GT(e.cost, bar * (1 + internal::kPruneMargin));
   for (double c : e.constraints) EXPECT_LE(c, 1e-8);
+}
+
+TEST_F(TransitionSqpFromHover, StopsInTheBasinOfAKnownAnswer) {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Its own answer known: the same solve stops once it comes within kSameBasin of it.
+  const internal::SqpResult joined = internal::gauss_newton_sqp(p, guess, 3000, 60.0, inf, {free.x});
+  EXPECT_TRUE(joined.joined);
+  EXPECT_FALSE(joined.stationary);
+  EXPECT_LT(joined.iterations, free.iterations);
+  EXPECT_LT(internal::basin_distance(free.x, joined.x), internal::kSameBasin);
+  // An answer elsewhere (every command mirrored within its bounds) does not stop it.
+  std::vector<double> elsewhere = free.x;
+  for (int k = 0; k < p.layout.n; ++k) {
+    elsewhere[k] = -elsewhere[k];
+    elsewhere[p.layout.n + k] = 1 - elsewhere[p.layout.n + k];
+  }
+  const internal::SqpResult apart = internal::gauss_newton_sqp(p, guess, 3000, 60.0, inf, {elsewhere});
+  EXPECT_FALSE(apart.joined);
+  EXPECT_EQ(apart.x, free.x);
 }
 
 }  // namespace
