@@ -19,7 +19,7 @@ namespace tailsweep::engine {
 namespace {
 
 TEST(TransitionSqp, ResidualsRebuildTheCostAndItsGradient) {
-  const model::Vehicle v;
+  const model::Vehicle v{};
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(0, 1);
   for (model::ActuatorMode mode : {model::ActuatorMode::kIdeal, model::ActuatorMode::kLag, model::ActuatorMode::kDelay}) {
@@ -52,7 +52,7 @@ TEST(TransitionSqp, ResidualsRebuildTheCostAndItsGradient) {
 }
 
 TEST(TransitionSqp, ForwardJ1FromHoverReachesAStationaryPoint) {
-  const model::Vehicle v;
+  const model::Vehicle v{};
   TransitionOptions o;  // forward J1, lag, n = 20
   o.starts = 1;
   const internal::Problem p(v, o, transition_setup(v, o));
@@ -77,8 +77,8 @@ TEST(TransitionSqp, ForwardJ1FromHoverReachesAStationaryPoint) {
 class TransitionSqpFromHover : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_TRUE(free.stationary); }
-  const model::Vehicle v;
-  const TransitionOptions o;
+  const model::Vehicle v{};
+  const TransitionOptions o{};
   const internal::Problem p{v, o, transition_setup(v, o)};
   const std::vector<double> guess = p.pack(p.setup.guess);
   const internal::SqpResult free = internal::gauss_newton_sqp(p, guess, 3000, 60.0);
