@@ -44,9 +44,10 @@ std::array<S, NX> extended_rates(const model::Vehicle& v, const std::array<S, NX
   std::array<S, NX> d;
   model::State<S> r;
   if constexpr (NX == 8) {
-    r = model::state_rates(v, body, x[6], x[7]);
     // The command is clipped to the current limit before the lag (eq. 4.3).
-    const S held = model::acting_thrust(thrust_c, model::thrust_limit(v, S(-x[kW])));
+    const S limit = model::thrust_limit(v, S(-x[kW]));
+    r = model::state_rates(v, body, x[6], x[7], limit);
+    const S held = model::acting_thrust(thrust_c, limit);
     const model::Actuators<S> lag = model::lag_rates(v, model::Actuators<S>{x[6], x[7]}, {held, elevon_c});
     d[6] = lag.thrust;
     d[7] = lag.elevon;

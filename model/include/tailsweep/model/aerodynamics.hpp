@@ -22,25 +22,38 @@ S stall_blend(const BasicVehicle<P>& v, const S& alpha) {
                       exp_ratio(S(v.M_s * (alpha + v.alpha_0)));
 }
 
+/// Lift coefficient without the elevon term (eq. 3.2); `alpha` in rad, `sa`
+/// and `ca` its sine and cosine (computed once by a caller that needs them
+/// too).
+template <class S, class P>
+S lift_coefficient_clean(const BasicVehicle<P>& v, const S& alpha, const S& sigma, const S& sa, const S& ca) {
+  const double sgn = internal::value(alpha) > 0 ? 1.0 : (internal::value(alpha) < 0 ? -1.0 : 0.0);
+  return (S(1.0) - sigma) * (v.CL0 + v.CLa * alpha) + sigma * (2.0 * sgn) * sa * sa * ca;
+}
+
 /// Lift coefficient without the elevon term (eq. 3.2); `alpha` in rad.
 template <class S, class P>
 S lift_coefficient_clean(const BasicVehicle<P>& v, const S& alpha, const S& sigma) {
   using std::cos;
   using std::sin;
-  const double sgn = internal::value(alpha) > 0 ? 1.0 : (internal::value(alpha) < 0 ? -1.0 : 0.0);
-  const S sa = sin(alpha);
-  return (S(1.0) - sigma) * (v.CL0 + v.CLa * alpha) + sigma * (2.0 * sgn) * sa * sa * cos(alpha);
+  return lift_coefficient_clean(v, alpha, sigma, S(sin(alpha)), S(cos(alpha)));
+}
+
+/// Drag coefficient (eq. 3.3) with the smoothed |alpha| (eps = 1e-3 rad);
+/// `alpha` in rad, `sa` its sine.
+template <class S, class P>
+S drag_coefficient(const BasicVehicle<P>& v, const S& alpha, const S& sigma, const S& sa) {
+  using std::sqrt;
+  constexpr double kEps = 1e-3;
+  return (S(1.0) - sigma) * (v.CD0 + v.CDa * S(sqrt(alpha * alpha + kEps * kEps))) +
+         sigma * v.CD90 * sa * sa;
 }
 
 /// Drag coefficient (eq. 3.3) with the smoothed |alpha| (eps = 1e-3 rad).
 template <class S, class P>
 S drag_coefficient(const BasicVehicle<P>& v, const S& alpha, const S& sigma) {
   using std::sin;
-  using std::sqrt;
-  constexpr double kEps = 1e-3;
-  const S sa = sin(alpha);
-  return (S(1.0) - sigma) * (v.CD0 + v.CDa * S(sqrt(alpha * alpha + kEps * kEps))) +
-         sigma * v.CD90 * sa * sa;
+  return drag_coefficient(v, alpha, sigma, S(sin(alpha)));
 }
 
 /// Flow seen by one wing region: angle of attack (rad), speed (m/s) and its
@@ -99,10 +112,10 @@ AeroLoads<S> aero_loads(const BasicVehicle<P>& v, const S& u, const S& w, const 
     const RegionFlow<S>& f = *flow[k];
     const S qbar_area = (0.5 * v.rho * area[k]) * f.speed_sq;
     const S sigma = stall_blend(v, f.alpha);
-    const S lift = qbar_area * (lift_coefficient_clean(v, f.alpha, sigma) + v.CLde * de);
-    const S drag = qbar_area * drag_coefficient(v, f.alpha, sigma);
     const S sa = sin(f.alpha);
     const S ca = cos(f.alpha);
+    const S lift = qbar_area * (lift_coefficient_clean(v, f.alpha, sigma, sa, ca) + v.CLde * de);
+    const S drag = qbar_area * drag_coefficient(v, f.alpha, sigma, sa);
     const S f_xa = lift * sa - drag * ca;   // eq. 3.5
     const S f_za = -lift * ca - drag * sa;
     r.X_a += f_za;

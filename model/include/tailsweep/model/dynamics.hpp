@@ -19,17 +19,18 @@ template <class S>
 using State = std::array<S, kStateSize>;
 
 /// Time derivative of the state for realised thrust `thrust` (N, total; the
-/// thrust that acts is clipped to [0, thrust_limit]) and elevon `de` (rad).
+/// thrust that acts is clipped to [0, limit]) and elevon `de` (rad), with
+/// `limit` = thrust_limit(v, -w) (N) given by a caller that needs it too.
 /// P: the scalar of the vehicle's parameters (double, or S).
 template <class S, class P>
-State<S> state_rates(const BasicVehicle<P>& v, const State<S>& x, const S& thrust, const S& de) {
+State<S> state_rates(const BasicVehicle<P>& v, const State<S>& x, const S& thrust, const S& de, const S& limit) {
   using std::cos;
   using std::sin;
   const S& u = x[kU];
   const S& w = x[kW];
   const S& q = x[kQ];
   const S& th = x[kTheta];
-  const S t_act = acting_thrust(thrust, thrust_limit(v, S(-w)));
+  const S t_act = acting_thrust(thrust, limit);
   const AeroLoads<S> a = aero_loads(v, u, w, q, t_act, de);
   const S st = sin(th);
   const S ct = cos(th);
@@ -41,6 +42,14 @@ State<S> state_rates(const BasicVehicle<P>& v, const State<S>& x, const S& thrus
   d[kZ] = -u * st + w * ct;
   d[kTheta] = q;
   return d;
+}
+
+/// Time derivative of the state for realised thrust `thrust` (N, total; the
+/// thrust that acts is clipped to [0, thrust_limit]) and elevon `de` (rad).
+/// P: the scalar of the vehicle's parameters (double, or S).
+template <class S, class P>
+State<S> state_rates(const BasicVehicle<P>& v, const State<S>& x, const S& thrust, const S& de) {
+  return state_rates(v, x, thrust, de, thrust_limit(v, S(-x[kW])));
 }
 
 }  // namespace tailsweep::model
