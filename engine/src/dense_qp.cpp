@@ -1,10 +1,12 @@
 // Primal-dual interior point with Mehrotra's predictor-corrector for the
 // dense QP of dense_qp.hpp. Slacks s = b - A d, s_lo = d - lo, s_hi = hi - d,
 // all kept positive; the Newton system is reduced to the n x n normal
-// equations (H + A^T diag(z/s) A + diag(z_lo/s_lo + z_hi/s_hi)) dd = rhs,
+// equations (H + A^T diag(z/s) A + diag(z_lo/s_lo + z_hi/s_hi)) dd = rhs
+// (the rows' part skipping their trailing zeros, row_gram.hpp),
 // factored by Cholesky once per iteration and solved twice (predictor,
 // corrector).
 #include "dense_qp.hpp"
+#include "row_gram.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +45,7 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
   double best_primal = std::numeric_limits<double>::infinity();
   int stalled = 0;
   Eigen::MatrixXd M(n, n), AD(m, n);
+  const RowGroups groups = group_rows(A);
   Eigen::LLT<Eigen::MatrixXd> llt(n);
   for (int it = 0; it < max_iterations; ++it) {
     out.iterations = it;
@@ -65,9 +68,8 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
       out.status = QpResult::Status::kInfeasible;
       break;
     }
-    AD = z.cwiseQuotient(s).cwiseSqrt().asDiagonal() * A;
     M = H;
-    M.selfadjointView<Eigen::Lower>().rankUpdate(AD.transpose());
+    add_row_gram(M, A, groups, z.cwiseQuotient(s), AD);
     M.diagonal() += zl.cwiseQuotient(sl) + zu.cwiseQuotient(su);
     llt.compute(M);  // reads the lower triangle only
     if (llt.info() != Eigen::Success) break;

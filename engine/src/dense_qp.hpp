@@ -3,7 +3,8 @@
 // H symmetric positive definite, by a primal-dual interior-point method with
 // Mehrotra's predictor-corrector. Sized for tens of variables and a few
 // hundred rows (the transition SQP subproblem): the bounds enter the
-// normal equations as a diagonal, the rows as A^T D A.
+// normal equations as a diagonal, the rows as A^T D A (rows zero beyond a
+// prefix of the variables cost less: row_gram.hpp).
 #pragma once
 
 #include <Eigen/Core>

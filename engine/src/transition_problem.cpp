@@ -224,9 +224,9 @@ class Simulator {
       if (grad) {
         s = step_jacobian(s, st, A, B, Bh);
         if (active > 0) {
-          work.leftCols(active).noalias() = A * S.leftCols(active);
+          work.leftCols(active).noalias() = A.lazyProduct(S.leftCols(active));
           S.leftCols(active) = work.leftCols(active);
-          work.middleCols(n, active).noalias() = A * S.middleCols(n, active);
+          work.middleCols(n, active).noalias() = A.lazyProduct(S.middleCols(n, active));
           S.middleCols(n, active) = work.middleCols(n, active);
         }
         work.col(2 * n).noalias() = A * S.col(2 * n);
@@ -252,10 +252,16 @@ class Simulator {
       e.constraints[i] = off * off - half * half;
       // Thrust command within the limit at the current inflow (no wind-up):
       // (T_cmd - T_max(-w)) / T_scale <= 0.
-      const model::Dual<1> wd(s[kW], 1, 0);
-      const model::Dual<1> lim = model::thrust_limit(*p.vehicle, model::Dual<1>(-wd));
+      double lim = 0, dlim_dw = 0;
+      if (grad) {
+        const model::Dual<1> ld = model::thrust_limit(*p.vehicle, model::Dual<1>(-model::Dual<1>(s[kW], 1, 0)));
+        lim = ld.value();
+        dlim_dw = ld.derivatives()[0];
+      } else {
+        lim = model::thrust_limit(*p.vehicle, -s[kW]);
+      }
       const std::size_t ti = schedule_.size() + i;
-      e.constraints[ti] = (thrust(st.source) - lim.value()) / L_.thrust_scale;
+      e.constraints[ti] = (thrust(st.source) - lim) / L_.thrust_scale;
       // Altitude-change integral.
       const double dz = s[kZ] - z0;
       e.cost += w.altitude * dz * dz * st.h;
@@ -272,7 +278,6 @@ class Simulator {
         double* row = &e.constraint_jac[i * nv];
         for (int c = 0; c < nv; ++c) row[c] = 2 * off * S(kTheta, c);
         double* trow = &e.constraint_jac[ti * nv];
-        const double dlim_dw = lim.derivatives()[0];
         for (int c = 0; c < nv; ++c) trow[c] = -dlim_dw * S(kW, c) / L_.thrust_scale;
         if (st.source >= 0) trow[n + st.source] += 1.0;
         if (w.altitude > 0) {

@@ -1,7 +1,8 @@
 // Gauss-Newton SQP of transition_sqp.hpp. Per iteration: the QP
 //   min 1/2 d^T (2 J_r^T J_r + lambda I) d + g^T d
 //   s.t. c + C d <= 0 (the path rows near activity), lb - x <= d <= ub - x,
-// solved by the interior-point QP of dense_qp.hpp; then a backtracking line
+// solved by the interior-point QP of dense_qp.hpp (variables in time order,
+// qp_order, so that its rows are prefix-sparse); then a backtracking line
 // search on the l1 merit f + nu sum max(0, c_i) (nu above the QP's largest
 // multiplier), trial points simulated without sensitivities. lambda falls
 // after a full step and rises after a short or failed one.
@@ -51,6 +52,18 @@ bool cannot_reach(const std::vector<double>& history, double bar) {
   return pace * (kMaxIterations - k) < cost - goal;
 }
 
+/// The QP's order of the variables: t_f, then the elevon and thrust of each
+/// interval in time order, so that a path row (which depends on t_f and on
+/// the intervals started by its time) is zero beyond a prefix.
+std::vector<int> qp_order(const Layout& L) {
+  std::vector<int> o{2 * L.n};
+  for (int k = 0; k < L.n; ++k) {
+    o.push_back(k);
+    o.push_back(L.n + k);
+  }
+  return o;
+}
+
 }  // namespace
 
 double basin_distance(const std::vector<double>& a, const std::vector<double>& b) {
@@ -66,14 +79,16 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const int nv = p.layout.size();
   const std::vector<double> lbv = p.lower_bounds(), ubv = p.upper_bounds();
-  const Eigen::Map<const Eigen::VectorXd> lb(lbv.data(), nv), ub(ubv.data(), nv);
+  const std::vector<int> order = qp_order(p.layout);
+  const Eigen::VectorXd lb = Eigen::Map<const Eigen::VectorXd>(lbv.data(), nv)(order),
+                        ub = Eigen::Map<const Eigen::VectorXd>(ubv.data(), nv)(order);
   SqpResult out;
   Evaluation e, trial;
   evaluate(p, x, true, e, true);
   out.evaluations = out.gradient_evaluations = 1;
   if (!e.finite) throw std::runtime_error("the simulation diverged (non-finite state)");
   double lambda = 1e-6, nu = 0;
-  Eigen::MatrixXd H(nv, nv), C;
+  Eigen::MatrixXd H(nv, nv), C, Jq;
   Eigen::VectorXd b;
   std::vector<int> rows;
   std::vector<double> history;  // cost at every iterate
@@ -97,8 +112,9 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     const Eigen::Index nr = static_cast<Eigen::Index>(e.residuals.size());
     const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(
         e.residual_jac.data(), nr, nv);
+    Jq = J(Eigen::all, order);
     H.setZero();
-    H.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose(), 2.0);
+    H.selfadjointView<Eigen::Lower>().rankUpdate(Jq.transpose(), 2.0);
     H.triangularView<Eigen::StrictlyUpper>() = H.transpose();
     const double scale = std::max(1.0, H.diagonal().mean());
     H.diagonal().array() += lambda * scale;
@@ -109,10 +125,11 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     b.resize(static_cast<Eigen::Index>(rows.size()));
     for (std::size_t k = 0; k < rows.size(); ++k) {
       C.row(static_cast<Eigen::Index>(k)) =
-          Eigen::Map<const Eigen::RowVectorXd>(&e.constraint_jac[static_cast<std::size_t>(rows[k]) * nv], nv);
+          Eigen::Map<const Eigen::RowVectorXd>(&e.constraint_jac[static_cast<std::size_t>(rows[k]) * nv], nv)(order);
       b(static_cast<Eigen::Index>(k)) = -e.constraints[rows[k]];
     }
-    const Eigen::Map<const Eigen::VectorXd> g(e.cost_grad.data(), nv), xv(x.data(), nv);
+    const Eigen::VectorXd g = Eigen::Map<const Eigen::VectorXd>(e.cost_grad.data(), nv)(order),
+                          xv = Eigen::Map<const Eigen::VectorXd>(x.data(), nv)(order);
     const QpResult qp = solve_qp(H, g, C, b, lb - xv, ub - xv);
     if (qp.status != QpResult::Status::kSolved) {
       lambda *= 10;
@@ -129,7 +146,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     bool accepted = false;
     std::vector<double> xt(nv);
     for (int k = 0; k < kBacktracks && out.evaluations < max_evaluations; ++k, alpha *= 0.5) {
-      for (int c = 0; c < nv; ++c) xt[c] = std::clamp(x[c] + alpha * qp.d(c), lbv[c], ubv[c]);
+      for (int c = 0; c < nv; ++c) xt[order[c]] = std::clamp(x[order[c]] + alpha * qp.d(c), lbv[order[c]], ubv[order[c]]);
       evaluate(p, xt, false, trial);
       ++out.evaluations;
       if (trial.finite && trial.cost + nu * violation(trial) <= merit + kArmijo * alpha * slope) {

@@ -43,17 +43,24 @@ inline S angle_of(const S& a, const S& b) {
   }
 }
 
-/// x^p for x > 0, the exponent a double (std::pow, or Eigen's AD pow) or the
-/// AD scalar S itself (exp(p log x): derivatives in the exponent too).
+/// x^p for x > 0, the exponent a double (std::pow; for an AD x one pow, the
+/// derivative p x^p / x) or the AD scalar S itself (exp(p log x):
+/// derivatives in the exponent too).
 template <class S, class P>
 inline S power(const S& x, const P& p) {
   using std::exp;
   using std::log;
   using std::pow;
-  if constexpr (std::is_arithmetic_v<P>)
-    return S(pow(x, p));
-  else
+  if constexpr (std::is_arithmetic_v<S>) {
+    return pow(x, p);
+  } else if constexpr (std::is_arithmetic_v<P>) {
+    const double xv = x.value(), r = pow(xv, p);
+    S out(r);
+    out.derivatives() = x.derivatives() * (p * r / xv);
+    return out;
+  } else {
     return S(exp(p * log(x)));
+  }
 }
 
 /// Logistic-type factor e / (1 + e) with e = exp(x), exponent clipped so that
