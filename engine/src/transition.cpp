@@ -208,7 +208,7 @@ struct Guards {
 /// The Gauss-Newton SQP, then SLSQP solves of the discretised problem from
 /// its answer, restarted until first-order optimality holds; `elapsed`
 /// counts the job's time so far (for the wall-time limit). A solve that
-/// cannot end within kPruneMargin above `guards.bar`, or that joins the
+/// cannot end kMustGain below `guards.bar`, or that joins the
 /// basin of one of `guards.basins`, is abandoned (stopped by the SQP, and
 /// no SLSQP continuation), not converged.
 template <class Elapsed>
@@ -240,10 +240,10 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
       sqp_done = s.stationary;
       guards.joined = s.joined;
       abandoned = !sqp_done && (s.pruned || s.joined ||
-                                ctx.at(x.data(), false).cost > guards.bar * (1 + internal::kPruneMargin));
+                                ctx.at(x.data(), false).cost > guards.bar * (1 - internal::kMustGain));
       if (abandoned)
         stop_message = s.joined ? "abandoned: it joined an earlier start's basin"
-                                : "abandoned: it cannot end within 1 % of a better start's objective";
+                                : "abandoned: it cannot end 0.1 % below a better start's objective";
     }
     for (int run = 0; run <= kMaxRestarts && !sqp_done && !abandoned; ++run) {
       // SLSQP's line search fails on objectives of order 1e4 (a far guess):
@@ -536,6 +536,32 @@ void escalate(const model::Vehicle& v, const TransitionOptions& o, const Transit
   }
 }
 
+/// Fresh solves of a converged answer that is not stationary (it settled
+/// under SLSQP restarts, or at a kink of the clipped commands), at most this
+/// many: each starts the SQP anew from the answer (its l1 penalty and
+/// damping reset), and the polishing stops once one gains less than
+/// internal::kMustGain of the objective.
+constexpr int kPolishes = 2;
+
+template <class Elapsed>
+void polish(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup, const Elapsed& elapsed,
+            Search& s) {
+  for (int k = 0; k < kPolishes && s.have && !s.stopped; ++k) {
+    if (s.best.status != TransitionStatus::kConverged || s.best.optimality <= o.optimality_tolerance) break;
+    Guards none;
+    TransitionResult t = optimise(v, o, setup, s.best.commands, elapsed, none);
+    s.iterations += t.iterations;
+    s.evaluations += t.evaluations;
+    if (t.status == TransitionStatus::kTimeLimit || t.status == TransitionStatus::kError) break;
+    const double before = s.best.objective_value;
+    if (!better(t, s.best)) break;
+    const StartKind kind = s.best.best_start;
+    s.best = std::move(t);
+    s.best.best_start = kind;
+    if (s.best.objective_value > before * (1 - internal::kMustGain)) break;
+  }
+}
+
 /// The target and start trims, or the error result when they fail.
 std::optional<TransitionSetup> setup_or_error(const model::Vehicle& v, const TransitionOptions& o,
                                               TransitionResult& r) {
@@ -582,6 +608,7 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     try_start(v, o, *setup, kind, guess, kind == StartKind::kWarm ? 0 : coarse, elapsed, s);
   }
   escalate(v, o, *setup, elapsed, s);
+  polish(v, o, *setup, elapsed, s);
   r = std::move(s.best);
   r.starts_tried = s.tried;
   r.iterations = s.iterations;
@@ -609,6 +636,7 @@ TransitionResult improve_transition(const model::Vehicle& v, const TransitionOpt
     try_start(v, o, *setup, w.kind, same ? w.commands : resample(w.commands, o.intervals), 0, elapsed, s);
   }
   escalate(v, o, *setup, elapsed, s);
+  polish(v, o, *setup, elapsed, s);
   const int tried = previous.starts_tried + s.tried;
   const int iterations = previous.iterations + s.iterations, evaluations = previous.evaluations + s.evaluations;
   const double wall = previous.wall_s + elapsed();

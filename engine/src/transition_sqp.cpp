@@ -42,11 +42,11 @@ constexpr double kDown = 2, kUp = 10;
 constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, mean diag of the Gauss-Newton H)
 
 /// Whether a feasible iterate of cost `cost` after `history` (the costs of
-/// every iteration so far, `cost` last) cannot reach bar (1 + kPruneMargin)
+/// every iteration so far, `cost` last) cannot reach bar (1 - kMustGain)
 /// by the iteration limit at its pace over the last kPruneWindow iterations.
 bool cannot_reach(const std::vector<double>& history, double bar) {
   const int k = static_cast<int>(history.size());
-  const double cost = history.back(), goal = bar * (1 + kPruneMargin);
+  const double cost = history.back(), goal = bar * (1 - kMustGain);
   if (k <= kPruneAfter || !(cost > goal)) return false;
   const double pace = (history[k - 1 - kPruneWindow] - cost) / kPruneWindow;
   return pace * (kMaxIterations - k) < cost - goal;
@@ -160,6 +160,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
       continue;
     }
     lambda = alpha == 1.0 ? std::max(lambda / kDown, kLambdaMin) : (alpha < 0.25 ? lambda * kUp : lambda);
+    if (lambda > kLambdaMax) break;  // only vanishing steps are accepted: the iterate has stalled (at a kink)
     x = xt;
     evaluate(p, x, true, e, true);
     ++out.evaluations;

@@ -20,13 +20,15 @@ struct SqpResult {
   int iterations = 0;            ///< QP subproblems solved
   int gradient_evaluations = 0;  ///< simulations with sensitivities
   int evaluations = 0;           ///< simulations in all
-  bool pruned = false;           ///< stopped early: at its pace it could not come within kPruneMargin of the bar
+  bool pruned = false;           ///< stopped early: at its pace it could not end kMustGain below the bar
   bool joined = false;           ///< stopped within kSameBasin of a known answer
 };
 
-/// A start is pruned or abandoned once it cannot end within this fraction
-/// above the bar (the best converged objective of the case so far).
-inline constexpr double kPruneMargin = 0.01;
+/// A start is pruned or abandoned once it cannot end at least this fraction
+/// below the bar (the best converged objective of the case so far): it
+/// could not replace the case's answer by more than the tolerance of the
+/// restart test (a restart from an answer gains less than 0.1 %).
+inline constexpr double kMustGain = 1e-3;
 
 /// Two decision vectors of one layout this close lie in one basin: the
 /// infinity norm of their difference in scaled commands (units of the
@@ -40,7 +42,7 @@ double basin_distance(const std::vector<double>& a, const std::vector<double>& b
 /// problem's optimality_tolerance with every path constraint held, or the
 /// iterate stalls, or `max_evaluations` simulations or `time_left_s`
 /// seconds are spent, or (`pruned`) the iterate is feasible, its cost lies
-/// above bar (1 + kPruneMargin) after at least kPruneAfter iterations, and
+/// above bar (1 - kMustGain) after at least kPruneAfter iterations, and
 /// its decrease over the last kPruneWindow iterations, continued at the
 /// same pace to the iteration limit, would not bring it there, or
 /// (`joined`) an iterate comes within kSameBasin of one of `known`. Throws

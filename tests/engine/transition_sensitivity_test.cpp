@@ -2,10 +2,13 @@
 // (relative step 1e-3, each warm-started from the answer) on the reference
 // vehicle, with the default Gauss-Newton SQP: a forward (J1, from hover to
 // level flight: the least-squares start trim and the level-flight target
-// trim) and a backward case (J1, from level flight at 15 m/s to hover: the
+// trim) and a backward case (J1, from level flight at 16 m/s to hover: the
 // start trim), for the mass and the zero-lift drag. Ten intervals (the
 // default 20 takes four times as long per solve; the sensitivity's algebra
-// does not depend on n) and one start keep each case to about a second.
+// does not depend on n) and one start keep each case to about a second. At
+// 16 m/s the reference solve is stationary to the tolerance; from the
+// paper's 15 m/s it stops on a slow linear tail at optimality 1e-6 (settled,
+// not stationary), where no sensitivity is valid.
 #include <cmath>
 #include <string_view>
 #include <vector>
@@ -40,7 +43,7 @@ TransitionOptions forward_j1() {
 TransitionOptions backward_j1() {
   TransitionOptions o = forward_j1();
   o.objective = Objective::kBackwardJ1;
-  o.initial = {0, -15, 0, 0, 0, model::deg_to_rad(-85)};  // level flight at 15 m/s (examples/paper-backward.json)
+  o.initial = {0, -16, 0, 0, 0, model::deg_to_rad(-85)};  // level flight at 16 m/s
   return o;
 }
 

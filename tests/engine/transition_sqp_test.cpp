@@ -88,20 +88,21 @@ TEST_F(TransitionSqpFromHover, PrunesAStartThatCannotReachTheBar) {
   internal::Evaluation e;
   internal::evaluate(p, free.x, false, e);
   const double minimum = e.cost;
-  // A bar at the start's own minimum: it gets there, unpruned, on the same path.
-  const internal::SqpResult reach = internal::gauss_newton_sqp(p, guess, 3000, 60.0, minimum);
+  // A bar 1 % above the start's own minimum, which it can beat by more than
+  // kMustGain: it gets there, unpruned, on the same path.
+  const internal::SqpResult reach = internal::gauss_newton_sqp(p, guess, 3000, 60.0, 1.01 * minimum);
   EXPECT_FALSE(reach.pruned);
   EXPECT_TRUE(reach.stationary);
   EXPECT_EQ(reach.x, free.x);
-  // A bar it cannot come within 1 % of: stopped once its pace says so,
-  // feasible, above the bar, before the work of the free solve.
+  // A bar it cannot beat: stopped once its pace says so, feasible, above
+  // the bar, before the work of the free solve.
   const double bar = 0.5 * minimum;
   const internal::SqpResult pruned = internal::gauss_newton_sqp(p, guess, 3000, 60.0, bar);
   EXPECT_TRUE(pruned.pruned);
   EXPECT_FALSE(pruned.stationary);
   EXPECT_LT(pruned.iterations, free.iterations);
   internal::evaluate(p, pruned.x, false, e);
-  EXPECT_GT(e.cost, bar * (1 + internal::kPruneMargin));
+  EXPECT_GT(e.cost, bar * (1 - internal::kMustGain));
   for (double c : e.constraints) EXPECT_LE(c, 1e-8);
 }
 
