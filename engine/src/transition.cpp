@@ -213,7 +213,7 @@ struct Guards {
 /// no SLSQP continuation), not converged.
 template <class Elapsed>
 TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
-                          const Commands& guess, const Elapsed& elapsed, Guards& guards) {
+                          const Commands& guess, const Elapsed& elapsed, Guards& guards, bool continuation = true) {
   TransitionResult r;
   try {
     const Problem p(v, o, setup);
@@ -230,7 +230,8 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
     // The Gauss-Newton SQP first (penalty form, constraints as rows); SLSQP
     // takes over from its answer where it stops short of optimality.
     bool sqp_done = false, abandoned = false;
-    if (o.solver == TransitionSolver::kGaussNewton && !o.barrier && !o.hard_terminal) {
+    const bool sqp_tried = o.solver == TransitionSolver::kGaussNewton && !o.barrier && !o.hard_terminal;
+    if (sqp_tried) {
       const internal::SqpResult s =
           internal::gauss_newton_sqp(p, x, o.max_iterations, std::max(o.time_limit_s - elapsed(), 1e-3),
                                      guards.bar, guards.basins);
@@ -245,7 +246,7 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
         stop_message = s.joined ? "abandoned: it joined an earlier start's basin"
                                 : "abandoned: it cannot end 0.1 % below a better start's objective";
     }
-    for (int run = 0; run <= kMaxRestarts && !sqp_done && !abandoned; ++run) {
+    for (int run = 0; run <= kMaxRestarts && !sqp_done && !abandoned && (continuation || !sqp_tried); ++run) {
       // SLSQP's line search fails on objectives of order 1e4 (a far guess):
       // hand it the objective relative to its value where the run starts.
       ctx.scale = 1.0 / std::max(1.0, ctx.at(x.data(), false).cost);
@@ -454,7 +455,7 @@ void try_start(const model::Vehicle& v, const TransitionOptions& o, const Transi
     oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
     oc.time_limit_s = 0.5 * o.time_limit_s;
     Guards coarse_guards{std::numeric_limits<double>::infinity(), s.coarse_answers, false};
-    const TransitionResult c = optimise(v, oc, setup, resample(guess, coarse), elapsed, coarse_guards);
+    const TransitionResult c = optimise(v, oc, setup, resample(guess, coarse), elapsed, coarse_guards, false);
     s.iterations += c.iterations;
     s.evaluations += c.evaluations;
     if (c.status == TransitionStatus::kTimeLimit) {

@@ -34,8 +34,8 @@ constexpr int kBacktracks = 8;
 constexpr int kMaxIterations = 200;
 // Pruning (transition_sqp.hpp): the pace is measured over kPruneWindow
 // iterations, from iteration kPruneAfter on (on static-vs-dynamic, windows
-// of 5 and 10 changed no case's answer; 10 is kept).
-constexpr int kPruneWindow = 10, kPruneAfter = 3 * kPruneWindow;
+// of 5 and 10 give the same answers; 5 takes 5 % fewer gradient evaluations).
+constexpr int kPruneWindow = 5, kPruneAfter = 3 * kPruneWindow;
 // lambda after a full step and after one shortened below a quarter (forward
 // J1 from hover: 66 iterations with 2 and 10, 102 with 10 and 4, 200+ with 3 and 4).
 constexpr double kDown = 2, kUp = 10;

@@ -83,8 +83,6 @@ AeroLoads<S> aero_loads(const BasicVehicle<P>& v, const S& u, const S& w, const 
                         const S& de) {
   using internal::angle_of;
   using internal::safe_sqrt;
-  using std::cos;
-  using std::sin;
 
   AeroLoads<S> r;
   const S u_a = -w;  // chord-axis velocity (eq. 2.1)
@@ -108,12 +106,16 @@ AeroLoads<S> aero_loads(const BasicVehicle<P>& v, const S& u, const S& w, const 
   r.M_q = S(0.0);
   const P area[2] = {(1.0 - v.f_in) * v.S, v.f_in * v.S};
   const RegionFlow<S>* flow[2] = {&r.out, &r.in};
+  const S* chord_speed[2] = {&u_a, &u_in};
   for (int k = 0; k < 2; ++k) {
     const RegionFlow<S>& f = *flow[k];
     const S qbar_area = (0.5 * v.rho * area[k]) * f.speed_sq;
     const S sigma = stall_blend(v, f.alpha);
-    const S sa = sin(f.alpha);
-    const S ca = cos(f.alpha);
+    // sin and cos of alpha = atan2(w_a, u) from the velocity itself (no
+    // flow: alpha = 0).
+    const bool flow_k = internal::value(f.speed) > 0.0;
+    const S sa = flow_k ? S(w_a / f.speed) : S(0.0);
+    const S ca = flow_k ? S(*chord_speed[k] / f.speed) : S(1.0);
     const S lift = qbar_area * (lift_coefficient_clean(v, f.alpha, sigma, sa, ca) + v.CLde * de);
     const S drag = qbar_area * drag_coefficient(v, f.alpha, sigma, sa);
     const S f_xa = lift * sa - drag * ca;   // eq. 3.5
