@@ -90,12 +90,9 @@ template <int NX>
 class Simulator {
  public:
   // AD seeds: the states the dynamics depend on (all but the positions x, z,
-  // which only integrate), the command (de, T) and the step size; padded to
-  // an even count (lag mode: 10 slots for 9 seeds, the last always zero), so
-  // that Eigen vectorises the partials in pairs (an odd fixed size is not
-  // vectorised). The answers are bit-identical either way.
+  // which only integrate), the command (de, T) and the step size.
   static constexpr int kDynamic = NX - 2;
-  static constexpr int kAd = (kDynamic + 3 + 1) / 2 * 2;
+  static constexpr int kAd = kDynamic + 3;
   using D = model::Dual<kAd>;
   using Vec = std::array<double, NX>;
 
