@@ -36,6 +36,11 @@ constexpr int kMaxIterations = 200;
 // iterations, from iteration kPruneAfter on (on static-vs-dynamic, windows
 // of 5 and 10 give the same answers; 5 takes 5 % fewer gradient evaluations).
 constexpr int kPruneWindow = 5, kPruneAfter = 3 * kPruneWindow;
+// The pace is projected over at most this many further iterations: 50
+// keeps every answer of every example (and prunes 11 % of static-vs-
+// dynamic's gradient evaluations); 25 loses the best basin of backward J2
+// from (0, -20), 10 also that of backward J1 from (-5, -10).
+constexpr int kPruneHorizon = 50;
 // lambda after a full step and after one shortened below a quarter (forward
 // J1 from hover: 66 iterations with 2 and 10, 102 with 10 and 4, 200+ with 3 and 4).
 constexpr double kDown = 2, kUp = 10;
@@ -43,13 +48,14 @@ constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, me
 
 /// Whether a feasible iterate of cost `cost` after `history` (the costs of
 /// every iteration so far, `cost` last) cannot reach bar (1 - kMustGain)
-/// by the iteration limit at its pace over the last kPruneWindow iterations.
+/// within kPruneHorizon more iterations (or by the iteration limit) at its
+/// pace over the last kPruneWindow iterations.
 bool cannot_reach(const std::vector<double>& history, double bar) {
   const int k = static_cast<int>(history.size());
   const double cost = history.back(), goal = bar * (1 - kMustGain);
   if (k <= kPruneAfter || !(cost > goal)) return false;
   const double pace = (history[k - 1 - kPruneWindow] - cost) / kPruneWindow;
-  return pace * (kMaxIterations - k) < cost - goal;
+  return pace * std::min(kMaxIterations - k, kPruneHorizon) < cost - goal;
 }
 
 /// The QP's order of the variables: t_f, then the elevon and thrust of each

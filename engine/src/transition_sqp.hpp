@@ -44,7 +44,8 @@ double basin_distance(const std::vector<double>& a, const std::vector<double>& b
 /// seconds are spent, or (`pruned`) the iterate is feasible, its cost lies
 /// above bar (1 - kMustGain) after at least kPruneAfter iterations, and
 /// its decrease over the last kPruneWindow iterations, continued at the
-/// same pace to the iteration limit, would not bring it there, or
+/// same pace for at most kPruneHorizon more iterations (or to the iteration
+/// limit), would not bring it there, or
 /// (`joined`) an iterate comes within kSameBasin of one of `known`. Throws
 /// std::runtime_error if the simulation diverges at the start.
 SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s,
