@@ -58,6 +58,20 @@ bool cannot_reach(const std::vector<double>& history, double bar) {
   return pace * std::min(kMaxIterations - k, kPruneHorizon) < cost - goal;
 }
 
+/// Whether the iterate crawls: the damping outweighs the Gauss-Newton
+/// curvature (lambda above kCrawlDamping, relative) and the cost gained less
+/// than kCrawlGain of itself over the last kPruneWindow iterations. The
+/// backward J2 default guess of paper-backward sat at J = 882 for 150
+/// iterations so (lambda about 7e3); on static-vs-dynamic the rule moves 5
+/// answers, 2 lower (backward J3 from (5, -15) by 4.2 %) and 3 higher by
+/// at most 2e-5.
+constexpr double kCrawlDamping = 1.0, kCrawlGain = 1e-6;
+bool crawls(const std::vector<double>& history, double lambda) {
+  const int k = static_cast<int>(history.size());
+  return lambda > kCrawlDamping && k > kPruneWindow &&
+         history[k - 1 - kPruneWindow] - history.back() < kCrawlGain * std::abs(history.back());
+}
+
 /// The QP's order of the variables: t_f, then the elevon and thrust of each
 /// interval in time order, so that a path row (which depends on t_f and on
 /// the intervals started by its time) is zero beyond a prefix.
@@ -167,6 +181,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     }
     lambda = alpha == 1.0 ? std::max(lambda / kDown, kLambdaMin) : (alpha < 0.25 ? lambda * kUp : lambda);
     if (lambda > kLambdaMax) break;  // only vanishing steps are accepted: the iterate has stalled (at a kink)
+    if (crawls(history, lambda)) break;
     x = xt;
     evaluate(p, x, true, e, true);
     ++out.evaluations;

@@ -40,7 +40,8 @@ double basin_distance(const std::vector<double>& a, const std::vector<double>& b
 
 /// Runs from x (within the bounds) until optimality_measure <= the
 /// problem's optimality_tolerance with every path constraint held, or the
-/// iterate stalls, or `max_evaluations` simulations or `time_left_s`
+/// iterate stalls (vanishing steps, or heavily damped steps that gain
+/// nothing), or `max_evaluations` simulations or `time_left_s`
 /// seconds are spent, or (`pruned`) the iterate is feasible, its cost lies
 /// above bar (1 - kMustGain) after at least kPruneAfter iterations, and
 /// its decrease over the last kPruneWindow iterations, continued at the
