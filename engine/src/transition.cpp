@@ -210,7 +210,8 @@ struct Guards {
 /// counts the job's time so far (for the wall-time limit). A solve that
 /// cannot end kMustGain below `guards.bar`, or that joins the
 /// basin of one of `guards.basins`, is abandoned (stopped by the SQP, and
-/// no SLSQP continuation), not converged.
+/// no SLSQP continuation), not converged. Without `continuation` (coarse
+/// first solves) the SQP's stop is the answer, short of optimality or not.
 template <class Elapsed>
 TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
                           const Commands& guess, const Elapsed& elapsed, Guards& guards, bool continuation = true) {
