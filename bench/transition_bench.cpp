@@ -1,5 +1,6 @@
 // Micro-benchmarks of the transition path: the set-up of a forward J1 case
-// (start and target trims), one simulation with and without sensitivities, one forward J1 solve from hover (n = 20, one start) per
+// (start and target trims), one simulation with and without sensitivities,
+// the second-order terms of the Lagrangian Hessian, one forward J1 solve from hover (n = 20, one start) per
 // actuator mode, and whole multi-start cases of examples/paper-forward.json
 // (the default starts; report the median with --benchmark_repetitions); the
 // solver argument: 0 SLSQP, 1 Gauss-Newton SQP.
@@ -33,6 +34,25 @@ void BM_Simulation(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Simulation)->Arg(0)->Arg(1)->ArgNames({"gradients"})->Unit(benchmark::kMicrosecond);
+
+/// The second-order terms of the Lagrangian Hessian (the SQP's exact
+/// curvature), at the default guess with the cost's residual weights.
+void BM_Curvature(benchmark::State& state) {
+  const model::Vehicle v;
+  engine::TransitionOptions o;
+  const engine::internal::Problem p(v, o, engine::transition_setup(v, o));
+  const std::vector<double> x = p.pack(p.setup.guess);
+  engine::internal::Evaluation e;
+  engine::internal::evaluate(p, x, false, e, true);
+  std::vector<double> w(e.residuals.size()), z(e.constraints.size(), 0.0);
+  for (std::size_t r = 0; r < w.size(); ++r) w[r] = 2 * e.residuals[r];
+  Eigen::MatrixXd M;
+  for (auto _ : state) {
+    engine::internal::curvature(p, x, w, z, M);
+    benchmark::DoNotOptimize(M.data());
+  }
+}
+BENCHMARK(BM_Curvature)->Unit(benchmark::kMicrosecond);
 
 void BM_ForwardJ1(benchmark::State& state) {
   const model::Vehicle v;

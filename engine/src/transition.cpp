@@ -211,7 +211,9 @@ struct Guards {
 /// cannot end kMustGain below `guards.bar`, or that joins the
 /// basin of one of `guards.basins`, is abandoned (stopped by the SQP, and
 /// no SLSQP continuation), not converged. Without `continuation` (coarse
-/// first solves) the SQP's stop is the answer, short of optimality or not.
+/// first solves) the SQP's stop is the answer, short of optimality or not,
+/// and the SQP keeps to its Gauss-Newton model (no exact curvature: the
+/// answer only seeds the fine solve).
 template <class Elapsed>
 TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
                           const Commands& guess, const Elapsed& elapsed, Guards& guards, bool continuation = true) {
@@ -235,7 +237,7 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
     if (sqp_tried) {
       const internal::SqpResult s =
           internal::gauss_newton_sqp(p, x, o.max_iterations, std::max(o.time_limit_s - elapsed(), 1e-3),
-                                     guards.bar, guards.basins);
+                                     guards.bar, guards.basins, continuation);
       ctx.evaluations += s.evaluations;
       ctx.gradient_evaluations += s.gradient_evaluations;
       x = s.x;

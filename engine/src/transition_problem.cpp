@@ -137,14 +137,19 @@ class Simulator {
   /// Bh = d out / d h.
   Vec step_jacobian(const Vec& s, const Step& st, Eigen::Matrix<double, NX, NX>& A,
                     Eigen::Matrix<double, NX, 2>& B, Eigen::Matrix<double, NX, 1>& Bh) const {
+    return step_jacobian(s, elevon(st.source), thrust(st.source), st.h, A, B, Bh);
+  }
+
+  /// The same for the command (de_c, T_c) and step size h_c given.
+  Vec step_jacobian(const Vec& s, double de_c, double T_c, double h_c, Eigen::Matrix<double, NX, NX>& A,
+                    Eigen::Matrix<double, NX, 2>& B, Eigen::Matrix<double, NX, 1>& Bh) const {
     std::array<D, NX> y;
     std::array<int, NX> seed{};  // AD slot of each state, -1 for x and z
     for (int i = 0, slot = 0; i < NX; ++i) {
       seed[i] = (i == model::kX || i == kZ) ? -1 : slot++;
       y[i] = seed[i] < 0 ? D(s[i]) : D(s[i], kAd, seed[i]);
     }
-    const D de(elevon(st.source), kAd, kDynamic), T(thrust(st.source), kAd, kDynamic + 1),
-        h(st.h, kAd, kDynamic + 2);
+    const D de(de_c, kAd, kDynamic), T(T_c, kAd, kDynamic + 1), h(h_c, kAd, kDynamic + 2);
     const std::array<D, NX> r = rk4<D>(*p_.vehicle, y, de, T, h);
     Vec out;
     for (int i = 0; i < NX; ++i) {
@@ -163,13 +168,19 @@ class Simulator {
   /// dB = d/d (de, T) of that command.
   std::array<double, 3> accelerations(const Vec& s, int source, Eigen::Matrix<double, 3, NX>& dA,
                                       Eigen::Matrix<double, 3, 2>& dB) const {
+    return accelerations(s, elevon(source), thrust(source), dA, dB);
+  }
+
+  /// The same for the command (de_c, T_c) given.
+  std::array<double, 3> accelerations(const Vec& s, double de_c, double T_c, Eigen::Matrix<double, 3, NX>& dA,
+                                      Eigen::Matrix<double, 3, 2>& dB) const {
     std::array<D, NX> y;
     std::array<int, NX> seed{};
     for (int i = 0, slot = 0; i < NX; ++i) {
       seed[i] = (i == model::kX || i == kZ) ? -1 : slot++;
       y[i] = seed[i] < 0 ? D(s[i]) : D(s[i], kAd, seed[i]);
     }
-    const D de(elevon(source), kAd, kDynamic), T(thrust(source), kAd, kDynamic + 1);
+    const D de(de_c, kAd, kDynamic), T(T_c, kAd, kDynamic + 1);
     const std::array<D, NX> r = extended_rates<NX>(*p_.vehicle, y, de, T);
     std::array<double, 3> out;
     constexpr std::array<int, 3> kRows{kU, kW, kQ};
@@ -361,6 +372,177 @@ class Simulator {
     }
   }
 
+  /// The Hessian of phi(x) = sum_r wr_r residual_r(x) + sum_j zc_j c_j(x)
+  /// (residuals and path rows in Evaluation's order), by the second-order
+  /// adjoint of the RK4 chain: with Z_i = d(s_i, de, T, h)/dx the
+  /// sensitivity of step i's inputs and lambda_{i+1} = d phi / d s_{i+1},
+  ///   M = sum_i Z_i^T d2(lambda_{i+1}^T Phi_i) Z_i
+  /// plus the second derivatives of the explicit terms (pitch and thrust
+  /// rows, the altitude residuals' dependence on h, the accelerations at
+  /// t_f). The local Hessians d2(lambda^T Phi_i) and those of the
+  /// accelerations are forward differences of their exact AD Jacobians.
+  /// Z_i is nonzero only in t_f and the commands of the intervals begun, a
+  /// prefix in time order (t_f, de_0, T_0, de_1, ...), so M is accumulated
+  /// in that order and returned in the decision vector's.
+  void curvature(const std::vector<double>& wr, const std::vector<double>& zc, Eigen::MatrixXd& M) const {
+    const int n = L_.n, nv = L_.size(), steps = static_cast<int>(schedule_.size());
+    const Problem& p = p_;
+    const ObjectiveWeights& w = p.weights;
+    constexpr int nd = kDynamic;  // inputs of a step: the dynamic states, de, T, h
+    using Local = Eigen::Matrix<double, nd + 3, 1>;
+    // Time order of the decision vector: t_f, then (de_k, T_k).
+    std::vector<int> decision(nv);
+    decision[0] = 2 * n;
+    for (int k = 0; k < n; ++k) {
+      decision[1 + 2 * k] = k;
+      decision[2 + 2 * k] = n + k;
+    }
+    const auto width = [](int source) { return 1 + 2 * (source + 1); };  // prefix reached by a step's inputs
+    // Forward pass: start state, sensitivity (time order) and Jacobian of every step.
+    std::vector<Vec> s(steps + 1);
+    std::vector<Eigen::Matrix<double, NX, Eigen::Dynamic>> S(steps + 1, Eigen::Matrix<double, NX, Eigen::Dynamic>::Zero(NX, nv));
+    std::vector<Eigen::Matrix<double, NX, NX>> A(steps);
+    std::vector<Eigen::Matrix<double, NX, 3>> B(steps);  // d out / d (de, T, h)
+    s[0] = initial();
+    for (int i = 0; i < steps; ++i) {
+      const Step& st = schedule_[i];
+      Eigen::Matrix<double, NX, 2> Bc;
+      Eigen::Matrix<double, NX, 1> Bh;
+      s[i + 1] = step_jacobian(s[i], st, A[i], Bc, Bh);
+      B[i] << Bc, Bh;
+      S[i + 1].noalias() = A[i] * S[i];
+      if (st.source >= 0) {
+        S[i + 1].col(1 + 2 * st.source) += Bc.col(0) * L_.elevon_scale;
+        S[i + 1].col(2 + 2 * st.source) += Bc.col(1) * L_.thrust_scale;
+      }
+      S[i + 1].col(0) += Bh * st.dh_dtf;
+    }
+    Eigen::MatrixXd Mt = Eigen::MatrixXd::Zero(nv, nv);  // time order
+    std::array<int, nd> dyn{};
+    for (int i = 0, slot = 0; i < NX; ++i)
+      if (i != model::kX && i != kZ) dyn[slot++] = i;
+    // Mt += Z^T W Z for inputs (dynamic states of state sensitivity Si,
+    // de and T of `source`, h moving with t_f by dh_dtf), on their prefix.
+    Eigen::Matrix<double, nd + 3, Eigen::Dynamic> Z(nd + 3, nv), WZ(nd + 3, nv);
+    const auto add = [&](const Eigen::Matrix<double, NX, Eigen::Dynamic>& Si, int source, double dh_dtf,
+                         const Eigen::Matrix<double, nd + 3, nd + 3>& W) {
+      const int cols = width(source);
+      Z.leftCols(cols).setZero();
+      for (int k = 0; k < nd; ++k) Z.row(k).head(cols) = Si.row(dyn[k]).head(cols);
+      if (source >= 0) {
+        Z(nd, 1 + 2 * source) = L_.elevon_scale;
+        Z(nd + 1, 2 + 2 * source) = L_.thrust_scale;
+      }
+      Z(nd + 2, 0) = dh_dtf;
+      const Eigen::Matrix<double, nd + 3, nd + 3> Ws = 0.5 * (W + W.transpose());
+      WZ.leftCols(cols).noalias() = Ws * Z.leftCols(cols);
+      Mt.topLeftCorner(cols, cols).noalias() += Z.leftCols(cols).transpose() * WZ.leftCols(cols);
+    };
+    const auto step_of = [](double v) { return 1e-7 * std::max(1.0, std::abs(v)); };
+    // Terminal terms: the final-state errors (linear in s_N) and the accelerations.
+    Eigen::Matrix<double, NX, 1> lambda = Eigen::Matrix<double, NX, 1>::Zero();
+    const std::size_t nt = p.terminal_index.size();
+    for (std::size_t t = 0; t < nt; ++t) {
+      const int j = p.terminal_index[t];
+      lambda(j) += wr[t] * std::sqrt(w.terminal[j]);
+    }
+    {
+      const int src = schedule_.back().source;
+      const std::array<double, 3> wa{w.accel, w.accel, w.pitch_accel};
+      std::array<double, 3> c{};
+      for (int a = 0; a < 3; ++a) c[a] = wr[nt + a] * std::sqrt(wa[a]);
+      // Gradient of sum_a c_a acc_a over (dynamic states, de, T) at an input point (0 for h).
+      const auto grad_at = [&](const Vec& sv, double de, double T) {
+        Eigen::Matrix<double, 3, NX> dA;
+        Eigen::Matrix<double, 3, 2> dB;
+        accelerations(sv, de, T, dA, dB);
+        Local g = Local::Zero();
+        for (int k = 0; k < nd; ++k) g(k) = c[0] * dA(0, dyn[k]) + c[1] * dA(1, dyn[k]) + c[2] * dA(2, dyn[k]);
+        for (int q = 0; q < 2; ++q) g(nd + q) = c[0] * dB(0, q) + c[1] * dB(1, q) + c[2] * dB(2, q);
+        return g;
+      };
+      const Vec& sN = s[steps];
+      const double de0 = elevon(src), T0 = thrust(src);
+      const Local g0 = grad_at(sN, de0, T0);
+      for (int k = 0; k < nd; ++k) lambda(dyn[k]) += g0(k);
+      Eigen::Matrix<double, nd + 3, nd + 3> W = Eigen::Matrix<double, nd + 3, nd + 3>::Zero();
+      for (int q = 0; q < nd + 2; ++q) {
+        Vec sv = sN;
+        double de = de0, T = T0, hq;
+        if (q < nd) sv[dyn[q]] += (hq = step_of(sv[dyn[q]]));
+        else if (q == nd) de += (hq = step_of(de));
+        else T += (hq = step_of(T));
+        W.col(q) = (grad_at(sv, de, T) - g0) / hq;
+      }
+      add(S[steps], src, 0.0, W);
+    }
+    const double mid = 0.5 * (p.pitch_lo + p.pitch_hi);
+    const double z0 = p.options.initial[kZ];
+    const std::size_t r_alt = nt + 3;
+    for (int i = steps - 1; i >= 0; --i) {
+      const Step& st = schedule_[i];
+      const Vec& so = s[i + 1];
+      const int cols = width(st.source);
+      const auto So = S[i + 1].leftCols(cols);
+      // Pitch row after the step: (theta - mid)^2 - half^2.
+      if (const double z = zc[static_cast<std::size_t>(i)]; z != 0) {
+        lambda(kTheta) += z * 2 * (so[kTheta] - mid);
+        Mt.topLeftCorner(cols, cols).noalias() += (2 * z) * So.row(kTheta).transpose() * So.row(kTheta);
+      }
+      // Thrust row: (T_cmd - T_max(-w)) / T_scale.
+      if (const double z = zc[schedule_.size() + static_cast<std::size_t>(i)]; z != 0) {
+        const auto dlim = [&](double wv) {
+          return model::thrust_limit(*p.vehicle, model::Dual<1>(-model::Dual<1>(wv, 1, 0))).derivatives()[0];
+        };
+        const double hw = step_of(so[kW]);
+        const double d1 = dlim(so[kW]), d2 = (dlim(so[kW] + hw) - d1) / hw;
+        lambda(kW) += -z * d1 / L_.thrust_scale;
+        Mt.topLeftCorner(cols, cols).noalias() += (-z * d2 / L_.thrust_scale) * So.row(kW).transpose() * So.row(kW);
+      }
+      // Altitude residual sqrt(W_h h) (z - z0): linear in z, nonlinear in h.
+      if (const double a = wr[r_alt + static_cast<std::size_t>(i)]; a != 0 && w.altitude > 0) {
+        const double sq = std::sqrt(w.altitude), dz = so[kZ] - z0;
+        lambda(kZ) += a * sq * std::sqrt(st.h);
+        if (st.dh_dtf != 0) {
+          const double cross = a * sq * 0.5 / std::sqrt(st.h) * st.dh_dtf;
+          Mt.row(0).head(cols) += cross * So.row(kZ);
+          Mt.col(0).head(cols) += cross * So.row(kZ).transpose();
+          Mt(0, 0) += a * sq * -0.25 * std::pow(st.h, -1.5) * dz * st.dh_dtf * st.dh_dtf;
+        }
+      }
+      // The step itself: d2 (lambda^T Phi_i) over (dynamic states, de, T, h).
+      const double de0 = elevon(st.source), T0 = thrust(st.source);
+      const auto project = [&](const Eigen::Matrix<double, NX, NX>& Ai, const Eigen::Matrix<double, NX, 3>& Bi) {
+        Local g;
+        for (int k = 0; k < nd; ++k) g(k) = lambda.dot(Ai.col(dyn[k]));
+        g.tail(3) = Bi.transpose() * lambda;
+        return g;
+      };
+      const Local g0 = project(A[i], B[i]);
+      Eigen::Matrix<double, nd + 3, nd + 3> W;
+      for (int q = 0; q < nd + 3; ++q) {
+        Vec sv = s[i];
+        double de = de0, T = T0, h = st.h, hq;
+        if (q < nd) sv[dyn[q]] += (hq = step_of(sv[dyn[q]]));
+        else if (q == nd) de += (hq = step_of(de));
+        else if (q == nd + 1) T += (hq = step_of(T));
+        else h += (hq = step_of(h));
+        Eigen::Matrix<double, NX, NX> Aq;
+        Eigen::Matrix<double, NX, 2> Bq;
+        Eigen::Matrix<double, NX, 1> Bhq;
+        step_jacobian(sv, de, T, h, Aq, Bq, Bhq);
+        Eigen::Matrix<double, NX, 3> Bfull;
+        Bfull << Bq, Bhq;
+        W.col(q) = (project(Aq, Bfull) - g0) / hq;
+      }
+      add(S[i], st.source, st.dh_dtf, W);
+      lambda = A[i].transpose() * lambda;
+    }
+    M.resize(nv, nv);
+    for (int r = 0; r < nv; ++r)
+      for (int c = 0; c < nv; ++c) M(decision[r], decision[c]) = Mt(r, c);
+  }
+
   Trajectory record() const {
     Trajectory tr;
     Vec s = initial();
@@ -467,6 +649,14 @@ Commands Problem::unpack(const std::vector<double>& x) const {
   return c;
 }
 
+void curvature(const Problem& p, const std::vector<double>& x, const std::vector<double>& residual_weights,
+               const std::vector<double>& multipliers, Eigen::MatrixXd& out) {
+  if (p.options.actuator == model::ActuatorMode::kLag)
+    Simulator<8>(p, x).curvature(residual_weights, multipliers, out);
+  else
+    Simulator<6>(p, x).curvature(residual_weights, multipliers, out);
+}
+
 void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out,
               bool with_residuals) {
   out.finite = true;
@@ -493,7 +683,12 @@ double optimality_measure(const Problem& p, const std::vector<double>& x, const 
                           const std::vector<double>& grad, double cost) {
   constexpr double kActive = 1e-4;      // rad^2: a path constraint counts as active above -kActive
   constexpr double kViolation = 1e-8;   // rad^2, SI: largest accepted violation
-  constexpr double kAtBound = 1e-9;     // scaled units
+  // Scaled units: a variable this close to a bound sits on it. The QP's
+  // interior-point steps leave a bound it holds active a few 1e-9 away
+  // (forward J1, ideal: elevon 6 at 4.8e-9 below its bound, pushing into
+  // it, held the measure at 4e-4 with 1e-9); the first-order gain of the
+  // rest of the way is below 1e-11 of J.
+  constexpr double kAtBound = 1e-8;
   const int nv = p.layout.size();
   const std::vector<double> lb = p.lower_bounds(), ub = p.upper_bounds();
   std::vector<int> rows;  // active constraint rows: path (>= 0) and terminal (encoded -1 - t)

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "tailsweep/engine/transition.hpp"
 
 namespace tailsweep::engine::internal {
@@ -75,6 +77,16 @@ struct Evaluation {
 /// gradients, their Jacobian).
 void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out,
               bool with_residuals = false);
+
+/// The second-order terms of the Lagrangian Hessian that the Gauss-Newton
+/// model 2 J_r^T J_r leaves out: the Hessian of
+///   sum_r residual_weights[r] residual_r(x) + sum_j multipliers[j] c_j(x)
+/// (residuals and path rows in Evaluation's order; for the cost's Hessian
+/// the weights are 2 residual_r), size x size in the decision vector's order
+/// and scaling. The RK4 chain's part by the second-order adjoint, the local
+/// second derivatives by forward differences of the exact AD Jacobians.
+void curvature(const Problem& p, const std::vector<double>& x, const std::vector<double>& residual_weights,
+               const std::vector<double>& multipliers, Eigen::MatrixXd& out);
 
 /// First-order optimality of x (docs/model.md section 6): the projected
 /// gradient of the Lagrangian with nonnegative least-squares multipliers of the active

@@ -22,7 +22,7 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 constexpr double kActive = 1e-6;     // scaled constraint value above which a path constraint is active
-constexpr double kAtBound = 1e-9;    // scaled units: a variable this close to a bound sits on it
+constexpr double kAtBound = 1e-8;    // scaled units: a variable this close to a bound sits on it (as optimality_measure)
 constexpr double kHessianStep = 1e-7;  // scaled units: central differences of the exact gradients
 constexpr double kParameterStep = 1e-7;  // relative step of the parameter partials (see docs/analysis.md)
 constexpr double kWeak = 1e-9;       // scaled: a candidate this close to its constraint without a multiplier is weakly active

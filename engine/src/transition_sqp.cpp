@@ -1,11 +1,12 @@
 // Gauss-Newton SQP of transition_sqp.hpp. Per iteration: the QP
-//   min 1/2 d^T (2 J_r^T J_r + lambda I) d + g^T d
+//   min 1/2 d^T (2 J_r^T J_r [+ M] + lambda I) d + g^T d
 //   s.t. c + C d <= 0 (the path rows near activity), lb - x <= d <= ub - x,
 // solved by the interior-point QP of dense_qp.hpp (variables in time order,
 // qp_order, so that its rows are prefix-sparse); then a backtracking line
 // search on the l1 merit f + nu sum max(0, c_i) (nu above the QP's largest
 // multiplier), trial points simulated without sensitivities. lambda falls
-// after a full step and rises after a short or failed one.
+// after a full step and rises after a short or failed one. M: the exact
+// second-order terms, in the slow tail (below).
 #include "transition_sqp.hpp"
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <stdexcept>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include "dense_qp.hpp"
 
@@ -30,6 +32,7 @@ double violation(const Evaluation& e) {
 constexpr double kViolation = 1e-8;   // largest accepted path violation (as optimality_measure)
 constexpr double kNearRow = 0.5;           // a path row enters the QP above -kNearRow (rad^2 or scaled thrust)
 constexpr double kArmijo = 1e-4;
+constexpr double kQpRoundOff = 1e-14;  // QP tolerance of a second solve (below)
 constexpr int kBacktracks = 8;
 constexpr int kMaxIterations = 200;
 // Pruning (transition_sqp.hpp): the pace is measured over kPruneWindow
@@ -45,6 +48,35 @@ constexpr int kPruneHorizon = 50;
 // J1 from hover: 66 iterations with 2 and 10, 102 with 10 and 4, 200+ with 3 and 4).
 constexpr double kDown = 2, kUp = 10;
 constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, mean diag of the Gauss-Newton H)
+
+// Exact curvature in the tail (docs/solvers.md, "Exact curvature in the
+// tail"): once the cost gains less than kTailGain of itself over
+// kPruneWindow iterations (from iteration kPruneAfter on) and lies below the
+// bar, the Hessian model adds the second-order terms of the residuals and of
+// the path rows (transition_problem.hpp, curvature(), with the last QP's
+// multipliers), evaluated at most kCurvatureBudget times per run, each for
+// kCurvatureEvery iterations; then Gauss-Newton again. On forward J1 from
+// hover (lag) the fine solve takes 44 iterations instead of 81; more
+// evaluations, or every 5 iterations, cost more on static-vs-dynamic than
+// they gain.
+constexpr double kTailGain = 1e-3;
+constexpr int kCurvatureEvery = 10;
+constexpr int kCurvatureBudget = 2;
+
+/// Whether the run has reached its slow tail: the cost gained less than
+/// kTailGain of itself over the last kPruneWindow iterations.
+bool in_tail(const std::vector<double>& history) {
+  const int k = static_cast<int>(history.size());
+  return k > kPruneAfter && history[k - 1 - kPruneWindow] - history.back() < kTailGain * std::abs(history.back());
+}
+
+/// H + M made positive semidefinite: its eigenvalues floored at zero (the
+/// damping added afterwards makes it definite).
+void add_curvature(Eigen::MatrixXd& H, const Eigen::MatrixXd& M) {
+  H += M;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+  H.noalias() = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
+}
 
 /// Whether a feasible iterate of cost `cost` after `history` (the costs of
 /// every iteration so far, `cost` last) cannot reach bar (1 - kMustGain)
@@ -94,7 +126,7 @@ double basin_distance(const std::vector<double>& a, const std::vector<double>& b
 }
 
 SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s,
-                           double bar, const std::vector<std::vector<double>>& known) {
+                           double bar, const std::vector<std::vector<double>>& known, bool curvature) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const int nv = p.layout.size();
@@ -112,6 +144,12 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
   Eigen::VectorXd b;
   std::vector<int> rows;
   std::vector<double> history;  // cost at every iterate
+  // The exact curvature terms (QP order), how many times they were
+  // evaluated and for how many more iterations the last one serves, and the
+  // multiplier of every path row from the last QP.
+  Eigen::MatrixXd M;
+  int curvatures = 0, serves = 0;
+  std::vector<double> multipliers(e.constraints.size(), 0.0), weights;
   while (true) {
     out.optimality = optimality_measure(p, x, e, e.cost_grad, e.cost);
     if (out.optimality <= p.options.optimality_tolerance) {
@@ -136,6 +174,19 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     H.setZero();
     H.selfadjointView<Eigen::Lower>().rankUpdate(Jq.transpose(), 2.0);
     H.triangularView<Eigen::StrictlyUpper>() = H.transpose();
+    if (curvature && serves == 0 && curvatures < kCurvatureBudget &&
+        (curvatures > 0 || (in_tail(history) && e.cost < bar))) {
+      weights.resize(e.residuals.size());
+      for (std::size_t r = 0; r < weights.size(); ++r) weights[r] = 2 * e.residuals[r];
+      internal::curvature(p, x, weights, multipliers, M);
+      M = M(order, order).eval();
+      ++curvatures;
+      serves = kCurvatureEvery;
+    }
+    if (serves > 0) {
+      add_curvature(H, M);
+      --serves;
+    }
     const double scale = std::max(1.0, H.diagonal().mean());
     H.diagonal().array() += lambda * scale;
     rows.clear();
@@ -150,7 +201,19 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     }
     const Eigen::VectorXd g = Eigen::Map<const Eigen::VectorXd>(e.cost_grad.data(), nv)(order),
                           xv = Eigen::Map<const Eigen::VectorXd>(x.data(), nv)(order);
-    const QpResult qp = solve_qp(H, g, C, b, lb - xv, ub - xv);
+    QpResult qp = solve_qp(H, g, C, b, lb - xv, ub - xv);
+    // Near a stationary point the step's gain falls below the QP's accuracy
+    // (1e-10 of the data's scale) and its slope can come out positive: the
+    // QP is solved once more to round-off before the iterate counts as
+    // stalled (forward J1 at tolerance 1e-7 stalled so at optimality 5e-5).
+    if (qp.status == QpResult::Status::kSolved && !(g.dot(qp.d) - nu * violation(e) < 0)) {
+      QpResult exact = solve_qp(H, g, C, b, lb - xv, ub - xv, kQpRoundOff);
+      if (exact.status == QpResult::Status::kSolved) qp = std::move(exact);
+    }
+    if (qp.status == QpResult::Status::kSolved) {
+      std::fill(multipliers.begin(), multipliers.end(), 0.0);
+      for (std::size_t k = 0; k < rows.size(); ++k) multipliers[rows[k]] = qp.z(static_cast<Eigen::Index>(k));
+    }
     if (qp.status != QpResult::Status::kSolved) {
       lambda *= 10;
       if (lambda > kLambdaMax) break;

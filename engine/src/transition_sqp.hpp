@@ -1,6 +1,7 @@
 // A Gauss-Newton SQP on the single-shooting transition problem (private to
 // the engine; docs/model.md section 6): the Hessian model 2 J_r^T J_r of the
-// least-squares cost plus a Levenberg-Marquardt term, one dense QP per
+// least-squares cost (in the slow tail with the exact second-order terms
+// for a while) plus a Levenberg-Marquardt term, one dense QP per
 // iteration over the linearised path constraints and the bounds, an l1
 // merit function with a backtracking line search, stopped on first-order
 // optimality and feasibility.
@@ -47,10 +48,13 @@ double basin_distance(const std::vector<double>& a, const std::vector<double>& b
 /// its decrease over the last kPruneWindow iterations, continued at the
 /// same pace for at most kPruneHorizon more iterations (or to the iteration
 /// limit), would not bring it there, or
-/// (`joined`) an iterate comes within kSameBasin of one of `known`. Throws
-/// std::runtime_error if the simulation diverges at the start.
+/// (`joined`) an iterate comes within kSameBasin of one of `known`.
+/// `curvature`: in the slow tail of a run below the bar, add the exact
+/// second-order terms of the Lagrangian to the Gauss-Newton model for a
+/// while (transition_sqp.cpp). Throws std::runtime_error if the simulation
+/// diverges at the start.
 SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s,
                            double bar = std::numeric_limits<double>::infinity(),
-                           const std::vector<std::vector<double>>& known = {});
+                           const std::vector<std::vector<double>>& known = {}, bool curvature = true);
 
 }  // namespace tailsweep::engine::internal
