@@ -56,7 +56,7 @@ constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, me
 // the path rows (transition_problem.hpp, curvature(), with the last QP's
 // multipliers), evaluated at most kCurvatureBudget times per run, each for
 // kCurvatureEvery iterations; then Gauss-Newton again. On forward J1 from
-// hover (lag) the fine solve takes 44 iterations instead of 81; more
+// hover (lag) the fine solve takes 43 gradient evaluations instead of 81; more
 // evaluations, or every 5 iterations, cost more on static-vs-dynamic than
 // they gain.
 constexpr double kTailGain = 1e-3;
