@@ -21,11 +21,19 @@ void BM_Setup(benchmark::State& state) {
 }
 BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond);
 
-void BM_Simulation(benchmark::State& state) {
+/// Forward J1 from hover (lag, n = 20) and its default guess (not to be
+/// copied: the problem points at the vehicle).
+struct DefaultGuess {
   const model::Vehicle v;
-  engine::TransitionOptions o;
-  const engine::internal::Problem p(v, o, engine::transition_setup(v, o));
+  const engine::TransitionOptions o;
+  const engine::internal::Problem p{v, o, engine::transition_setup(v, o)};
   const std::vector<double> x = p.pack(p.setup.guess);
+};
+
+void BM_Simulation(benchmark::State& state) {
+  const DefaultGuess g;
+  const engine::internal::Problem& p = g.p;
+  const std::vector<double>& x = g.x;
   engine::internal::Evaluation e;
   const bool gradients = state.range(0) != 0;
   for (auto _ : state) {
@@ -38,10 +46,9 @@ BENCHMARK(BM_Simulation)->Arg(0)->Arg(1)->ArgNames({"gradients"})->Unit(benchmar
 /// The second-order terms of the Lagrangian Hessian (the SQP's exact
 /// curvature), at the default guess with the cost's residual weights.
 void BM_Curvature(benchmark::State& state) {
-  const model::Vehicle v;
-  engine::TransitionOptions o;
-  const engine::internal::Problem p(v, o, engine::transition_setup(v, o));
-  const std::vector<double> x = p.pack(p.setup.guess);
+  const DefaultGuess g;
+  const engine::internal::Problem& p = g.p;
+  const std::vector<double>& x = g.x;
   engine::internal::Evaluation e;
   engine::internal::evaluate(p, x, false, e, true);
   std::vector<double> w(e.residuals.size()), z(e.constraints.size(), 0.0);

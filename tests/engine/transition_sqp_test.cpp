@@ -1,16 +1,18 @@
 // The Gauss-Newton SQP of the transition problem: its least-squares form of
 // the cost (residuals and their Jacobian) matches the cost and its
-// gradient, and the solver reaches a first-order stationary point of
-// forward J1 from hover that a restart does not improve, and it prunes a
-// start that cannot come near a better start's objective or that reaches
-// the basin of a known answer.
+// gradient, the exact second-order terms it adds in the tail match
+// differences of the gradient, and the solver reaches a first-order
+// stationary point of forward J1 from hover that a restart does not
+// improve, and it prunes a start that cannot come near a better start's
+// objective or that reaches the basin of a known answer.
 #include "../../engine/src/transition_sqp.hpp"
 
 #include <cmath>
 #include <limits>
-#include <string>
 #include <random>
+#include <string>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "tailsweep/engine/transition.hpp"
@@ -18,23 +20,39 @@
 namespace tailsweep::engine {
 namespace {
 
+/// A problem with every cost term weighted (forward J2: altitude,
+/// smoothness, effort) on `intervals` intervals in `mode`, and a random
+/// decision vector well inside its bounds.
+struct RandomPoint {
+  internal::Problem p;
+  std::vector<double> x;
+};
+
+RandomPoint random_point(const model::Vehicle& v, model::ActuatorMode mode, int intervals, std::mt19937& rng) {
+  TransitionOptions o;
+  o.objective = Objective::kForwardJ2;
+  o.actuator = mode;
+  o.intervals = intervals;
+  RandomPoint r{internal::Problem(v, o, transition_setup(v, o)), {}};
+  std::uniform_real_distribution<double> U(0, 1);
+  r.x.resize(static_cast<std::size_t>(r.p.layout.size()));
+  for (int k = 0; k < r.p.layout.n; ++k) {
+    r.x[k] = -0.8 + 1.6 * U(rng);
+    r.x[r.p.layout.n + k] = 0.3 + 0.4 * U(rng);
+  }
+  r.x.back() = 1.0 + U(rng);
+  return r;
+}
+
+constexpr model::ActuatorMode kModes[] = {model::ActuatorMode::kIdeal, model::ActuatorMode::kLag,
+                                          model::ActuatorMode::kDelay};
+
 TEST(TransitionSqp, ResidualsRebuildTheCostAndItsGradient) {
   const model::Vehicle v{};
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> U(0, 1);
-  for (model::ActuatorMode mode : {model::ActuatorMode::kIdeal, model::ActuatorMode::kLag, model::ActuatorMode::kDelay}) {
+  for (model::ActuatorMode mode : kModes) {
     SCOPED_TRACE(std::string(to_string(mode)));
-    TransitionOptions o;
-    o.objective = Objective::kForwardJ2;  // every term weighted: altitude, smoothness, effort
-    o.actuator = mode;
-    o.intervals = 8;
-    const internal::Problem p(v, o, transition_setup(v, o));
-    std::vector<double> x(p.layout.size());
-    for (int k = 0; k < p.layout.n; ++k) {
-      x[k] = -0.8 + 1.6 * U(rng);
-      x[p.layout.n + k] = 0.3 + 0.4 * U(rng);
-    }
-    x.back() = 1.0 + U(rng);
+    const auto [p, x] = random_point(v, mode, 8, rng);
     internal::Evaluation e;
     internal::evaluate(p, x, true, e, true);
     ASSERT_TRUE(e.finite);
@@ -44,10 +62,65 @@ TEST(TransitionSqp, ResidualsRebuildTheCostAndItsGradient) {
     // Gradient of |r|^2 + linear: 2 J_r^T r plus W_t on t_f.
     const std::size_t nv = x.size();
     for (std::size_t c = 0; c < nv; ++c) {
-      double gc = c + 1 == nv ? o.weights.value_or(default_weights(o.objective)).time : 0.0;
+      double gc = c + 1 == nv ? p.weights.time : 0.0;
       for (std::size_t i = 0; i < e.residuals.size(); ++i) gc += 2 * e.residuals[i] * e.residual_jac[i * nv + c];
       EXPECT_NEAR(gc, e.cost_grad[c], 1e-9 * std::max(1.0, std::abs(e.cost_grad[c]))) << "x" << c;
     }
+  }
+}
+
+/// sum_r w_r grad residual_r + sum_j z_j grad c_j at x.
+Eigen::VectorXd weighted_gradient(const internal::Problem& p, const std::vector<double>& x,
+                                  const std::vector<double>& w, const std::vector<double>& z) {
+  internal::Evaluation e;
+  internal::evaluate(p, x, true, e, true);
+  const Eigen::Index nv = static_cast<Eigen::Index>(x.size());
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(nv);
+  for (std::size_t r = 0; r < w.size(); ++r)
+    g += w[r] * Eigen::Map<const Eigen::VectorXd>(&e.residual_jac[r * x.size()], nv);
+  for (std::size_t j = 0; j < z.size(); ++j)
+    g += z[j] * Eigen::Map<const Eigen::VectorXd>(&e.constraint_jac[j * x.size()], nv);
+  return g;
+}
+
+// The second-order terms of the Lagrangian (internal::curvature), the
+// Hessian of sum_r w_r residual_r + sum_j z_j c_j by the second-order
+// adjoint of the RK4 chain, match central differences of that sum's exact
+// gradient, with pitch and thrust rows carrying multipliers.
+TEST(TransitionSqp, CurvatureMatchesCentralDifferencesOfTheGradient) {
+  const model::Vehicle v{};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (model::ActuatorMode mode : kModes) {
+    SCOPED_TRACE(std::string(to_string(mode)));
+    const auto [p, x] = random_point(v, mode, 6, rng);
+    internal::Evaluation e;
+    internal::evaluate(p, x, false, e, true);
+    std::vector<double> w(e.residuals.size()), z(e.constraints.size(), 0.0);
+    for (double& wr : w) wr = U(rng) - 0.5;
+    for (std::size_t j = 0; j < z.size(); j += 3) z[j] = U(rng);  // pitch and thrust rows alike
+    Eigen::MatrixXd M;
+    internal::curvature(p, x, w, z, M);
+    const Eigen::Index nv = static_cast<Eigen::Index>(x.size());
+    ASSERT_EQ(M.rows(), nv);
+    EXPECT_LE((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
+    // Central differences of the gradient: truncation h^2 and round-off
+    // eps |g| / h, both near 1e-8 of the largest entry at h = 1e-5 (scaled
+    // units, s); the local forward differences inside curvature() (steps of
+    // 1e-7 relative) err by about 1e-7 of it: a bound of 1e-6.
+    constexpr double kStep = 1e-5;
+    Eigen::MatrixXd fd(nv, nv);
+    for (Eigen::Index c = 0; c < nv; ++c) {
+      std::vector<double> xp = x, xm = x;
+      xp[c] += kStep;
+      xm[c] -= kStep;
+      fd.col(c) = (weighted_gradient(p, xp, w, z) - weighted_gradient(p, xm, w, z)) / (2 * kStep);
+    }
+    const double scale = fd.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0);
+    for (Eigen::Index r = 0; r < nv; ++r)
+      for (Eigen::Index c = 0; c < nv; ++c)
+        EXPECT_NEAR(M(r, c), 0.5 * (fd(r, c) + fd(c, r)), 1e-6 * scale) << "(" << r << ", " << c << ")";
   }
 }
 
