@@ -439,6 +439,10 @@ class Simulator {
       Mt.topLeftCorner(cols, cols).noalias() += Z.leftCols(cols).transpose() * WZ.leftCols(cols);
     };
     const auto step_of = [](double v) { return 1e-7 * std::max(1.0, std::abs(v)); };
+    // Whether thrust command T lies within 1e-3 (scaled) of the limit in state sv.
+    const auto near_clip = [&](const Vec& sv, double T) {
+      return std::abs(T - model::thrust_limit(*p.vehicle, -sv[kW])) < 1e-3 * L_.thrust_scale;
+    };
     // Terminal terms: the final-state errors (linear in s_N) and the accelerations.
     Eigen::Matrix<double, NX, 1> lambda = Eigen::Matrix<double, NX, 1>::Zero();
     const std::size_t nt = p.terminal_index.size();
@@ -467,12 +471,16 @@ class Simulator {
       for (int k = 0; k < nd; ++k) lambda(dyn[k]) += g0(k);
       Eigen::Matrix<double, nd + 3, nd + 3> W = Eigen::Matrix<double, nd + 3, nd + 3>::Zero();
       for (int q = 0; q < nd + 2; ++q) {
-        Vec sv = sN;
-        double de = de0, T = T0, hq;
-        if (q < nd) sv[dyn[q]] += (hq = step_of(sv[dyn[q]]));
-        else if (q == nd) de += (hq = step_of(de));
-        else T += (hq = step_of(T));
-        W.col(q) = (grad_at(sv, de, T) - g0) / hq;
+        // Both sides, the smaller kept (the thrust clip's kink, as below).
+        for (const double side : {1.0, -1.0}) {
+          Vec sv = sN;
+          double de = de0, T = T0, hq;
+          if (q < nd) sv[dyn[q]] += (hq = side * step_of(sv[dyn[q]]));
+          else if (q == nd) de += (hq = side * step_of(de));
+          else T += (hq = side * step_of(T));
+          const Local c = (grad_at(sv, de, T) - g0) / hq;
+          if (side > 0 || c.norm() < W.col(q).norm()) W.col(q) = c;
+        }
       }
       add(S[steps], src, 0.0, W);
     }
@@ -519,21 +527,34 @@ class Simulator {
         return g;
       };
       const Local g0 = project(A[i], B[i]);
-      Eigen::Matrix<double, nd + 3, nd + 3> W;
-      for (int q = 0; q < nd + 3; ++q) {
+      // One-sided difference of column q with a step of sign `side`.
+      const auto column = [&](int q, double side) {
         Vec sv = s[i];
         double de = de0, T = T0, h = st.h, hq;
-        if (q < nd) sv[dyn[q]] += (hq = step_of(sv[dyn[q]]));
-        else if (q == nd) de += (hq = step_of(de));
-        else if (q == nd + 1) T += (hq = step_of(T));
-        else h += (hq = step_of(h));
+        if (q < nd) sv[dyn[q]] += (hq = side * step_of(sv[dyn[q]]));
+        else if (q == nd) de += (hq = side * step_of(de));
+        else if (q == nd + 1) T += (hq = side * step_of(T));
+        else h += (hq = side * step_of(h));
         Eigen::Matrix<double, NX, NX> Aq;
         Eigen::Matrix<double, NX, 2> Bq;
         Eigen::Matrix<double, NX, 1> Bhq;
         step_jacobian(sv, de, T, h, Aq, Bq, Bhq);
         Eigen::Matrix<double, NX, 3> Bfull;
         Bfull << Bq, Bhq;
-        W.col(q) = (project(Aq, Bfull) - g0) / hq;
+        return Local((project(Aq, Bfull) - g0) / hq);
+      };
+      // A command at the thrust limit sits on the kink of its clip: a step
+      // across it differences two branches (a jump over 1e-7). There both
+      // sides are taken and the smaller kept, the side of the branch the
+      // exact Jacobian is on.
+      const bool at_clip = near_clip(s[i], T0) || near_clip(so, T0);
+      Eigen::Matrix<double, nd + 3, nd + 3> W;
+      for (int q = 0; q < nd + 3; ++q) {
+        W.col(q) = column(q, 1.0);
+        if (at_clip) {
+          const Local back = column(q, -1.0);
+          if (back.norm() < W.col(q).norm()) W.col(q) = back;
+        }
       }
       add(S[i], st.source, st.dh_dtf, W);
       lambda = A[i].transpose() * lambda;

@@ -23,7 +23,6 @@ using Eigen::VectorXd;
 
 constexpr double kActive = 1e-6;     // scaled constraint value above which a path constraint is active
 constexpr double kAtBound = 1e-8;    // scaled units: a variable this close to a bound sits on it (as optimality_measure)
-constexpr double kHessianStep = 1e-7;  // scaled units: central differences of the exact gradients
 constexpr double kParameterStep = 1e-7;  // relative step of the parameter partials (see docs/analysis.md)
 constexpr double kWeak = 1e-9;       // scaled: a candidate this close to its constraint without a multiplier is weakly active
 constexpr double kStays = 1e-6;      // relative first-order motion below which a weakly active row stays on its constraint
@@ -126,7 +125,7 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
   const int n = p.layout.size();
   const std::vector<double> x = p.pack(r.commands);
   Evaluation e;
-  internal::evaluate(p, x, true, e);
+  internal::evaluate(p, x, true, e, true);
   if (!e.finite) return out;
   const double scale = std::max(1.0, std::abs(e.cost));
 
@@ -163,22 +162,18 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
   const double stationarity = lagrangian_gradient(e, active, lambda, n).lpNorm<Eigen::Infinity>();
   const bool strict = m == 0 || lambda.minCoeff() > kStrict * scale;
 
-  // Hessian of the Lagrangian: central differences of its exact gradient
-  // at steps 2 delta and delta, extrapolated (Richardson: (4 H(delta) -
-  // H(2 delta)) / 3 cancels the step's second-order error, which on an
-  // unstable trajectory is large while rounding still matters at delta).
-  const auto difference = [&](int j, double step) -> VectorXd {
-    std::vector<double> xp = x, xm = x;
-    xp[j] += step;
-    xm[j] -= step;
-    Evaluation ep, em;
-    internal::evaluate(p, xp, true, ep);
-    internal::evaluate(p, xm, true, em);
-    return (lagrangian_gradient(ep, active, lambda, n) - lagrangian_gradient(em, active, lambda, n)) / (2 * step);
-  };
-  MatrixXd h(n, n);
-  for (int j = 0; j < n; ++j) h.col(j) = (4 * difference(j, kHessianStep) - difference(j, 2 * kHessianStep)) / 3;
-  h = 0.5 * (h + h.transpose()).eval();
+  // Hessian of the Lagrangian: the Gauss-Newton part 2 J_r^T J_r plus the
+  // second-order terms of the residuals and of the active path rows
+  // (internal::curvature; the bounds and the time term are linear).
+  std::vector<double> weights(e.residuals.size()), multipliers(e.constraints.size(), 0.0);
+  for (std::size_t i = 0; i < weights.size(); ++i) weights[i] = 2 * e.residuals[i];
+  for (std::size_t i = 0; i < active.size(); ++i)
+    if (active[i].row >= 0) multipliers[static_cast<std::size_t>(active[i].row)] = lambda(static_cast<Eigen::Index>(i));
+  MatrixXd h;
+  internal::curvature(p, x, weights, multipliers, h);
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jr(
+      e.residual_jac.data(), static_cast<Eigen::Index>(e.residuals.size()), n);
+  h.noalias() += 2.0 * jr.transpose() * jr;
   MatrixXd kkt = MatrixXd::Zero(n + m, n + m);
   kkt.topLeftCorner(n, n) = h;
   kkt.topRightCorner(n, m) = a.transpose();
