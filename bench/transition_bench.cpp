@@ -55,7 +55,7 @@ void BM_Curvature(benchmark::State& state) {
   for (std::size_t r = 0; r < w.size(); ++r) w[r] = 2 * e.residuals[r];
   Eigen::MatrixXd M;
   for (auto _ : state) {
-    engine::internal::curvature(p, x, w, z, M);
+    engine::internal::curvature(p, x, w, z, engine::internal::Kink::kAcross, M);
     benchmark::DoNotOptimize(M.data());
   }
 }

@@ -384,7 +384,7 @@ class Simulator {
   /// Z_i is nonzero only in t_f and the commands of the intervals begun, a
   /// prefix in time order (t_f, de_0, T_0, de_1, ...), so M is accumulated
   /// in that order and returned in the decision vector's.
-  void curvature(const std::vector<double>& wr, const std::vector<double>& zc, Eigen::MatrixXd& M) const {
+  void curvature(const std::vector<double>& wr, const std::vector<double>& zc, Kink kink, Eigen::MatrixXd& M) const {
     const int n = L_.n, nv = L_.size(), steps = static_cast<int>(schedule_.size());
     const Problem& p = p_;
     const ObjectiveWeights& w = p.weights;
@@ -471,8 +471,10 @@ class Simulator {
       for (int k = 0; k < nd; ++k) lambda(dyn[k]) += g0(k);
       Eigen::Matrix<double, nd + 3, nd + 3> W = Eigen::Matrix<double, nd + 3, nd + 3>::Zero();
       for (int q = 0; q < nd + 2; ++q) {
-        // Both sides, the smaller kept (the thrust clip's kink, as below).
+        // With Kink::kFeasibleSide both sides, the smaller kept (the thrust
+        // clip's kink, as below).
         for (const double side : {1.0, -1.0}) {
+          if (side < 0 && kink == Kink::kAcross) break;
           Vec sv = sN;
           double de = de0, T = T0, hq;
           if (q < nd) sv[dyn[q]] += (hq = side * step_of(sv[dyn[q]]));
@@ -544,10 +546,11 @@ class Simulator {
         return Local((project(Aq, Bfull) - g0) / hq);
       };
       // A command at the thrust limit sits on the kink of its clip: a step
-      // across it differences two branches (a jump over 1e-7). There both
-      // sides are taken and the smaller kept, the side of the branch the
-      // exact Jacobian is on.
-      const bool at_clip = near_clip(s[i], T0) || near_clip(so, T0);
+      // across it differences two branches (a jump over 1e-7), a stiff
+      // curvature of the kink. With Kink::kFeasibleSide both sides are
+      // taken there and the smaller kept, the side of the branch the exact
+      // Jacobian is on.
+      const bool at_clip = kink == Kink::kFeasibleSide && (near_clip(s[i], T0) || near_clip(so, T0));
       Eigen::Matrix<double, nd + 3, nd + 3> W;
       for (int q = 0; q < nd + 3; ++q) {
         W.col(q) = column(q, 1.0);
@@ -671,11 +674,11 @@ Commands Problem::unpack(const std::vector<double>& x) const {
 }
 
 void curvature(const Problem& p, const std::vector<double>& x, const std::vector<double>& residual_weights,
-               const std::vector<double>& multipliers, Eigen::MatrixXd& out) {
+               const std::vector<double>& multipliers, Kink kink, Eigen::MatrixXd& out) {
   if (p.options.actuator == model::ActuatorMode::kLag)
-    Simulator<8>(p, x).curvature(residual_weights, multipliers, out);
+    Simulator<8>(p, x).curvature(residual_weights, multipliers, kink, out);
   else
-    Simulator<6>(p, x).curvature(residual_weights, multipliers, out);
+    Simulator<6>(p, x).curvature(residual_weights, multipliers, kink, out);
 }
 
 void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out,

@@ -78,6 +78,13 @@ struct Evaluation {
 void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out,
               bool with_residuals = false);
 
+/// How curvature() treats a thrust command on its limit, the kink of the
+/// command's clip: kAcross differences across it (a stiff curvature that
+/// holds the command at the limit: what the SQP's steps need, docs/solvers.md),
+/// kFeasibleSide on the side below the limit (the smooth problem's Hessian:
+/// what the sensitivities' KKT system needs).
+enum class Kink { kAcross, kFeasibleSide };
+
 /// The second-order terms of the Lagrangian Hessian that the Gauss-Newton
 /// model 2 J_r^T J_r leaves out: the Hessian of
 ///   sum_r residual_weights[r] residual_r(x) + sum_j multipliers[j] c_j(x)
@@ -86,7 +93,7 @@ void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradient
 /// and scaling. The RK4 chain's part by the second-order adjoint, the local
 /// second derivatives by forward differences of the exact AD Jacobians.
 void curvature(const Problem& p, const std::vector<double>& x, const std::vector<double>& residual_weights,
-               const std::vector<double>& multipliers, Eigen::MatrixXd& out);
+               const std::vector<double>& multipliers, Kink kink, Eigen::MatrixXd& out);
 
 /// First-order optimality of x (docs/model.md section 6): the projected
 /// gradient of the Lagrangian with nonnegative least-squares multipliers of the active

@@ -170,7 +170,7 @@ TransitionSensitivity transition_sensitivity(const model::Vehicle& v, const Tran
   for (std::size_t i = 0; i < active.size(); ++i)
     if (active[i].row >= 0) multipliers[static_cast<std::size_t>(active[i].row)] = lambda(static_cast<Eigen::Index>(i));
   MatrixXd h;
-  internal::curvature(p, x, weights, multipliers, h);
+  internal::curvature(p, x, weights, multipliers, internal::Kink::kFeasibleSide, h);
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jr(
       e.residual_jac.data(), static_cast<Eigen::Index>(e.residuals.size()), n);
   h.noalias() += 2.0 * jr.transpose() * jr;

@@ -178,7 +178,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
         (curvatures > 0 || (in_tail(history) && e.cost < bar))) {
       weights.resize(e.residuals.size());
       for (std::size_t r = 0; r < weights.size(); ++r) weights[r] = 2 * e.residuals[r];
-      internal::curvature(p, x, weights, multipliers, M);
+      internal::curvature(p, x, weights, multipliers, Kink::kAcross, M);
       M = M(order, order).eval();
       ++curvatures;
       serves = kCurvatureEvery;

@@ -100,7 +100,7 @@ TEST(TransitionSqp, CurvatureMatchesCentralDifferencesOfTheGradient) {
     for (double& wr : w) wr = U(rng) - 0.5;
     for (std::size_t j = 0; j < z.size(); j += 3) z[j] = U(rng);  // pitch and thrust rows alike
     Eigen::MatrixXd M;
-    internal::curvature(p, x, w, z, M);
+    internal::curvature(p, x, w, z, internal::Kink::kFeasibleSide, M);
     const Eigen::Index nv = static_cast<Eigen::Index>(x.size());
     ASSERT_EQ(M.rows(), nv);
     EXPECT_LE((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
