@@ -4,7 +4,7 @@
 // count; each run updates only the leading block its widest row reaches, so
 // the cost is about the sum over runs of rows x width^2 instead of m n^2.
 // The transition SQP orders its variables so that its path rows have this
-// shape (transition_sqp.cpp, qp_order).
+// shape (transition_problem.hpp, time_order).
 #pragma once
 
 #include <vector>

@@ -385,18 +385,12 @@ class Simulator {
   /// prefix in time order (t_f, de_0, T_0, de_1, ...), so M is accumulated
   /// in that order and returned in the decision vector's.
   void curvature(const std::vector<double>& wr, const std::vector<double>& zc, Kink kink, Eigen::MatrixXd& M) const {
-    const int n = L_.n, nv = L_.size(), steps = static_cast<int>(schedule_.size());
+    const int nv = L_.size(), steps = static_cast<int>(schedule_.size());
     const Problem& p = p_;
     const ObjectiveWeights& w = p.weights;
     constexpr int nd = kDynamic;  // inputs of a step: the dynamic states, de, T, h
     using Local = Eigen::Matrix<double, nd + 3, 1>;
-    // Time order of the decision vector: t_f, then (de_k, T_k).
-    std::vector<int> decision(nv);
-    decision[0] = 2 * n;
-    for (int k = 0; k < n; ++k) {
-      decision[1 + 2 * k] = k;
-      decision[2 + 2 * k] = n + k;
-    }
+    const std::vector<int> decision = time_order(L_);
     const auto width = [](int source) { return 1 + 2 * (source + 1); };  // prefix reached by a step's inputs
     // Forward pass: start state, sensitivity (time order) and Jacobian of every step.
     std::vector<Vec> s(steps + 1);
@@ -671,6 +665,15 @@ Commands Problem::unpack(const std::vector<double>& x) const {
   }
   c.final_time = x[2 * layout.n];
   return c;
+}
+
+std::vector<int> time_order(const Layout& L) {
+  std::vector<int> o{2 * L.n};
+  for (int k = 0; k < L.n; ++k) {
+    o.push_back(k);
+    o.push_back(L.n + k);
+  }
+  return o;
 }
 
 void curvature(const Problem& p, const std::vector<double>& x, const std::vector<double>& residual_weights,

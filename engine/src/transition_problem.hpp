@@ -78,6 +78,11 @@ struct Evaluation {
 void evaluate(const Problem& p, const std::vector<double>& x, bool with_gradients, Evaluation& out,
               bool with_residuals = false);
 
+/// The decision vector's variables in time order: t_f, then the elevon and
+/// thrust of each interval. A path row (which depends on t_f and on the
+/// intervals begun by its time) is zero beyond a prefix of this order.
+std::vector<int> time_order(const Layout& L);
+
 /// How curvature() treats a thrust command on its limit, the kink of the
 /// command's clip: kAcross differences across it (a stiff curvature that
 /// holds the command at the limit: what the SQP's steps need, docs/solvers.md),

@@ -2,7 +2,7 @@
 //   min 1/2 d^T (2 J_r^T J_r [+ M] + lambda I) d + g^T d
 //   s.t. c + C d <= 0 (the path rows near activity), lb - x <= d <= ub - x,
 // solved by the interior-point QP of dense_qp.hpp (variables in time order,
-// qp_order, so that its rows are prefix-sparse); then a backtracking line
+// time_order, so that its rows are prefix-sparse); then a backtracking line
 // search on the l1 merit f + nu sum max(0, c_i) (nu above the QP's largest
 // multiplier), trial points simulated without sensitivities. lambda falls
 // after a full step and rises after a short or failed one. M: the exact
@@ -47,7 +47,7 @@ constexpr int kPruneHorizon = 50;
 // lambda after a full step and after one shortened below a quarter (forward
 // J1 from hover: 66 iterations with 2 and 10, 102 with 10 and 4, 200+ with 3 and 4).
 constexpr double kDown = 2, kUp = 10;
-constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, mean diag of the Gauss-Newton H)
+constexpr double kLambdaMin = 1e-10, kLambdaMax = 1e8;  // relative to max(1, mean diag of the Hessian model)
 
 // Exact curvature in the tail (docs/solvers.md, "Exact curvature in the
 // tail"): once the cost gains less than kTailGain of itself over
@@ -104,18 +104,6 @@ bool crawls(const std::vector<double>& history, double lambda) {
          history[k - 1 - kPruneWindow] - history.back() < kCrawlGain * std::abs(history.back());
 }
 
-/// The QP's order of the variables: t_f, then the elevon and thrust of each
-/// interval in time order, so that a path row (which depends on t_f and on
-/// the intervals started by its time) is zero beyond a prefix.
-std::vector<int> qp_order(const Layout& L) {
-  std::vector<int> o{2 * L.n};
-  for (int k = 0; k < L.n; ++k) {
-    o.push_back(k);
-    o.push_back(L.n + k);
-  }
-  return o;
-}
-
 }  // namespace
 
 double basin_distance(const std::vector<double>& a, const std::vector<double>& b) {
@@ -131,7 +119,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const int nv = p.layout.size();
   const std::vector<double> lbv = p.lower_bounds(), ubv = p.upper_bounds();
-  const std::vector<int> order = qp_order(p.layout);
+  const std::vector<int> order = time_order(p.layout);
   const Eigen::VectorXd lb = Eigen::Map<const Eigen::VectorXd>(lbv.data(), nv)(order),
                         ub = Eigen::Map<const Eigen::VectorXd>(ubv.data(), nv)(order);
   SqpResult out;
