@@ -1,10 +1,11 @@
 // The Gauss-Newton SQP of the transition problem: its least-squares form of
 // the cost (residuals and their Jacobian) matches the cost and its
 // gradient, the exact second-order terms it adds in the tail match
-// differences of the gradient, and the solver reaches a first-order
-// stationary point of forward J1 from hover that a restart does not
-// improve, and it prunes a start that cannot come near a better start's
-// objective or that reaches the basin of a known answer.
+// differences of the gradient (and treat a command on its thrust limit as
+// asked), and the solver reaches a first-order stationary point of forward
+// J1 from hover that a restart does not improve, and it prunes a start that
+// cannot come near a better start's objective or that reaches the basin of
+// a known answer.
 #include "../../engine/src/transition_sqp.hpp"
 
 #include <cmath>
@@ -122,6 +123,43 @@ TEST(TransitionSqp, CurvatureMatchesCentralDifferencesOfTheGradient) {
       for (Eigen::Index c = 0; c < nv; ++c)
         EXPECT_NEAR(M(r, c), 0.5 * (fd(r, c) + fd(c, r)), 1e-6 * scale) << "(" << r << ", " << c << ")";
   }
+}
+
+// A thrust command on its limit sits on the kink of its clip. At the
+// answer of forward J1 from hover (lag; the first intervals climb at full
+// thrust, every sub-step's thrust row active) Kink::kAcross differences
+// across it, a stiff curvature of the command (a jump over a 1e-7 step,
+// orders of magnitude above every smooth entry), while Kink::kFeasibleSide
+// stays on the smooth branch; away from the clipped commands (the elevon
+// block, t_f) the two agree.
+TEST(TransitionSqp, CurvatureOfACommandOnItsLimit) {
+  const model::Vehicle v{};
+  TransitionOptions o;
+  o.starts = 1;
+  const TransitionResult r = solve_transition(v, o);
+  ASSERT_EQ(r.status, TransitionStatus::kConverged) << r.message;
+  const internal::Problem p(v, o, transition_setup(v, o));
+  const std::vector<double> x = p.pack(r.commands);
+  internal::Evaluation e;
+  internal::evaluate(p, x, false, e, true);
+  std::vector<double> w(e.residuals.size()), z(e.constraints.size(), 0.0);
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = 2 * e.residuals[i];
+  Eigen::MatrixXd across, feasible;
+  internal::curvature(p, x, w, z, internal::Kink::kAcross, across);
+  internal::curvature(p, x, w, z, internal::Kink::kFeasibleSide, feasible);
+  const int n = p.layout.n, sub = p.layout.substeps, steps = p.layout.steps;
+  const double smooth = feasible.cwiseAbs().maxCoeff();
+  int clipped = 0;
+  for (int k = 0; k < n; ++k) {
+    bool on_limit = true;
+    for (int s = 0; s < sub; ++s) on_limit = on_limit && e.constraints[steps + k * sub + s] > -1e-6;
+    if (!on_limit) continue;
+    ++clipped;
+    EXPECT_GT(across(n + k, n + k), 1e4 * smooth) << "thrust of interval " << k;
+  }
+  ASSERT_GT(clipped, 0) << "no command on its limit at this answer";
+  EXPECT_LE((across - feasible).topLeftCorner(n, n).cwiseAbs().maxCoeff(), 1e-6 * smooth);
+  EXPECT_NEAR(across(2 * n, 2 * n), feasible(2 * n, 2 * n), 1e-6 * smooth);
 }
 
 TEST(TransitionSqp, ForwardJ1FromHoverReachesAStationaryPoint) {
