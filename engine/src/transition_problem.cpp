@@ -437,6 +437,30 @@ class Simulator {
     const auto near_clip = [&](const Vec& sv, double T) {
       return std::abs(T - model::thrust_limit(*p.vehicle, -sv[kW])) < 1e-3 * L_.thrust_scale;
     };
+    // The local Hessian of a scalar whose exact gradient over the local
+    // inputs (dynamic states, de, T, h) is grad(s, de, T, h), g0 at the base
+    // point: forward differences over the first `count` inputs. A command at
+    // the thrust limit sits on the kink of its clip, and a step across it
+    // differences two branches (a jump over 1e-7: a stiff curvature of the
+    // kink); with Kink::kFeasibleSide both sides are taken there and the
+    // smaller kept, the side of the branch the exact Jacobian is on.
+    const auto local_hessian = [&](const auto& grad, const Local& g0, const Vec& s0, double de0, double T0, double h0,
+                                   int count, bool at_clip) {
+      Eigen::Matrix<double, nd + 3, nd + 3> W = Eigen::Matrix<double, nd + 3, nd + 3>::Zero();
+      for (int q = 0; q < count; ++q)
+        for (const double side : {1.0, -1.0}) {
+          if (side < 0 && !at_clip) break;
+          Vec sv = s0;
+          double de = de0, T = T0, h = h0, hq;
+          if (q < nd) sv[dyn[q]] += (hq = side * step_of(sv[dyn[q]]));
+          else if (q == nd) de += (hq = side * step_of(de));
+          else if (q == nd + 1) T += (hq = side * step_of(T));
+          else h += (hq = side * step_of(h));
+          const Local c = (grad(sv, de, T, h) - g0) / hq;
+          if (side > 0 || c.norm() < W.col(q).norm()) W.col(q) = c;
+        }
+      return W;
+    };
     // Terminal terms: the final-state errors (linear in s_N) and the accelerations.
     Eigen::Matrix<double, NX, 1> lambda = Eigen::Matrix<double, NX, 1>::Zero();
     const std::size_t nt = p.terminal_index.size();
@@ -450,7 +474,7 @@ class Simulator {
       std::array<double, 3> c{};
       for (int a = 0; a < 3; ++a) c[a] = wr[nt + a] * std::sqrt(wa[a]);
       // Gradient of sum_a c_a acc_a over (dynamic states, de, T) at an input point (0 for h).
-      const auto grad_at = [&](const Vec& sv, double de, double T) {
+      const auto grad_at = [&](const Vec& sv, double de, double T, double) {
         Eigen::Matrix<double, 3, NX> dA;
         Eigen::Matrix<double, 3, 2> dB;
         accelerations(sv, de, T, dA, dB);
@@ -461,24 +485,10 @@ class Simulator {
       };
       const Vec& sN = s[steps];
       const double de0 = elevon(src), T0 = thrust(src);
-      const Local g0 = grad_at(sN, de0, T0);
+      const Local g0 = grad_at(sN, de0, T0, 0.0);
       for (int k = 0; k < nd; ++k) lambda(dyn[k]) += g0(k);
-      Eigen::Matrix<double, nd + 3, nd + 3> W = Eigen::Matrix<double, nd + 3, nd + 3>::Zero();
-      for (int q = 0; q < nd + 2; ++q) {
-        // With Kink::kFeasibleSide both sides, the smaller kept (the thrust
-        // clip's kink, as below).
-        for (const double side : {1.0, -1.0}) {
-          if (side < 0 && kink == Kink::kAcross) break;
-          Vec sv = sN;
-          double de = de0, T = T0, hq;
-          if (q < nd) sv[dyn[q]] += (hq = side * step_of(sv[dyn[q]]));
-          else if (q == nd) de += (hq = side * step_of(de));
-          else T += (hq = side * step_of(T));
-          const Local c = (grad_at(sv, de, T) - g0) / hq;
-          if (side > 0 || c.norm() < W.col(q).norm()) W.col(q) = c;
-        }
-      }
-      add(S[steps], src, 0.0, W);
+      add(S[steps], src, 0.0,
+          local_hessian(grad_at, g0, sN, de0, T0, 0.0, nd + 2, kink == Kink::kFeasibleSide && near_clip(sN, T0)));
     }
     const double mid = 0.5 * (p.pitch_lo + p.pitch_hi);
     const double z0 = p.options.initial[kZ];
@@ -523,36 +533,17 @@ class Simulator {
         return g;
       };
       const Local g0 = project(A[i], B[i]);
-      // One-sided difference of column q with a step of sign `side`.
-      const auto column = [&](int q, double side) {
-        Vec sv = s[i];
-        double de = de0, T = T0, h = st.h, hq;
-        if (q < nd) sv[dyn[q]] += (hq = side * step_of(sv[dyn[q]]));
-        else if (q == nd) de += (hq = side * step_of(de));
-        else if (q == nd + 1) T += (hq = side * step_of(T));
-        else h += (hq = side * step_of(h));
+      const auto grad_at = [&](const Vec& sv, double de, double T, double h) {
         Eigen::Matrix<double, NX, NX> Aq;
         Eigen::Matrix<double, NX, 2> Bq;
         Eigen::Matrix<double, NX, 1> Bhq;
         step_jacobian(sv, de, T, h, Aq, Bq, Bhq);
         Eigen::Matrix<double, NX, 3> Bfull;
         Bfull << Bq, Bhq;
-        return Local((project(Aq, Bfull) - g0) / hq);
+        return project(Aq, Bfull);
       };
-      // A command at the thrust limit sits on the kink of its clip: a step
-      // across it differences two branches (a jump over 1e-7), a stiff
-      // curvature of the kink. With Kink::kFeasibleSide both sides are
-      // taken there and the smaller kept, the side of the branch the exact
-      // Jacobian is on.
       const bool at_clip = kink == Kink::kFeasibleSide && (near_clip(s[i], T0) || near_clip(so, T0));
-      Eigen::Matrix<double, nd + 3, nd + 3> W;
-      for (int q = 0; q < nd + 3; ++q) {
-        W.col(q) = column(q, 1.0);
-        if (at_clip) {
-          const Local back = column(q, -1.0);
-          if (back.norm() < W.col(q).norm()) W.col(q) = back;
-        }
-      }
+      const Eigen::Matrix<double, nd + 3, nd + 3> W = local_hessian(grad_at, g0, s[i], de0, T0, st.h, nd + 3, at_clip);
       add(S[i], st.source, st.dh_dtf, W);
       lambda = A[i].transpose() * lambda;
     }
