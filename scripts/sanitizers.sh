@@ -16,7 +16,8 @@
 #   out the longest unit tests under ASan (one to five minutes each on a
 #   loaded two-core machine), long only because they repeat full transition
 #   or corridor solves (or trim the whole paper grid:
-#   TrimDecided.NoPointOfThePaperGridIsUndecided) whose code a shorter test
+#   TrimDecided.NoPointOfThePaperGridIsUndecided, or a seed group's phases:
+#   Seeding.TheGroupEndsAsAFixpointOfSeeding) whose code a shorter test
 #   of the stage runs (the paper transitions, TransitionSqp, the transition
 #   failure and gradient tests, Runner.FileIsCompleteWithProvenance), or
 #   that assert wall-clock time (Transition.ATimeLimitStopsTheJobWithAStatus:
@@ -44,7 +45,7 @@ asan_long='^engine\.Transition\.(ATimeLimit|HoverClimbTakesLonger|HalvingTheStep
 asan_long+='|^engine\.StaticFacts\.TopSpeed|^engine\.TrimDecided\.NoPointOfThePaperGrid|^engine\.Corridor\.IntervalEndsAgreeWithBisection'
 asan_long+='|^engine\.CorridorSensitivity\.EndsMatchCentralDifferences'
 asan_long+='|^jobs\.Runner\.(TransitionJobsGiveIdenticalDatasets|OneAndTwoThreadsWriteIdenticalDatasets)'
-asan_long+='|^jobs\.PaperTransitions\.BackwardJ2|^jobs\.Examples/PaperTransitions\..*/paper_backward_'
+asan_long+='|^jobs\.Seeding\.|^jobs\.PaperTransitions\.BackwardJ2|^jobs\.Examples/PaperTransitions\..*/paper_backward_'
 tsan_tests='^jobs\.(Journal|Runner)\.'
 
 stage() { echo "== sanitizers: $* ($(date -u +%H:%M:%S))"; }

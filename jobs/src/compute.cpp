@@ -25,6 +25,9 @@ std::vector<engine::TrimPoint> failed_column(std::size_t n) {
   return std::vector<engine::TrimPoint>(n, p);
 }
 
+/// At most this many seeding phases per group.
+constexpr int kSeedPhases = 8;
+
 }  // namespace
 
 outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
@@ -44,18 +47,21 @@ outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, cons
 
 outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                   std::size_t c, outputs::TransitionCase own,
-                                  const std::vector<outputs::TransitionCase>& group) {
+                                  const std::vector<outputs::TransitionCase>& group, const std::vector<char>& fresh) {
   const CaseRow row = jobs.cases()[c];
   const TransitionCaseSpec& cs = spec.transitions[row.transition];
   std::vector<engine::WarmStart> warm;
   const auto add = [&](engine::StartKind kind, const std::vector<std::size_t>& from) {
-    for (std::size_t k : from)
-      if (const outputs::TransitionCase& s = group.at(jobs.place_in_group(jobs.case_of(row.design, k)));
-          s.result.status == engine::TransitionStatus::kConverged)
+    for (std::size_t k : from) {
+      const std::size_t place = jobs.place_in_group(jobs.case_of(row.design, k));
+      if (const outputs::TransitionCase& s = group.at(place);
+          fresh.at(place) && s.result.status == engine::TransitionStatus::kConverged)
         warm.push_back({kind, s.result.commands});
+    }
   };
   add(engine::StartKind::kSibling, cs.siblings);
   add(engine::StartKind::kNeighbour, cs.neighbours);
+  if (warm.empty()) return own;
   try {
     own.result = engine::improve_transition(vehicles[row.design], cs.options, std::move(own.result), warm);
   } catch (const std::exception& e) {
@@ -94,7 +100,20 @@ std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobLi
     if (!seeds) own[i] = finish(i, std::move(own[i]));
   });
   if (!seeds) return own;
-  each([&](std::size_t i) { seeded[i] = finish(i, seed_case(spec, jobs, vehicles, members[i], own[i], own)); });
+  // Seeding phases: each case re-solved from the answers that the phase
+  // before gave its siblings and neighbours anew (the first phase: all of
+  // them), until a phase changes no answer, so that a basin found by one
+  // case reaches every case it can improve.
+  std::vector<char> fresh(members.size(), 1);
+  for (int phase = 0; phase < kSeedPhases && std::find(fresh.begin(), fresh.end(), 1) != fresh.end(); ++phase) {
+    each([&](std::size_t i) { seeded[i] = seed_case(spec, jobs, vehicles, members[i], own[i], own, fresh); });
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      fresh[i] = seeded[i].result.objective_value != own[i].result.objective_value ||
+                 seeded[i].result.status != own[i].result.status;
+      own[i] = std::move(seeded[i]);
+    }
+  }
+  each([&](std::size_t i) { seeded[i] = finish(i, std::move(own[i])); });
   return seeded;
 }
 

@@ -16,15 +16,17 @@ namespace tailsweep::jobs::internal {
 outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                      std::size_t c);
 
-/// Case c, computed by compute_case as `own`, re-solved from the converged
-/// answers of its siblings and neighbours in `group` (their compute_case
-/// results, by position in jobs.groups()[jobs.group_of(c)]).
+/// Case c, computed so far as `own`, re-solved from the converged answers
+/// of its siblings and neighbours in `group` (by position in
+/// jobs.groups()[jobs.group_of(c)]) that `fresh` marks (same positions);
+/// `own` itself where none is.
 outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                   std::size_t c, outputs::TransitionCase own,
-                                  const std::vector<outputs::TransitionCase>& group);
+                                  const std::vector<outputs::TransitionCase>& group, const std::vector<char>& fresh);
 
 /// Seed group g of `jobs`, in the order of its cases: every case by
-/// compute_case, then each by seed_case from the others' answers (cases in
+/// compute_case, then phases of seed_case from the answers the phase before
+/// changed (all in the first), until one changes none or after 8 (cases in
 /// parallel on the calling arena; the same results on any thread count),
 /// each with its sensitivities of its final answer where the spec asks.
 std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobList& jobs,

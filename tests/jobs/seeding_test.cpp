@@ -1,0 +1,42 @@
+// Seeding phases of a seed group: the group ends as a fixpoint of seeding
+// (re-solving any case from the final answers of its siblings and
+// neighbours changes no answer), so that a basin reaches cases more than one
+// step away from the case that found it.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "../../jobs/src/compute.hpp"
+#include "tailsweep/jobs/spec.hpp"
+
+namespace {
+
+using namespace tailsweep;
+
+TEST(Seeding, TheGroupEndsAsAFixpointOfSeeding) {
+  // Backward J2 over a 3 x 3 grid of initial states (no siblings): with one
+  // seeding phase from the first-phase answers, the corners (-5, -20) and
+  // (5, -10) keep a poor basin that their neighbours found only by seeding.
+  const jobs::Spec spec = jobs::parse_spec(nlohmann::ordered_json::parse(R"({
+    "title": "backward J2 grid", "seed": 1,
+    "transitions": [{"objective": "backward_J2", "u0": [-5, 0, 5], "w0": [-20, -15, -10]}]})"));
+  const jobs::JobList list(spec);
+  ASSERT_EQ(list.groups().size(), 1u);
+  const std::vector<model::Vehicle> vehicles{spec.base_vehicle};
+  const std::vector<outputs::TransitionCase> cases = jobs::internal::compute_group(spec, list, vehicles, 0);
+  const std::vector<std::size_t>& members = list.groups().front();
+  ASSERT_EQ(cases.size(), 9u);
+  const std::vector<char> all(members.size(), 1);
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    ASSERT_EQ(cases[i].result.status, engine::TransitionStatus::kConverged) << cases[i].result.message;
+    const outputs::TransitionCase again = jobs::internal::seed_case(spec, list, vehicles, members[i], cases[i], cases, all);
+    EXPECT_EQ(again.result.objective_value, cases[i].result.objective_value)
+        << "case " << i << " improves when seeded again from its neighbours' final answers";
+    EXPECT_GT(again.result.starts_tried, cases[i].result.starts_tried) << "case " << i << " was not seeded again";
+  }
+}
+
+}  // namespace
