@@ -194,6 +194,15 @@ Commands resample(const Commands& c, int n) {
 /// first-order optimality is not met (each resets its quasi-Newton Hessian).
 constexpr int kMaxRestarts = 20;
 constexpr double kSettled = 1e-6;
+/// The SLSQP runs that continue an SQP answer short of optimality stop
+/// after this many evaluations in all (not converged). On
+/// static-vs-dynamic the continuations that converge take 13 to 425
+/// gradient evaluations (about 1.5 evaluations each); the ones beyond
+/// crawl (optimality 8 to 17 after 1300 to 2000 gradient evaluations) and
+/// ended at the 3000-evaluation limit, not converged. 1000 keeps every
+/// answer of the examples on four seeds and saves 8 % of the sweep's
+/// gradient evaluations; 500 loses backward J2 from (5, -10).
+constexpr int kContinuation = 1000;
 
 /// What lets a solve stop before it converges: the best converged
 /// objective of the case so far, and the answers (decision vectors of the
@@ -249,6 +258,8 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
         stop_message = s.joined ? "abandoned: it joined an earlier start's basin"
                                 : "abandoned: it cannot end 0.1 % below a better start's objective";
     }
+    // SLSQP continuing the SQP's answer gets at most kContinuation evaluations.
+    const int limit = sqp_tried ? std::min(o.max_iterations, ctx.evaluations + kContinuation) : o.max_iterations;
     for (int run = 0; run <= kMaxRestarts && !sqp_done && !abandoned && (continuation || !sqp_tried); ++run) {
       // SLSQP's line search fails on objectives of order 1e4 (a far guess):
       // hand it the objective relative to its value where the run starts.
@@ -263,7 +274,7 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
         opt.add_equality_mconstraint(terminal_constraints, &ctx, std::vector<double>(p.terminal_index.size() + 3, 1e-8));
       opt.set_ftol_rel(o.tolerance);
       opt.set_xtol_rel(1e-12);
-      opt.set_maxeval(std::max(1, o.max_iterations - ctx.evaluations));
+      opt.set_maxeval(std::max(1, limit - ctx.evaluations));
       opt.set_maxtime(std::max(o.time_limit_s - elapsed(), 1e-3));
       double cost = 0;
       stop_message.clear();
@@ -281,7 +292,7 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
         stop_message = what == "nlopt failure" ? "SLSQP found no descent step" : what;
       }
       if (ctx.stationary) x = *ctx.stationary;  // first-order optimality ended the run
-      if (nr == nlopt::MAXTIME_REACHED || nr == nlopt::MAXEVAL_REACHED || ctx.evaluations >= o.max_iterations) break;
+      if (nr == nlopt::MAXTIME_REACHED || nr == nlopt::MAXEVAL_REACHED || ctx.evaluations >= limit) break;
       // Every stop, a stationary one included, is confirmed by a fresh run
       // from the answer: a stationary point that is not a minimum (or a
       // measure fooled by a kink) does not survive it.
@@ -328,8 +339,10 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
       std::ostringstream t;
       t << "first-order optimality " << r.optimality << " above " << o.optimality_tolerance
         << " and still improving on restart";
-      if (nr == nlopt::MAXEVAL_REACHED || r.evaluations >= o.max_iterations)
+      if (r.evaluations >= o.max_iterations)
         t << " (iteration limit of " << o.max_iterations << " reached)";
+      else if (nr == nlopt::MAXEVAL_REACHED || r.evaluations >= limit)
+        t << " (SLSQP continuation stopped after " << kContinuation << " evaluations)";
       else if (!stop_message.empty())
         t << " (" << stop_message << ")";
       why.push_back(t.str());
