@@ -653,7 +653,8 @@ TransitionResult improve_transition(const model::Vehicle& v, const TransitionOpt
     try_start(v, o, *setup, w.kind, same ? w.commands : resample(w.commands, o.intervals), 0, elapsed, s);
   }
   escalate(v, o, *setup, elapsed, s);
-  polish(v, o, *setup, elapsed, s);
+  // Polishing a re-solve that does not beat the case's answer is wasted.
+  if (s.have && better(s.best, previous)) polish(v, o, *setup, elapsed, s);
   const int tried = previous.starts_tried + s.tried;
   const int iterations = previous.iterations + s.iterations, evaluations = previous.evaluations + s.evaluations;
   const double wall = previous.wall_s + elapsed();
