@@ -445,6 +445,7 @@ struct Search {
   bool stopped = false;  ///< a solve was cut short (time limit): no further start
   int iterations = 0, evaluations = 0, tried = 0;
   std::vector<std::vector<double>> coarse_answers;  ///< of the starts solved so far, in order (decision vectors)
+  std::vector<std::vector<double>> answers;  ///< converged fine answers so far (decision vectors, with the incumbent's)
   /// The best converged objective so far, the bar of the next solve (a
   /// seeded re-solve starts with the case's own answer).
   double bar() const {
@@ -459,7 +460,8 @@ struct Search {
 /// `coarse` applies) and keeps the answer in `s` if it is better. A coarse
 /// solve that comes within kSameBasin of an earlier start's coarse answer
 /// ends there, and the start's fine solve is skipped: it would end at the
-/// earlier start's minimum.
+/// earlier start's minimum; a fine solve that comes so close to a
+/// converged answer in `s.answers` is abandoned for the same reason.
 template <class Elapsed>
 void try_start(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup, StartKind kind,
                const Commands& guess, int coarse, const Elapsed& elapsed, Search& s) {
@@ -492,10 +494,11 @@ void try_start(const model::Vehicle& v, const TransitionOptions& o, const Transi
       g = resample(c.commands, o.intervals);
     }
   }
-  Guards guards{s.bar(), {}, false};
+  Guards guards{s.bar(), s.answers, false};
   TransitionResult t = optimise(v, o, setup, g, elapsed, guards);
   s.iterations += t.iterations;
   s.evaluations += t.evaluations;
+  if (t.status == TransitionStatus::kConverged) s.answers.push_back(internal::Problem(v, o, setup).pack(t.commands));
   if (t.status == TransitionStatus::kTimeLimit) {  // cut short: never another answer
     s.best = std::move(t);
     s.best.best_start = kind;
@@ -645,7 +648,10 @@ TransitionResult improve_transition(const model::Vehicle& v, const TransitionOpt
   const std::optional<TransitionSetup> setup = setup_or_error(v, o, r);
   if (!setup) return previous;
   Search s;
-  if (previous.status == TransitionStatus::kConverged) s.incumbent = previous.objective_value;
+  if (previous.status == TransitionStatus::kConverged) {
+    s.incumbent = previous.objective_value;
+    s.answers.push_back(internal::Problem(v, o, *setup).pack(previous.commands));
+  }
   for (const WarmStart& w : warm) {
     if (!may_start(o, elapsed, warm.size(), s)) break;
     const bool same = static_cast<int>(w.commands.elevon.size()) == o.intervals &&
