@@ -100,16 +100,18 @@ std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobLi
     if (!seeds) own[i] = finish(i, std::move(own[i]));
   });
   if (!seeds) return own;
-  // Seeding phases: each case re-solved from the answers that the phase
-  // before gave its siblings and neighbours anew (the first phase: all of
-  // them), until a phase changes no answer, so that a basin found by one
-  // case reaches every case it can improve.
+  // Seeding phases: each case re-solved from the converged answers that
+  // the phase before gave its siblings and neighbours anew (the first
+  // phase: all of them), until a phase gives none, so that a basin found by
+  // one case reaches every case it can improve.
+  using engine::TransitionStatus;
   std::vector<char> fresh(members.size(), 1);
   for (int phase = 0; phase < kSeedPhases && std::find(fresh.begin(), fresh.end(), 1) != fresh.end(); ++phase) {
     each([&](std::size_t i) { seeded[i] = seed_case(spec, jobs, vehicles, members[i], own[i], own, fresh); });
     for (std::size_t i = 0; i < members.size(); ++i) {
-      fresh[i] = seeded[i].result.objective_value != own[i].result.objective_value ||
-                 seeded[i].result.status != own[i].result.status;
+      const engine::TransitionResult &before = own[i].result, &after = seeded[i].result;
+      fresh[i] = after.status == TransitionStatus::kConverged &&
+                 (before.status != TransitionStatus::kConverged || after.objective_value != before.objective_value);
       own[i] = std::move(seeded[i]);
     }
   }
