@@ -27,9 +27,9 @@ outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const s
 /// Seed group g of `jobs`, in the order of its cases: every case by
 /// compute_case, then phases of seed_case from the converged answers the
 /// phase before changed (all in the first), until one changes none or
-/// after 8 (cases in
-/// parallel on the calling arena; the same results on any thread count),
-/// each with its sensitivities of its final answer where the spec asks.
+/// after 8 (cases in parallel on the calling arena; the same results on
+/// any thread count), each with its sensitivities of its final answer
+/// where the spec asks.
 std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobList& jobs,
                                                    const std::vector<model::Vehicle>& vehicles, std::size_t g);
 
