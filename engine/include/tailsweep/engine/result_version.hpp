@@ -9,6 +9,6 @@
 
 namespace tailsweep::engine {
 
-inline constexpr std::uint32_t kResultVersion = 1;
+inline constexpr std::uint32_t kResultVersion = 2;
 
 }  // namespace tailsweep::engine
