@@ -19,7 +19,8 @@
 #   TrimDecided.NoPointOfThePaperGridIsUndecided, or a seed group's phases:
 #   Seeding.TheGroupEndsAsAFixpointOfSeeding) whose code a shorter test
 #   of the stage runs (the paper transitions, TransitionSqp, the transition
-#   failure and gradient tests, Runner.FileIsCompleteWithProvenance), or
+#   failure and gradient tests, Runner.FileIsCompleteWithProvenance,
+#   Seeding.ASmallGroupEndsAsAFixpoint), or
 #   that assert wall-clock time (Transition.ATimeLimitStopsTheJobWithAStatus:
 #   under 1 s). The backward paper cases are left out too: one backward J1
 #   solve reaches the 120 s wall-time limit of a case under ASan, so their
@@ -45,7 +46,7 @@ asan_long='^engine\.Transition\.(ATimeLimit|HoverClimbTakesLonger|HalvingTheStep
 asan_long+='|^engine\.StaticFacts\.TopSpeed|^engine\.TrimDecided\.NoPointOfThePaperGrid|^engine\.Corridor\.IntervalEndsAgreeWithBisection'
 asan_long+='|^engine\.CorridorSensitivity\.EndsMatchCentralDifferences'
 asan_long+='|^jobs\.Runner\.(TransitionJobsGiveIdenticalDatasets|OneAndTwoThreadsWriteIdenticalDatasets)'
-asan_long+='|^jobs\.Seeding\.|^jobs\.PaperTransitions\.BackwardJ2|^jobs\.Examples/PaperTransitions\..*/paper_backward_'
+asan_long+='|^jobs\.Seeding\.TheGroup|^jobs\.PaperTransitions\.BackwardJ2|^jobs\.Examples/PaperTransitions\..*/paper_backward_'
 tsan_tests='^jobs\.(Journal|Runner)\.'
 
 stage() { echo "== sanitizers: $* ($(date -u +%H:%M:%S))"; }
