@@ -198,15 +198,13 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
       QpResult exact = solve_qp(H, g, C, b, lb - xv, ub - xv, kQpRoundOff);
       if (exact.status == QpResult::Status::kSolved) qp = std::move(exact);
     }
-    if (qp.status == QpResult::Status::kSolved) {
-      std::fill(multipliers.begin(), multipliers.end(), 0.0);
-      for (std::size_t k = 0; k < rows.size(); ++k) multipliers[rows[k]] = qp.z(static_cast<Eigen::Index>(k));
-    }
     if (qp.status != QpResult::Status::kSolved) {
       lambda *= 10;
       if (lambda > kLambdaMax) break;
       continue;
     }
+    std::fill(multipliers.begin(), multipliers.end(), 0.0);
+    for (std::size_t k = 0; k < rows.size(); ++k) multipliers[rows[k]] = qp.z(static_cast<Eigen::Index>(k));
     // l1 merit and its directional derivative along the QP step.
     if (qp.z.size() > 0) nu = std::max(nu, 2.0 * qp.z.maxCoeff());
     const double viol = violation(e);
