@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include <Eigen/Core>
@@ -21,6 +22,7 @@
 #include "tailsweep/model/autodiff.hpp"
 #include "tailsweep/model/dynamics.hpp"
 #include "tailsweep/model/propulsion.hpp"
+#include "tailsweep/model/rates_jacobian.hpp"
 #include "tailsweep/model/units.hpp"
 #include "nnls.hpp"
 
@@ -36,19 +38,19 @@ using model::kZ;
 /// Rates of the extended state: the body state, plus realised thrust and
 /// elevon in `lag` mode (NX = 8). `thrust_c`, `elevon_c`: what drives the
 /// actuators (lag) or acts directly (ideal, delay).
-template <int NX, class S>
-std::array<S, NX> extended_rates(const model::Vehicle& v, const std::array<S, NX>& x, const S& elevon_c,
-                                 const S& thrust_c) {
-  model::State<S> body;
+template <int NX>
+std::array<double, NX> extended_rates(const model::Vehicle& v, const std::array<double, NX>& x, double elevon_c,
+                                      double thrust_c) {
+  model::State<double> body;
   for (int i = 0; i < model::kStateSize; ++i) body[i] = x[i];
-  std::array<S, NX> d;
-  model::State<S> r;
+  std::array<double, NX> d;
+  model::State<double> r;
   if constexpr (NX == 8) {
     // The command is clipped to the current limit before the lag (eq. 4.3).
-    const S limit = model::thrust_limit(v, S(-x[kW]));
+    const double limit = model::thrust_limit(v, -x[kW]);
     r = model::state_rates(v, body, x[6], x[7], limit);
-    const S held = model::acting_thrust(thrust_c, limit);
-    const model::Actuators<S> lag = model::lag_rates(v, model::Actuators<S>{x[6], x[7]}, {held, elevon_c});
+    const model::Actuators<double> lag =
+        model::lag_rates(v, model::Actuators<double>{x[6], x[7]}, {model::acting_thrust(thrust_c, limit), elevon_c});
     d[6] = lag.thrust;
     d[7] = lag.elevon;
   } else {
@@ -56,6 +58,56 @@ std::array<S, NX> extended_rates(const model::Vehicle& v, const std::array<S, NX
   }
   for (int i = 0; i < model::kStateSize; ++i) d[i] = r[i];
   return d;
+}
+
+/// The same for AD scalars D (model::Dual): the rates' derivatives by hand
+/// (rates_jacobian.hpp) at the values, chained onto the inputs'
+/// derivatives. Forward-mode AD through the model gives the same numbers at
+/// about twice the cost (docs/solvers.md, "The model's derivatives by hand").
+template <int NX, class D>
+  requires(!std::is_arithmetic_v<D>)
+std::array<D, NX> extended_rates(const model::Vehicle& v, const std::array<D, NX>& x, const D& elevon_c,
+                                 const D& thrust_c) {
+  model::State<double> body;
+  for (int i = 0; i < model::kStateSize; ++i) body[i] = x[i].value();
+  const model::Dual<1> ld = model::thrust_limit(v, model::Dual<1>(-model::Dual<1>(body[kW], 1, 0)));
+  const double limit = ld.value(), dlimit_dw = ld.derivatives()[0];
+  // The realised thrust and elevon: the lag states, or the commands.
+  const D& thrust = NX == 8 ? x[6] : thrust_c;
+  const D& elevon = NX == 8 ? x[7] : elevon_c;
+  const model::RatesJacobian r = model::state_rates_jacobian(v, body, thrust.value(), elevon.value(), limit, dlimit_dw);
+  const auto& du = x[kU].derivatives();
+  const auto& dw = x[kW].derivatives();
+  const auto& dq = x[kQ].derivatives();
+  const auto& dth = x[kTheta].derivatives();
+  std::array<D, NX> out;
+  for (int i = 0; i < 3; ++i) {  // u, w, q: every input
+    const auto& j = r.d.row(i);
+    out[i] = D(r.rates[i], j(model::kRatesU) * du + j(model::kRatesW) * dw + j(model::kRatesQ) * dq +
+                               j(model::kRatesTheta) * dth + j(model::kRatesThrust) * thrust.derivatives() +
+                               j(model::kRatesElevon) * elevon.derivatives());
+  }
+  for (const int i : {int(model::kX), int(kZ)}) {  // the kinematics: u, w and theta only
+    const auto& j = r.d.row(i);
+    out[i] = D(r.rates[i], j(model::kRatesU) * du + j(model::kRatesW) * dw + j(model::kRatesTheta) * dth);
+  }
+  out[kTheta] = x[kQ];
+  if constexpr (NX == 8) {
+    // The command clipped to the current limit before the lag (eq. 4.3).
+    double held = thrust_c.value(), held_by_command = 1.0, held_by_w = 0.0;
+    if (held <= 0.0) {
+      held = held_by_command = 0.0;
+    } else if (held >= limit) {
+      held = limit;
+      held_by_command = 0.0;
+      held_by_w = dlimit_dw;
+    }
+    const model::Actuators<double> lag =
+        model::lag_rates(v, model::Actuators<double>{thrust.value(), elevon.value()}, {held, elevon_c.value()});
+    out[6] = D(lag.thrust, v.w_T * (held_by_command * thrust_c.derivatives() + held_by_w * dw - thrust.derivatives()));
+    out[7] = D(lag.elevon, v.w_de * (elevon_c.derivatives() - elevon.derivatives()));
+  }
+  return out;
 }
 
 /// One RK4 step of the schedule: its size (s), how the size moves with t_f,

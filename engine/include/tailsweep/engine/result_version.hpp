@@ -9,6 +9,6 @@
 
 namespace tailsweep::engine {
 
-inline constexpr std::uint32_t kResultVersion = 2;
+inline constexpr std::uint32_t kResultVersion = 3;
 
 }  // namespace tailsweep::engine
