@@ -113,6 +113,7 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
     zu += step_d * dzu;
     out.iterations = it + 1;
   }
+  out.normal = llt;
   out.d = d;
   out.z = z;
   out.z_lo = zl;

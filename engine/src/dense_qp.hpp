@@ -7,6 +7,7 @@
 // prefix of the variables cost less: row_gram.hpp).
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 namespace tailsweep::engine::internal {
@@ -19,6 +20,9 @@ struct QpResult {
   Eigen::VectorXd z_lo;   ///< multipliers of d >= lo (>= 0)
   Eigen::VectorXd z_hi;   ///< multipliers of d <= hi (>= 0)
   int iterations = 0;
+  /// The Cholesky factor of the last iteration's normal equations (the
+  /// Hessian plus the barrier terms of rows and bounds, dense_qp.cpp).
+  Eigen::LLT<Eigen::MatrixXd> normal;
 };
 
 /// Solves the QP above. `lo <= hi` element-wise (finite). Stops when the

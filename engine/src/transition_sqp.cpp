@@ -4,7 +4,8 @@
 // solved by the interior-point QP of dense_qp.hpp (variables in time order,
 // time_order, so that its rows are prefix-sparse); then a backtracking line
 // search on the l1 merit f + nu sum max(0, c_i) (nu above the QP's largest
-// multiplier), trial points simulated without sensitivities. lambda falls
+// multiplier), trial points simulated without sensitivities, a failed full
+// step corrected once by the geodesic acceleration. lambda falls
 // after a full step and rises after a short or failed one. M: the exact
 // second-order terms, in the slow tail (below).
 #include "transition_sqp.hpp"
@@ -113,6 +114,20 @@ double basin_distance(const std::vector<double>& a, const std::vector<double>& b
   return d;
 }
 
+// geodesic_correction (transition_sqp.hpp).
+Eigen::VectorXd geodesic_correction(const QpResult& qp, const Eigen::MatrixXd& Jq, const std::vector<double>& r0,
+                                    const std::vector<double>& r1) {
+  if (qp.normal.info() != Eigen::Success) return {};
+  const Eigen::Index nr = static_cast<Eigen::Index>(r0.size());
+  const Eigen::VectorXd rvv =
+      2.0 * (Eigen::Map<const Eigen::VectorXd>(r1.data(), nr) - Eigen::Map<const Eigen::VectorXd>(r0.data(), nr) -
+             Jq * qp.d);
+  const Eigen::VectorXd a = qp.normal.solve(-2.0 * (Jq.transpose() * rvv));
+  if (!(2.0 * a.norm() <= kGeodesicRatio * qp.d.norm())) return {};
+  return qp.d + 0.5 * a;
+}
+
+
 SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_evaluations, double time_left_s,
                            double bar, const std::vector<std::vector<double>>& known, bool curvature) {
   const auto start = std::chrono::steady_clock::now();
@@ -211,16 +226,30 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     const double merit = e.cost + nu * viol;
     const double slope = g.dot(qp.d) - nu * viol;
     if (!(slope < 0)) break;  // no descent left at this curvature: the iterate has stalled
+    // Backtracking along the step; a full step that fails is corrected
+    // once for the residuals' curvature along it (geodesic_correction), and
+    // the corrected step is tried in full before the halving goes on.
+    Eigen::VectorXd step = qp.d;
+    double step_slope = slope;
     double alpha = 1.0;
     bool accepted = false;
     std::vector<double> xt(nv);
     for (int k = 0; k < kBacktracks && out.evaluations < max_evaluations; ++k, alpha *= 0.5) {
-      for (int c = 0; c < nv; ++c) xt[order[c]] = std::clamp(x[order[c]] + alpha * qp.d(c), lbv[order[c]], ubv[order[c]]);
-      evaluate(p, xt, false, trial);
+      for (int c = 0; c < nv; ++c) xt[order[c]] = std::clamp(x[order[c]] + alpha * step(c), lbv[order[c]], ubv[order[c]]);
+      evaluate(p, xt, false, trial, k == 0);
       ++out.evaluations;
-      if (trial.finite && trial.cost + nu * violation(trial) <= merit + kArmijo * alpha * slope) {
+      if (trial.finite && trial.cost + nu * violation(trial) <= merit + kArmijo * alpha * step_slope) {
         accepted = true;
         break;
+      }
+      if (k == 0 && trial.finite) {
+        const Eigen::VectorXd corrected = geodesic_correction(qp, Jq, e.residuals, trial.residuals);
+        const double corrected_slope = g.dot(corrected) - nu * viol;
+        if (corrected.size() > 0 && corrected_slope < 0) {
+          step = corrected;
+          step_slope = corrected_slope;
+          alpha = 2.0;  // the corrected step next, in full
+        }
       }
     }
     if (!accepted) {

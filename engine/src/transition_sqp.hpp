@@ -3,13 +3,17 @@
 // least-squares cost (in the slow tail with the exact second-order terms
 // for a while) plus a Levenberg-Marquardt term, one dense QP per
 // iteration over the linearised path constraints and the bounds, an l1
-// merit function with a backtracking line search, stopped on first-order
-// optimality and feasibility.
+// merit function with a backtracking line search (a failed full step
+// corrected once for the residuals' curvature along it: geodesic
+// acceleration), stopped on first-order optimality and feasibility.
 #pragma once
 
 #include <limits>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "dense_qp.hpp"
 #include "transition_problem.hpp"
 
 namespace tailsweep::engine::internal {
@@ -38,6 +42,22 @@ inline constexpr double kMustGain = 1e-3;
 /// coarse answers of the starts of one basin by 1e-10 to 3e-5.
 inline constexpr double kSameBasin = 1e-3;
 double basin_distance(const std::vector<double>& a, const std::vector<double>& b);
+
+/// The geodesic acceleration of Levenberg-Marquardt (Transtrum and Sethna,
+/// arXiv:1201.5885) for a QP step v = qp.d (in the QP's variable order,
+/// `Jq` the residuals' Jacobian in that order) whose full step failed: the
+/// residuals' second directional derivative along it,
+/// r_vv = 2 (r(x + v) - r(x) - J v) from r0 = r(x) and r1 = r(x + v)
+/// (exact for residuals quadratic along v; the trial point is simulated
+/// anyway), gives the acceleration a = -N^-1 2 J^T r_vv, where N is the
+/// QP's last normal matrix (qp.normal: the Hessian model plus the barrier
+/// terms, which keep the active rows and bounds where the QP put them, to
+/// first order). Returns v + a / 2, or an empty vector where
+/// |a| > kGeodesicRatio |v| / 2 (the second-order model is then not to be
+/// trusted) or the factor failed.
+inline constexpr double kGeodesicRatio = 0.75;
+Eigen::VectorXd geodesic_correction(const QpResult& qp, const Eigen::MatrixXd& Jq, const std::vector<double>& r0,
+                                    const std::vector<double>& r1);
 
 /// Runs from x (within the bounds) until optimality_measure <= the
 /// problem's optimality_tolerance with every path constraint held, or the

@@ -5,7 +5,8 @@
 // asked), and the solver reaches a first-order stationary point of forward
 // J1 from hover that a restart does not improve, and it prunes a start that
 // cannot come near a better start's objective or that reaches the basin of
-// a known answer.
+// a known answer; its geodesic correction of a failed step is the
+// acceleration of the residuals' exact second directional derivative.
 #include "../../engine/src/transition_sqp.hpp"
 
 #include <cmath>
@@ -234,6 +235,71 @@ TEST_F(TransitionSqpFromHover, StopsInTheBasinOfAKnownAnswer) {
   const internal::SqpResult apart = internal::gauss_newton_sqp(p, guess, 3000, 60.0, inf, {elsewhere});
   EXPECT_FALSE(apart.joined);
   EXPECT_EQ(apart.x, free.x);
+}
+
+/// Residuals quadratic in x: r_i = c_i + J_i x + x^T Q_i x / 2.
+struct Quadratic {
+  Eigen::VectorXd c;
+  Eigen::MatrixXd J;
+  std::vector<Eigen::MatrixXd> Q;
+  std::vector<double> at(const Eigen::VectorXd& x) const {
+    std::vector<double> r(static_cast<std::size_t>(c.size()));
+    for (Eigen::Index i = 0; i < c.size(); ++i) r[i] = c(i) + J.row(i).dot(x) + 0.5 * x.dot(Q[i] * x);
+    return r;
+  }
+};
+
+Quadratic random_quadratic(int residuals, int variables, double curvature, std::mt19937& rng) {
+  std::normal_distribution<double> N(0, 1);
+  Quadratic q{Eigen::VectorXd(residuals), Eigen::MatrixXd(residuals, variables), {}};
+  for (int i = 0; i < residuals; ++i) {
+    q.c(i) = N(rng);
+    for (int j = 0; j < variables; ++j) q.J(i, j) = N(rng);
+    Eigen::MatrixXd B(variables, variables);
+    for (int a = 0; a < variables; ++a)
+      for (int b = 0; b < variables; ++b) B(a, b) = N(rng);
+    q.Q.push_back(curvature * (B + B.transpose()));
+  }
+  return q;
+}
+
+TEST(TransitionSqp, GeodesicCorrectionIsTheAccelerationOfTheResidualsCurvature) {
+  std::mt19937 rng(3);
+  constexpr int kResiduals = 12, kVariables = 5;
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(kVariables, -1e3), hi = -lo;
+  const Eigen::MatrixXd none(0, kVariables);
+  int corrections = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Quadratic q = random_quadratic(kResiduals, kVariables, 0.02, rng);
+    // The Gauss-Newton QP at x = 0 without rows, its bounds far away.
+    const Eigen::MatrixXd H = 2.0 * q.J.transpose() * q.J + 1e-6 * Eigen::MatrixXd::Identity(kVariables, kVariables);
+    const Eigen::VectorXd g = 2.0 * q.J.transpose() * q.c;
+    const internal::QpResult qp = internal::solve_qp(H, g, none, Eigen::VectorXd(0), lo, hi);
+    ASSERT_EQ(qp.status, internal::QpResult::Status::kSolved);
+    const Eigen::VectorXd& v = qp.d;
+    const Eigen::VectorXd corrected =
+        internal::geodesic_correction(qp, q.J, q.at(Eigen::VectorXd::Zero(kVariables)), q.at(v));
+    // Expected: a = -H^-1 2 J^T r_vv with r_vv,i = v^T Q_i v exactly (the
+    // far bounds add barrier terms of about 1e-13 to H).
+    Eigen::VectorXd rvv(kResiduals);
+    for (int i = 0; i < kResiduals; ++i) rvv(i) = v.dot(q.Q[i] * v);
+    const Eigen::VectorXd a = -H.ldlt().solve(2.0 * q.J.transpose() * rvv);
+    if (2.0 * a.norm() > internal::kGeodesicRatio * v.norm()) {
+      EXPECT_EQ(corrected.size(), 0) << "trial " << trial;
+      continue;
+    }
+    ASSERT_EQ(corrected.size(), kVariables) << "trial " << trial;
+    EXPECT_LT((corrected - (v + 0.5 * a)).norm(), 1e-8 * (1.0 + a.norm())) << "trial " << trial;
+    ++corrections;
+  }
+  EXPECT_GE(corrections, 10);  // mild curvature: most corrections are taken
+  // Strong curvature: the acceleration outweighs the step and is refused.
+  const Quadratic bent = random_quadratic(kResiduals, kVariables, 50.0, rng);
+  const Eigen::MatrixXd H = 2.0 * bent.J.transpose() * bent.J;
+  const internal::QpResult qp =
+      internal::solve_qp(H, 2.0 * bent.J.transpose() * bent.c, none, Eigen::VectorXd(0), lo, hi);
+  EXPECT_EQ(internal::geodesic_correction(qp, bent.J, bent.at(Eigen::VectorXd::Zero(kVariables)), bent.at(qp.d)).size(),
+            0);
 }
 
 }  // namespace
