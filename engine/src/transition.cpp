@@ -582,32 +582,43 @@ void polish(const model::Vehicle& v, const TransitionOptions& o, const Transitio
   }
 }
 
-/// The target and start trims, or the error result when they fail.
-std::optional<TransitionSetup> setup_or_error(const model::Vehicle& v, const TransitionOptions& o,
-                                              TransitionResult& r) {
-  if (const std::string e = o.validate(); !e.empty()) {
-    r.status = TransitionStatus::kError;
-    r.message = e;
-    return std::nullopt;
-  }
+}  // namespace
+
+std::optional<TransitionSetup> checked_setup(const model::Vehicle& v, const TransitionOptions& o, std::string& error) {
+  error = o.validate();
+  if (!error.empty()) return std::nullopt;
   try {
-    return transition_setup(v, o);  // target and start trims, once for every start
+    return transition_setup(v, o);
   } catch (const std::exception& e) {
-    r.status = TransitionStatus::kError;
-    r.message = e.what();
+    error = e.what();
     return std::nullopt;
   }
 }
 
-}  // namespace
-
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const Commands* warm_start) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  const std::optional<TransitionSetup> setup = checked_setup(v, o, error);
+  if (!setup) {
+    TransitionResult r;
+    r.status = TransitionStatus::kError;
+    r.message = error;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  }
+  TransitionResult r = solve_transition(v, o, *setup, warm_start);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
+                                  const Commands* warm_start) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   TransitionResult r;
-  const std::optional<TransitionSetup> setup = setup_or_error(v, o, r);
-  if (!setup) {
-    r.wall_s = elapsed();
+  if (std::string e = o.validate(); !e.empty()) {
+    r.status = TransitionStatus::kError;
+    r.message = std::move(e);
     return r;
   }
   // The starts, in order: the warm start, then the default guess, the
@@ -615,8 +626,8 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
   std::vector<std::pair<StartKind, Commands>> starts;
   if (warm_start) starts.emplace_back(StartKind::kWarm, *warm_start);
   for (int k = 0; k < o.starts; ++k) {
-    if (k == 0) starts.emplace_back(StartKind::kDefault, setup->guess);
-    else if (k == 1) starts.emplace_back(StartKind::kPitchPulse, pitch_pulse_guess(v, o, *setup));
+    if (k == 0) starts.emplace_back(StartKind::kDefault, setup.guess);
+    else if (k == 1) starts.emplace_back(StartKind::kPitchPulse, pitch_pulse_guess(v, o, setup));
     else starts.emplace_back(StartKind::kRandom, random_guess(v, o, k));
   }
   // Coarse first solve of every guess but a warm start: the same step size
@@ -625,10 +636,10 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
   Search s;
   for (const auto& [kind, guess] : starts) {
     if (!may_start(o, elapsed, starts.size(), s)) break;
-    try_start(v, o, *setup, kind, guess, kind == StartKind::kWarm ? 0 : coarse, elapsed, s);
+    try_start(v, o, setup, kind, guess, kind == StartKind::kWarm ? 0 : coarse, elapsed, s);
   }
-  escalate(v, o, *setup, elapsed, s);
-  polish(v, o, *setup, elapsed, s);
+  escalate(v, o, setup, elapsed, s);
+  polish(v, o, setup, elapsed, s);
   r = std::move(s.best);
   r.starts_tried = s.tried;
   r.iterations = s.iterations;
@@ -639,28 +650,37 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
 
 TransitionResult improve_transition(const model::Vehicle& v, const TransitionOptions& o, TransitionResult previous,
                                     std::span<const WarmStart> warm) {
+  if (warm.empty() || previous.status == TransitionStatus::kTimeLimit || previous.status == TransitionStatus::kError)
+    return previous;
+  std::string error;
+  const std::optional<TransitionSetup> setup = checked_setup(v, o, error);
+  if (!setup) return previous;
+  return improve_transition(v, o, *setup, std::move(previous), warm);
+}
+
+TransitionResult improve_transition(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
+                                    TransitionResult previous, std::span<const WarmStart> warm) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   // An answer cut short or failed is kept as it is: no solve builds on it.
-  if (warm.empty() || previous.status == TransitionStatus::kTimeLimit || previous.status == TransitionStatus::kError)
+  if (warm.empty() || previous.status == TransitionStatus::kTimeLimit || previous.status == TransitionStatus::kError ||
+      !o.validate().empty())
     return previous;
   TransitionResult r;
-  const std::optional<TransitionSetup> setup = setup_or_error(v, o, r);
-  if (!setup) return previous;
   Search s;
   if (previous.status == TransitionStatus::kConverged) {
     s.incumbent = previous.objective_value;
-    s.answers.push_back(internal::Problem(v, o, *setup).pack(previous.commands));
+    s.answers.push_back(internal::Problem(v, o, setup).pack(previous.commands));
   }
   for (const WarmStart& w : warm) {
     if (!may_start(o, elapsed, warm.size(), s)) break;
     const bool same = static_cast<int>(w.commands.elevon.size()) == o.intervals &&
                       static_cast<int>(w.commands.thrust.size()) == o.intervals;
-    try_start(v, o, *setup, w.kind, same ? w.commands : resample(w.commands, o.intervals), 0, elapsed, s);
+    try_start(v, o, setup, w.kind, same ? w.commands : resample(w.commands, o.intervals), 0, elapsed, s);
   }
-  escalate(v, o, *setup, elapsed, s);
+  escalate(v, o, setup, elapsed, s);
   // Polishing a re-solve that does not beat the case's answer is wasted.
-  if (s.have && better(s.best, previous)) polish(v, o, *setup, elapsed, s);
+  if (s.have && better(s.best, previous)) polish(v, o, setup, elapsed, s);
   const int tried = previous.starts_tried + s.tried;
   const int iterations = previous.iterations + s.iterations, evaluations = previous.evaluations + s.evaluations;
   const double wall = previous.wall_s + elapsed();

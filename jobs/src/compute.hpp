@@ -3,7 +3,10 @@
 // throws becomes an error result, never an exception.
 #pragma once
 
+#include <optional>
 #include <vector>
+
+#include "tailsweep/engine/transition.hpp"
 
 #include "tailsweep/jobs/job_list.hpp"
 #include "tailsweep/jobs/journal.hpp"
@@ -12,17 +15,20 @@
 namespace tailsweep::jobs::internal {
 
 /// Case c of `jobs` from its own starts (no sensitivities); `vehicles[d]`
-/// is design d's vehicle.
+/// is design d's vehicle. `setup`, if given, receives the case's set-up
+/// (none where it fails: the result says why), for its seeded re-solves.
 outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
-                                     std::size_t c);
+                                     std::size_t c, std::optional<engine::TransitionSetup>* setup = nullptr);
 
 /// Case c, computed so far as `own`, re-solved from the converged answers
 /// of its siblings and neighbours in `group` (by position in
 /// jobs.groups()[jobs.group_of(c)]) that `fresh` marks (same positions);
-/// `own` itself where none is.
+/// `own` itself where none is. `setup`: the case's set-up from
+/// compute_case (computed again where null).
 outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                   std::size_t c, outputs::TransitionCase own,
-                                  const std::vector<outputs::TransitionCase>& group, const std::vector<char>& fresh);
+                                  const std::vector<outputs::TransitionCase>& group, const std::vector<char>& fresh,
+                                  const engine::TransitionSetup* setup = nullptr);
 
 /// Seed group g of `jobs`, in the order of its cases: every case by
 /// compute_case, then phases of seed_case from the converged answers the

@@ -195,10 +195,20 @@ struct TransitionSetup {
 };
 TransitionSetup transition_setup(const model::Vehicle& v, const TransitionOptions& o);
 
+/// transition_setup(v, o) for valid options, or std::nullopt with `error`
+/// saying why (an invalid option, or no target trim): what solve_transition
+/// reports as an error result.
+std::optional<TransitionSetup> checked_setup(const model::Vehicle& v, const TransitionOptions& o, std::string& error);
+
 /// Solves one transition from the multi-start guesses (options.starts);
 /// `warm_start` (same interval count) is tried first, without a coarse
 /// first solve. Never throws for an expected failure: the status says.
 TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o,
+                                  const Commands* warm_start = nullptr);
+/// The same with the case's set-up given (checked_setup(v, o)): a caller
+/// that solves one case several times (seeded re-solves) computes its
+/// trims once.
+TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
                                   const Commands* warm_start = nullptr);
 
 /// A warm start of a seeded re-solve: another case's answer and its kind
@@ -218,5 +228,8 @@ struct WarmStart {
 /// is returned as it is.
 TransitionResult improve_transition(const model::Vehicle& v, const TransitionOptions& o, TransitionResult previous,
                                     std::span<const WarmStart> warm);
+/// The same with the case's set-up given (checked_setup(v, o)).
+TransitionResult improve_transition(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
+                                    TransitionResult previous, std::span<const WarmStart> warm);
 
 }  // namespace tailsweep::engine
