@@ -32,9 +32,10 @@ Sample sample(const model::Vehicle& v, double airspeed, double alpha, double s) 
   using Ad = model::Dual<2>;
   const Ad a(alpha, 2, 0);
   const Ad t(s, 2, 1);
-  // The residual is affine in the elevon: two evaluations give it exactly.
-  const std::array<Ad, 3> r0 = trim_residual_t(v, airspeed, 0.0, a, Ad(0.0), t);
-  const std::array<Ad, 3> r1 = trim_residual_t(v, airspeed, 0.0, a, Ad(1.0), t);
+  // The residual is affine in the elevon: two evaluations in one flow give it exactly.
+  const TrimFlow<Ad> flow = trim_flow(v, airspeed, a, t);
+  const std::array<Ad, 3> r0 = trim_residual_at(v, flow, 0.0, Ad(0.0));
+  const std::array<Ad, 3> r1 = trim_residual_at(v, flow, 0.0, Ad(1.0));
   Sample out;
   out.s = s;
   const Ad dm = r1[2] - r0[2];

@@ -11,22 +11,44 @@
 
 namespace tailsweep::engine::internal {
 
-/// R = [m u_dot, m w_dot, Iyy q_dot] (N, N, N m) at q = 0 for airspeed V
-/// (m/s), pitch (rad), alpha_out (rad), elevon (rad) and throttle s in [0, 1]
-/// of the thrust limit at axial inflow V cos(alpha_out) (docs/model.md 5).
-/// The airspeed is a double or the scalar S (derivatives in V), the
-/// vehicle's parameters doubles or S (derivatives in the parameters).
+/// What the trim residual needs besides the pitch and the elevon: the
+/// acting thrust (N) and the flow (aero_flow).
+template <class S>
+struct TrimFlow {
+  S thrust;
+  model::AeroFlow<S> aero;
+};
+
+/// The flow at q = 0 for airspeed V (m/s), alpha_out (rad) and throttle s
+/// in [0, 1] of the thrust limit at axial inflow V cos(alpha_out).
 template <class S, class A, class P>
-std::array<S, 3> trim_residual_t(const model::BasicVehicle<P>& v, const A& airspeed, double pitch,
-                                 const S& alpha, const S& elevon, const S& throttle) {
+TrimFlow<S> trim_flow(const model::BasicVehicle<P>& v, const A& airspeed, const S& alpha, const S& throttle) {
   using std::cos;
   using std::sin;
   const S u = S(airspeed * sin(alpha));
   const S w = S(-airspeed * cos(alpha));
   const S thrust = throttle * model::thrust_limit(v, S(-w));
-  const model::AeroLoads<S> a = model::aero_loads(v, u, w, S(0.0), thrust, elevon);
+  return {thrust, model::aero_flow(v, u, w, thrust)};
+}
+
+/// R = [m u_dot, m w_dot, Iyy q_dot] (N, N, N m) at q = 0 in the flow `f`
+/// (trim_flow) for pitch (rad) and elevon (rad) (docs/model.md 5).
+template <class S, class P>
+std::array<S, 3> trim_residual_at(const model::BasicVehicle<P>& v, const TrimFlow<S>& f, double pitch,
+                                  const S& elevon) {
+  const model::AeroLoads<S> a = model::aero_loads(v, f.aero, S(0.0), elevon);
   const P weight = v.m * model::kGravity;
-  return {a.X_a - weight * std::sin(pitch), a.Z_a - thrust + weight * std::cos(pitch), a.M_a};
+  return {a.X_a - weight * std::sin(pitch), a.Z_a - f.thrust + weight * std::cos(pitch), a.M_a};
+}
+
+/// R for airspeed V (m/s), pitch (rad), alpha_out (rad), elevon (rad) and
+/// throttle s in [0, 1] of the thrust limit at axial inflow V cos(alpha_out).
+/// The airspeed is a double or the scalar S (derivatives in V), the
+/// vehicle's parameters doubles or S (derivatives in the parameters).
+template <class S, class A, class P>
+std::array<S, 3> trim_residual_t(const model::BasicVehicle<P>& v, const A& airspeed, double pitch,
+                                 const S& alpha, const S& elevon, const S& throttle) {
+  return trim_residual_at(v, trim_flow(v, airspeed, alpha, throttle), pitch, elevon);
 }
 
 }  // namespace tailsweep::engine::internal

@@ -4,6 +4,7 @@
 // section 1; the aerodynamic frame has chord axis x_a = -z_b, normal z_a = x_b.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -76,15 +77,33 @@ struct AeroLoads {
   RegionFlow<S> in;   ///< flow in the slipstream
 };
 
-/// Loads for body velocities u, w (m/s), pitch rate q (rad/s), acting total
-/// thrust `thrust` (N, both propellers, >= 0) and elevon `de` (rad).
+/// One wing region's terms that depend on the flow alone: its loads but
+/// for the elevon and pitch-rate terms.
+template <class S>
+struct RegionTerms {
+  S qbar_area;  ///< dynamic pressure times the region's area, N
+  S sa, ca;     ///< sine and cosine of the region's angle of attack
+  S cl_clean;   ///< lift coefficient without the elevon term
+  S cd;         ///< drag coefficient
+};
+
+/// The flow of both regions (out, in) and their terms.
+template <class S>
+struct AeroFlow {
+  RegionFlow<S> out, in;
+  std::array<RegionTerms<S>, 2> terms;  ///< outside, then in the slipstream
+};
+
+/// The flow for body velocities u, w (m/s) and acting total thrust
+/// `thrust` (N, both propellers, >= 0): what the loads need besides the
+/// pitch rate and the elevon (a caller that varies only those computes it
+/// once).
 template <class S, class P>
-AeroLoads<S> aero_loads(const BasicVehicle<P>& v, const S& u, const S& w, const S& q, const S& thrust,
-                        const S& de) {
+AeroFlow<S> aero_flow(const BasicVehicle<P>& v, const S& u, const S& w, const S& thrust) {
   using internal::angle_of;
   using internal::safe_sqrt;
 
-  AeroLoads<S> r;
+  AeroFlow<S> r;
   const S u_a = -w;  // chord-axis velocity (eq. 2.1)
   const S w_a = u;
 
@@ -100,32 +119,58 @@ AeroLoads<S> aero_loads(const BasicVehicle<P>& v, const S& u, const S& w, const 
   r.in.speed = safe_sqrt(r.in.speed_sq);
   r.in.alpha = angle_of(u_in, w_a);
 
-  r.X_a = S(0.0);
-  r.Z_a = S(0.0);
-  r.M_a = S(0.0);
-  r.M_q = S(0.0);
   const P area[2] = {(1.0 - v.f_in) * v.S, v.f_in * v.S};
   const RegionFlow<S>* flow[2] = {&r.out, &r.in};
   const S* chord_speed[2] = {&u_a, &u_in};
   for (int k = 0; k < 2; ++k) {
     const RegionFlow<S>& f = *flow[k];
-    const S qbar_area = (0.5 * v.rho * area[k]) * f.speed_sq;
+    RegionTerms<S>& t = r.terms[k];
+    t.qbar_area = (0.5 * v.rho * area[k]) * f.speed_sq;
     const S sigma = stall_blend(v, f.alpha);
     // sin and cos of alpha = atan2(w_a, u) from the velocity itself (no
     // flow: alpha = 0).
     const bool flow_k = internal::value(f.speed) > 0.0;
-    const S sa = flow_k ? S(w_a / f.speed) : S(0.0);
-    const S ca = flow_k ? S(*chord_speed[k] / f.speed) : S(1.0);
-    const S lift = qbar_area * (lift_coefficient_clean(v, f.alpha, sigma, sa, ca) + v.CLde * de);
-    const S drag = qbar_area * drag_coefficient(v, f.alpha, sigma, sa);
-    const S f_xa = lift * sa - drag * ca;   // eq. 3.5
-    const S f_za = -lift * ca - drag * sa;
-    r.X_a += f_za;
-    r.Z_a -= f_xa;
-    r.M_a += qbar_area * v.c * (v.Cm0 + v.Cma * sa + v.Cmde * de);
-    r.M_q += (0.25 * v.rho * area[k] * v.c * v.c * v.Cmq) * f.speed * q;
+    t.sa = flow_k ? S(w_a / f.speed) : S(0.0);
+    t.ca = flow_k ? S(*chord_speed[k] / f.speed) : S(1.0);
+    t.cl_clean = lift_coefficient_clean(v, f.alpha, sigma, t.sa, t.ca);
+    t.cd = drag_coefficient(v, f.alpha, sigma, t.sa);
   }
   return r;
+}
+
+/// Loads for the flow `f` (aero_flow), pitch rate q (rad/s) and elevon
+/// `de` (rad).
+template <class S, class P>
+AeroLoads<S> aero_loads(const BasicVehicle<P>& v, const AeroFlow<S>& f, const S& q, const S& de) {
+  AeroLoads<S> r;
+  r.out = f.out;
+  r.in = f.in;
+  r.X_a = S(0.0);
+  r.Z_a = S(0.0);
+  r.M_a = S(0.0);
+  r.M_q = S(0.0);
+  const P area[2] = {(1.0 - v.f_in) * v.S, v.f_in * v.S};
+  const RegionFlow<S>* flow[2] = {&f.out, &f.in};
+  for (int k = 0; k < 2; ++k) {
+    const RegionTerms<S>& t = f.terms[k];
+    const S lift = t.qbar_area * (t.cl_clean + v.CLde * de);
+    const S drag = t.qbar_area * t.cd;
+    const S f_xa = lift * t.sa - drag * t.ca;   // eq. 3.5
+    const S f_za = -lift * t.ca - drag * t.sa;
+    r.X_a += f_za;
+    r.Z_a -= f_xa;
+    r.M_a += t.qbar_area * v.c * (v.Cm0 + v.Cma * t.sa + v.Cmde * de);
+    r.M_q += (0.25 * v.rho * area[k] * v.c * v.c * v.Cmq) * flow[k]->speed * q;
+  }
+  return r;
+}
+
+/// Loads for body velocities u, w (m/s), pitch rate q (rad/s), acting total
+/// thrust `thrust` (N, both propellers, >= 0) and elevon `de` (rad).
+template <class S, class P>
+AeroLoads<S> aero_loads(const BasicVehicle<P>& v, const S& u, const S& w, const S& q, const S& thrust,
+                        const S& de) {
+  return aero_loads(v, aero_flow(v, u, w, thrust), q, de);
 }
 
 }  // namespace tailsweep::model
