@@ -28,12 +28,23 @@ struct Sample {
   double elevon = 0, elevon_a = 0, elevon_s = 0;
 };
 
-Sample sample(const model::Vehicle& v, double airspeed, double alpha, double s) {
-  using Ad = model::Dual<2>;
-  const Ad a(alpha, 2, 0);
+using Ad = model::Dual<2>;  ///< derivatives in (alpha_out, s)
+
+/// What the samples at one alpha_out share: the thrust limit and the flow
+/// outside the slipstream.
+struct AtAlpha {
+  double alpha;
+  TrimAlpha<Ad> flow;
+};
+
+AtAlpha at_alpha(const model::Vehicle& v, double airspeed, double alpha) {
+  return {alpha, trim_alpha(v, airspeed, Ad(alpha, 2, 0))};
+}
+
+Sample sample(const model::Vehicle& v, const AtAlpha& at, double s) {
   const Ad t(s, 2, 1);
   // The residual is affine in the elevon: two evaluations in one flow give it exactly.
-  const TrimFlow<Ad> flow = trim_flow(v, airspeed, a, t);
+  const TrimFlow<Ad> flow = trim_flow(v, at.flow, t);
   const std::array<Ad, 3> r0 = trim_residual_at(v, flow, 0.0, Ad(0.0));
   const std::array<Ad, 3> r1 = trim_residual_at(v, flow, 0.0, Ad(1.0));
   Sample out;
@@ -91,12 +102,12 @@ void add_root(Node& node, const Sample& x) {
 }
 
 /// The root of E in [lo, hi] (E of opposite signs at the ends): safeguarded Newton.
-Sample root_in(const model::Vehicle& v, double V, double alpha, Sample lo, Sample hi) {
+Sample root_in(const model::Vehicle& v, const AtAlpha& at, Sample lo, Sample hi) {
   const double tolerance = 1e-12 * v.m * model::kGravity;
   Sample x = lo;
   double s = lo.s - lo.E * (hi.s - lo.s) / (hi.E - lo.E);
   for (int it = 0; it < 60; ++it) {
-    x = sample(v, V, alpha, s);
+    x = sample(v, at, s);
     if (!x.ok || std::abs(x.E) <= tolerance) break;
     if (positive(x) == positive(lo)) lo = x;
     else hi = x;
@@ -110,8 +121,9 @@ Sample root_in(const model::Vehicle& v, double V, double alpha, Sample lo, Sampl
 
 /// All roots in s of E at `alpha`, in increasing s.
 Node roots_at(const model::Vehicle& v, double V, double alpha, int samples) {
+  const AtAlpha at = at_alpha(v, V, alpha);
   std::array<Sample, kMaxThrustSamples> x;
-  for (int j = 0; j < samples; ++j) x[j] = sample(v, V, alpha, static_cast<double>(j) / (samples - 1));
+  for (int j = 0; j < samples; ++j) x[j] = sample(v, at, static_cast<double>(j) / (samples - 1));
   Node node;
   node.alpha = alpha;
   // |E| smallest at a throttle bound, running away from zero inwards.
@@ -122,7 +134,7 @@ Node roots_at(const model::Vehicle& v, double V, double alpha, int samples) {
     const Sample& q = x[j + 1];
     if (!p.ok || !q.ok) continue;
     if (positive(p) != positive(q)) {
-      add_root(node, root_in(v, V, alpha, p, q));
+      add_root(node, root_in(v, at, p, q));
       continue;
     }
     // Same sign at both samples: E may still dip through zero between them
@@ -133,11 +145,11 @@ Node roots_at(const model::Vehicle& v, double V, double alpha, int samples) {
     Sample m = p;
     bool crossed = false;
     for (int it = 0; it < 60 && hi.s - lo.s > kExtremumWidth; ++it) {
-      m = sample(v, V, alpha, 0.5 * (lo.s + hi.s));
+      m = sample(v, at, 0.5 * (lo.s + hi.s));
       if (!m.ok) break;
       if (positive(m) != positive(p)) {
-        add_root(node, root_in(v, V, alpha, p, m));
-        add_root(node, root_in(v, V, alpha, m, q));
+        add_root(node, root_in(v, at, p, m));
+        add_root(node, root_in(v, at, m, q));
         crossed = true;
         break;
       }
@@ -185,13 +197,13 @@ void push_segment(std::vector<CurveSegment>& out, const CurvePoint& a, const Cur
 /// Where the curve leaves the box through the throttle bound `s` between
 /// alpha_a and alpha_b (E of opposite signs there): bisection in alpha.
 bool exit_point(const model::Vehicle& v, double V, double s, double alpha_a, double alpha_b, CurvePoint& p) {
-  Sample a = sample(v, V, alpha_a, s);
-  const Sample b = sample(v, V, alpha_b, s);
+  Sample a = sample(v, at_alpha(v, V, alpha_a), s);
+  const Sample b = sample(v, at_alpha(v, V, alpha_b), s);
   if (!a.ok || !b.ok || positive(a) == positive(b)) return false;
   Sample m = a;
   for (int it = 0; it < 60 && std::abs(alpha_b - alpha_a) > 1e-14; ++it) {
     const double alpha = 0.5 * (alpha_a + alpha_b);
-    m = sample(v, V, alpha, s);
+    m = sample(v, at_alpha(v, V, alpha), s);
     if (!m.ok) return false;
     if (positive(m) == positive(a)) alpha_a = alpha;
     else alpha_b = alpha;

@@ -19,16 +19,36 @@ struct TrimFlow {
   model::AeroFlow<S> aero;
 };
 
-/// The flow at q = 0 for airspeed V (m/s), alpha_out (rad) and throttle s
-/// in [0, 1] of the thrust limit at axial inflow V cos(alpha_out).
+/// What the trim flow keeps at one airspeed and alpha_out: the thrust
+/// limit (N) at axial inflow V cos(alpha_out) and the outer flow.
+template <class S>
+struct TrimAlpha {
+  S limit;
+  model::OuterFlow<S> outer;
+};
+
+/// TrimAlpha for airspeed V (m/s) and alpha_out (rad).
 template <class S, class A, class P>
-TrimFlow<S> trim_flow(const model::BasicVehicle<P>& v, const A& airspeed, const S& alpha, const S& throttle) {
+TrimAlpha<S> trim_alpha(const model::BasicVehicle<P>& v, const A& airspeed, const S& alpha) {
   using std::cos;
   using std::sin;
   const S u = S(airspeed * sin(alpha));
   const S w = S(-airspeed * cos(alpha));
-  const S thrust = throttle * model::thrust_limit(v, S(-w));
-  return {thrust, model::aero_flow(v, u, w, thrust)};
+  return {model::thrust_limit(v, S(-w)), model::outer_flow(v, u, w)};
+}
+
+/// The flow at q = 0 for throttle s in [0, 1] of the limit of `a` (trim_alpha).
+template <class S, class P>
+TrimFlow<S> trim_flow(const model::BasicVehicle<P>& v, const TrimAlpha<S>& a, const S& throttle) {
+  const S thrust = throttle * a.limit;
+  return {thrust, model::aero_flow(v, a.outer, thrust)};
+}
+
+/// The flow at q = 0 for airspeed V (m/s), alpha_out (rad) and throttle s
+/// in [0, 1] of the thrust limit at axial inflow V cos(alpha_out).
+template <class S, class A, class P>
+TrimFlow<S> trim_flow(const model::BasicVehicle<P>& v, const A& airspeed, const S& alpha, const S& throttle) {
+  return trim_flow(v, trim_alpha(v, airspeed, alpha), throttle);
 }
 
 /// R = [m u_dot, m w_dot, Iyy q_dot] (N, N, N m) at q = 0 in the flow `f`

@@ -94,48 +94,78 @@ struct AeroFlow {
   std::array<RegionTerms<S>, 2> terms;  ///< outside, then in the slipstream
 };
 
-/// The flow for body velocities u, w (m/s) and acting total thrust
-/// `thrust` (N, both propellers, >= 0): what the loads need besides the
-/// pitch rate and the elevon (a caller that varies only those computes it
-/// once).
+/// The flow outside the slipstream, which the thrust does not change, and
+/// the chord-axis velocity (m/s, eq. 2.1).
+template <class S>
+struct OuterFlow {
+  S u_a, w_a;
+  RegionFlow<S> out;
+  RegionTerms<S> terms;
+};
+
+namespace internal {
+
+/// The terms of region k (0 outside, 1 in the slipstream) of flow f with
+/// chord-axis speed `chord_speed` and normal speed w_a.
 template <class S, class P>
-AeroFlow<S> aero_flow(const BasicVehicle<P>& v, const S& u, const S& w, const S& thrust) {
-  using internal::angle_of;
+RegionTerms<S> region_terms(const BasicVehicle<P>& v, int k, const RegionFlow<S>& f, const S& chord_speed,
+                            const S& w_a) {
+  const P area = k == 0 ? P((1.0 - v.f_in) * v.S) : P(v.f_in * v.S);
+  RegionTerms<S> t;
+  t.qbar_area = (0.5 * v.rho * area) * f.speed_sq;
+  const S sigma = stall_blend(v, f.alpha);
+  // sin and cos of alpha = atan2(w_a, u) from the velocity itself (no
+  // flow: alpha = 0).
+  const bool flow_k = internal::value(f.speed) > 0.0;
+  t.sa = flow_k ? S(w_a / f.speed) : S(0.0);
+  t.ca = flow_k ? S(chord_speed / f.speed) : S(1.0);
+  t.cl_clean = lift_coefficient_clean(v, f.alpha, sigma, t.sa, t.ca);
+  t.cd = drag_coefficient(v, f.alpha, sigma, t.sa);
+  return t;
+}
+
+}  // namespace internal
+
+/// The flow outside the slipstream for body velocities u, w (m/s).
+template <class S, class P>
+OuterFlow<S> outer_flow(const BasicVehicle<P>& v, const S& u, const S& w) {
+  OuterFlow<S> o;
+  o.u_a = -w;  // chord-axis velocity (eq. 2.1)
+  o.w_a = u;
+  o.out.speed_sq = o.u_a * o.u_a + o.w_a * o.w_a;
+  o.out.speed = internal::safe_sqrt(o.out.speed_sq);
+  o.out.alpha = internal::angle_of(o.u_a, o.w_a);
+  o.terms = internal::region_terms(v, 0, o.out, o.u_a, o.w_a);
+  return o;
+}
+
+/// The flow of both regions for the outer flow `o` (outer_flow) and acting
+/// total thrust `thrust` (N, both propellers, >= 0): what the loads need
+/// besides the pitch rate and the elevon.
+template <class S, class P>
+AeroFlow<S> aero_flow(const BasicVehicle<P>& v, const OuterFlow<S>& o, const S& thrust) {
   using internal::safe_sqrt;
-
   AeroFlow<S> r;
-  const S u_a = -w;  // chord-axis velocity (eq. 2.1)
-  const S w_a = u;
-
-  r.out.speed_sq = u_a * u_a + w_a * w_a;
-  r.out.speed = safe_sqrt(r.out.speed_sq);
-  r.out.alpha = angle_of(u_a, w_a);
-
+  r.out = o.out;
+  r.terms[0] = o.terms;
   // Momentum theory, each propeller T/2 on disc area pi D^2 / 4 (eq. 2.2).
   const P disc_area = std::numbers::pi * v.D * v.D / 4.0;
-  const S v_i = -0.5 * u_a + safe_sqrt(S(0.25 * u_a * u_a + (0.5 * thrust) / (2.0 * v.rho * disc_area)));
-  const S u_in = u_a + 2.0 * v.k_w * v_i;
-  r.in.speed_sq = u_in * u_in + w_a * w_a;
+  const S v_i = -0.5 * o.u_a + safe_sqrt(S(0.25 * o.u_a * o.u_a + (0.5 * thrust) / (2.0 * v.rho * disc_area)));
+  const S u_in = o.u_a + 2.0 * v.k_w * v_i;
+  r.in.speed_sq = u_in * u_in + o.w_a * o.w_a;
   r.in.speed = safe_sqrt(r.in.speed_sq);
-  r.in.alpha = angle_of(u_in, w_a);
-
-  const P area[2] = {(1.0 - v.f_in) * v.S, v.f_in * v.S};
-  const RegionFlow<S>* flow[2] = {&r.out, &r.in};
-  const S* chord_speed[2] = {&u_a, &u_in};
-  for (int k = 0; k < 2; ++k) {
-    const RegionFlow<S>& f = *flow[k];
-    RegionTerms<S>& t = r.terms[k];
-    t.qbar_area = (0.5 * v.rho * area[k]) * f.speed_sq;
-    const S sigma = stall_blend(v, f.alpha);
-    // sin and cos of alpha = atan2(w_a, u) from the velocity itself (no
-    // flow: alpha = 0).
-    const bool flow_k = internal::value(f.speed) > 0.0;
-    t.sa = flow_k ? S(w_a / f.speed) : S(0.0);
-    t.ca = flow_k ? S(*chord_speed[k] / f.speed) : S(1.0);
-    t.cl_clean = lift_coefficient_clean(v, f.alpha, sigma, t.sa, t.ca);
-    t.cd = drag_coefficient(v, f.alpha, sigma, t.sa);
-  }
+  r.in.alpha = internal::angle_of(u_in, o.w_a);
+  r.terms[1] = internal::region_terms(v, 1, r.in, u_in, o.w_a);
   return r;
+}
+
+/// The flow for body velocities u, w (m/s) and acting total thrust
+/// `thrust` (N): aero_flow of outer_flow (a caller that varies only the
+/// pitch rate and elevon computes it once; one that varies only the thrust
+/// keeps the outer flow).
+template <class S, class P>
+AeroFlow<S> aero_flow(const BasicVehicle<P>& v, const S& u, const S& w, const S& thrust) {
+  return aero_flow(v, outer_flow(v, u, w), thrust);
 }
 
 /// Loads for the flow `f` (aero_flow), pitch rate q (rad/s) and elevon
