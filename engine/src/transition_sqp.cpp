@@ -244,11 +244,12 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
       }
       if (k == 0 && trial.finite) {
         const Eigen::VectorXd corrected = geodesic_correction(qp, Jq, e.residuals, trial.residuals);
-        const double corrected_slope = g.dot(corrected) - nu * viol;
-        if (corrected.size() > 0 && corrected_slope < 0) {
-          step = corrected;
-          step_slope = corrected_slope;
-          alpha = 2.0;  // the corrected step next, in full
+        if (corrected.size() > 0) {
+          if (const double corrected_slope = g.dot(corrected) - nu * viol; corrected_slope < 0) {
+            step = corrected;
+            step_slope = corrected_slope;
+            alpha = 2.0;  // the corrected step next, in full
+          }
         }
       }
     }
