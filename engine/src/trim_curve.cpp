@@ -20,12 +20,14 @@ constexpr double kDegenerate = 1e-9;    // rad: pitch match of a V = 0 (point) s
 constexpr double kExtremumWidth = 1e-7;  // throttle: an extremum of E in s is located to this
 
 /// E, pitch and elevon with their partial derivatives in (alpha_out, s).
+/// No member initialisers: a node's array of samples is filled only as far
+/// as it is used (sample() value-initialises each).
 struct Sample {
-  bool ok = false;
-  double s = 0;
-  double E = 0, E_a = 0, E_s = 0;  ///< |F| - m g, N
-  double pitch = 0, pitch_a = 0, pitch_s = 0;
-  double elevon = 0, elevon_a = 0, elevon_s = 0;
+  bool ok;
+  double s;
+  double E, E_a, E_s;  ///< |F| - m g, N
+  double pitch, pitch_a, pitch_s;
+  double elevon, elevon_a, elevon_s;
 };
 
 using Ad = model::Dual<2>;  ///< derivatives in (alpha_out, s)
@@ -45,9 +47,9 @@ Sample sample(const model::Vehicle& v, const AtAlpha& at, double s) {
   const Ad t(s, 2, 1);
   // The residual is affine in the elevon: two evaluations in one flow give it exactly.
   const TrimFlow<Ad> flow = trim_flow(v, at.flow, t);
-  const std::array<Ad, 3> r0 = trim_residual_at(v, flow, 0.0, Ad(0.0));
-  const std::array<Ad, 3> r1 = trim_residual_at(v, flow, 0.0, Ad(1.0));
-  Sample out;
+  const std::array<Ad, 3> r0 = trim_residual_at(v, flow, 0.0, 1.0, Ad(0.0));  // pitch 0: its sine, cosine
+  const std::array<Ad, 3> r1 = trim_residual_at(v, flow, 0.0, 1.0, Ad(1.0));
+  Sample out{};
   out.s = s;
   const Ad dm = r1[2] - r0[2];
   if (!(std::abs(dm.value()) > 1e-14)) return out;  // no elevon authority (no flow)

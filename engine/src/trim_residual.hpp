@@ -52,13 +52,14 @@ TrimFlow<S> trim_flow(const model::BasicVehicle<P>& v, const A& airspeed, const 
 }
 
 /// R = [m u_dot, m w_dot, Iyy q_dot] (N, N, N m) at q = 0 in the flow `f`
-/// (trim_flow) for pitch (rad) and elevon (rad) (docs/model.md 5).
+/// (trim_flow) for the pitch of sine `sin_pitch` and cosine `cos_pitch`
+/// and elevon (rad) (docs/model.md 5).
 template <class S, class P>
-std::array<S, 3> trim_residual_at(const model::BasicVehicle<P>& v, const TrimFlow<S>& f, double pitch,
-                                  const S& elevon) {
+std::array<S, 3> trim_residual_at(const model::BasicVehicle<P>& v, const TrimFlow<S>& f, double sin_pitch,
+                                  double cos_pitch, const S& elevon) {
   const model::AeroLoads<S> a = model::aero_loads(v, f.aero, S(0.0), elevon);
   const P weight = v.m * model::kGravity;
-  return {a.X_a - weight * std::sin(pitch), a.Z_a - f.thrust + weight * std::cos(pitch), a.M_a};
+  return {a.X_a - weight * sin_pitch, a.Z_a - f.thrust + weight * cos_pitch, a.M_a};
 }
 
 /// R for airspeed V (m/s), pitch (rad), alpha_out (rad), elevon (rad) and
@@ -68,7 +69,7 @@ std::array<S, 3> trim_residual_at(const model::BasicVehicle<P>& v, const TrimFlo
 template <class S, class A, class P>
 std::array<S, 3> trim_residual_t(const model::BasicVehicle<P>& v, const A& airspeed, double pitch,
                                  const S& alpha, const S& elevon, const S& throttle) {
-  return trim_residual_at(v, trim_flow(v, airspeed, alpha, throttle), pitch, elevon);
+  return trim_residual_at(v, trim_flow(v, airspeed, alpha, throttle), std::sin(pitch), std::cos(pitch), elevon);
 }
 
 }  // namespace tailsweep::engine::internal
