@@ -35,26 +35,34 @@ using model::kU;
 using model::kW;
 using model::kZ;
 
+/// The thrust limit thrust_limit(v, -w) of a state (N) and its derivative
+/// in w (N per m/s), where a caller has it already (the path row of the
+/// state a step starts from).
+struct KnownLimit {
+  double value = 0, dw = 0;
+};
+
 /// Rates of the extended state: the body state, plus realised thrust and
 /// elevon in `lag` mode (NX = 8). `thrust_c`, `elevon_c`: what drives the
-/// actuators (lag) or acts directly (ideal, delay).
+/// actuators (lag) or acts directly (ideal, delay). `known`: x's thrust
+/// limit, if already computed.
 template <int NX>
 std::array<double, NX> extended_rates(const model::Vehicle& v, const std::array<double, NX>& x, double elevon_c,
-                                      double thrust_c) {
+                                      double thrust_c, const KnownLimit* known = nullptr) {
   model::State<double> body;
   for (int i = 0; i < model::kStateSize; ++i) body[i] = x[i];
   std::array<double, NX> d;
   model::State<double> r;
+  const double limit = known ? known->value : model::thrust_limit(v, -x[kW]);
   if constexpr (NX == 8) {
     // The command is clipped to the current limit before the lag (eq. 4.3).
-    const double limit = model::thrust_limit(v, -x[kW]);
     r = model::state_rates(v, body, x[6], x[7], limit);
     const model::Actuators<double> lag =
         model::lag_rates(v, model::Actuators<double>{x[6], x[7]}, {model::acting_thrust(thrust_c, limit), elevon_c});
     d[6] = lag.thrust;
     d[7] = lag.elevon;
   } else {
-    r = model::state_rates(v, body, thrust_c, elevon_c);
+    r = model::state_rates(v, body, thrust_c, elevon_c, limit);
   }
   for (int i = 0; i < model::kStateSize; ++i) d[i] = r[i];
   return d;
@@ -67,11 +75,17 @@ std::array<double, NX> extended_rates(const model::Vehicle& v, const std::array<
 template <int NX, class D>
   requires(!std::is_arithmetic_v<D>)
 std::array<D, NX> extended_rates(const model::Vehicle& v, const std::array<D, NX>& x, const D& elevon_c,
-                                 const D& thrust_c) {
+                                 const D& thrust_c, const KnownLimit* known = nullptr) {
   model::State<double> body;
   for (int i = 0; i < model::kStateSize; ++i) body[i] = x[i].value();
-  const model::Dual<1> ld = model::thrust_limit(v, model::Dual<1>(-model::Dual<1>(body[kW], 1, 0)));
-  const double limit = ld.value(), dlimit_dw = ld.derivatives()[0];
+  KnownLimit lim;
+  if (known) {
+    lim = *known;
+  } else {
+    const model::Dual<1> ld = model::thrust_limit(v, model::Dual<1>(-model::Dual<1>(body[kW], 1, 0)));
+    lim = {ld.value(), ld.derivatives()[0]};
+  }
+  const double limit = lim.value, dlimit_dw = lim.dw;
   // The realised thrust and elevon: the lag states, or the commands.
   const D& thrust = NX == 8 ? x[6] : thrust_c;
   const D& elevon = NX == 8 ? x[7] : elevon_c;
@@ -164,37 +178,40 @@ class Simulator {
     return s;
   }
 
-  /// One RK4 step of size h under one command, in any scalar.
+  /// One RK4 step of size h under one command, in any scalar; `known`:
+  /// the thrust limit of s, if already computed.
   template <class S>
   static std::array<S, NX> rk4(const model::Vehicle& v, const std::array<S, NX>& s, const S& de, const S& T,
-                               const S& h) {
+                               const S& h, const KnownLimit* known = nullptr) {
     std::array<std::array<S, NX>, 4> k;
     std::array<S, NX> y = s;
     const double c[4] = {0.0, 0.5, 0.5, 1.0};
     for (int st = 0; st < 4; ++st) {
       if (st > 0)
         for (int i = 0; i < NX; ++i) y[i] = s[i] + (c[st] * h) * k[st - 1][i];
-      k[st] = extended_rates<NX>(v, y, de, T);
+      k[st] = extended_rates<NX>(v, y, de, T, st == 0 ? known : nullptr);
     }
     std::array<S, NX> out;
     for (int i = 0; i < NX; ++i) out[i] = s[i] + h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     return out;
   }
 
-  Vec step(const Vec& s, const Step& st) const {
-    return rk4<double>(*p_.vehicle, s, elevon(st.source), thrust(st.source), st.h);
+  Vec step(const Vec& s, const Step& st, const KnownLimit* known = nullptr) const {
+    return rk4<double>(*p_.vehicle, s, elevon(st.source), thrust(st.source), st.h, known);
   }
 
   /// One RK4 step with its Jacobian: A = d out / d s, B = d out / d (de, T),
   /// Bh = d out / d h.
   Vec step_jacobian(const Vec& s, const Step& st, Eigen::Matrix<double, NX, NX>& A,
-                    Eigen::Matrix<double, NX, 2>& B, Eigen::Matrix<double, NX, 1>& Bh) const {
-    return step_jacobian(s, elevon(st.source), thrust(st.source), st.h, A, B, Bh);
+                    Eigen::Matrix<double, NX, 2>& B, Eigen::Matrix<double, NX, 1>& Bh,
+                    const KnownLimit* known = nullptr) const {
+    return step_jacobian(s, elevon(st.source), thrust(st.source), st.h, A, B, Bh, known);
   }
 
   /// The same for the command (de_c, T_c) and step size h_c given.
   Vec step_jacobian(const Vec& s, double de_c, double T_c, double h_c, Eigen::Matrix<double, NX, NX>& A,
-                    Eigen::Matrix<double, NX, 2>& B, Eigen::Matrix<double, NX, 1>& Bh) const {
+                    Eigen::Matrix<double, NX, 2>& B, Eigen::Matrix<double, NX, 1>& Bh,
+                    const KnownLimit* known = nullptr) const {
     std::array<D, NX> y;
     std::array<int, NX> seed{};  // AD slot of each state, -1 for x and z
     for (int i = 0, slot = 0; i < NX; ++i) {
@@ -202,7 +219,7 @@ class Simulator {
       y[i] = seed[i] < 0 ? D(s[i]) : D(s[i], kAd, seed[i]);
     }
     const D de(de_c, kAd, kDynamic), T(T_c, kAd, kDynamic + 1), h(h_c, kAd, kDynamic + 2);
-    const std::array<D, NX> r = rk4<D>(*p_.vehicle, y, de, T, h);
+    const std::array<D, NX> r = rk4<D>(*p_.vehicle, y, de, T, h, known);
     Vec out;
     for (int i = 0; i < NX; ++i) {
       out[i] = r[i].value();
@@ -282,10 +299,12 @@ class Simulator {
     Eigen::Matrix<double, NX, 1> Bh;
     int active = 0;
     Vec s = initial();
+    KnownLimit limit;  // of s, from its path row (none before the first step)
     for (std::size_t i = 0; i < schedule_.size(); ++i) {
       const Step& st = schedule_[i];
+      const KnownLimit* known = i > 0 ? &limit : nullptr;
       if (grad) {
-        s = step_jacobian(s, st, A, B, Bh);
+        s = step_jacobian(s, st, A, B, Bh, known);
         if (active > 0) {
           work.leftCols(active).noalias() = A.lazyProduct(S.leftCols(active));
           S.leftCols(active) = work.leftCols(active);
@@ -301,7 +320,7 @@ class Simulator {
         }
         S.col(2 * n) += Bh * st.dh_dtf;
       } else {
-        s = step(s, st);
+        s = step(s, st, known);
       }
       for (double v : s)
         if (!std::isfinite(v)) {
@@ -323,6 +342,7 @@ class Simulator {
       } else {
         lim = model::thrust_limit(*p.vehicle, -s[kW]);
       }
+      limit = {lim, dlim_dw};
       const std::size_t ti = schedule_.size() + i;
       e.constraints[ti] = (thrust(st.source) - lim) / L_.thrust_scale;
       // Altitude-change integral.
