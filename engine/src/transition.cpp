@@ -648,16 +648,6 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
   return r;
 }
 
-TransitionResult improve_transition(const model::Vehicle& v, const TransitionOptions& o, TransitionResult previous,
-                                    std::span<const WarmStart> warm) {
-  if (warm.empty() || previous.status == TransitionStatus::kTimeLimit || previous.status == TransitionStatus::kError)
-    return previous;
-  std::string error;
-  const std::optional<TransitionSetup> setup = checked_setup(v, o, error);
-  if (!setup) return previous;
-  return improve_transition(v, o, *setup, std::move(previous), warm);
-}
-
 TransitionResult improve_transition(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
                                     TransitionResult previous, std::span<const WarmStart> warm) {
   const auto start = std::chrono::steady_clock::now();

@@ -108,17 +108,10 @@ std::array<D, NX> extended_rates(const model::Vehicle& v, const std::array<D, NX
   out[kTheta] = x[kQ];
   if constexpr (NX == 8) {
     // The command clipped to the current limit before the lag (eq. 4.3).
-    double held = thrust_c.value(), held_by_command = 1.0, held_by_w = 0.0;
-    if (held <= 0.0) {
-      held = held_by_command = 0.0;
-    } else if (held >= limit) {
-      held = limit;
-      held_by_command = 0.0;
-      held_by_w = dlimit_dw;
-    }
+    const model::ClippedThrust held = model::clipped_thrust(thrust_c.value(), limit, dlimit_dw);
     const model::Actuators<double> lag =
-        model::lag_rates(v, model::Actuators<double>{thrust.value(), elevon.value()}, {held, elevon_c.value()});
-    out[6] = D(lag.thrust, v.w_T * (held_by_command * thrust_c.derivatives() + held_by_w * dw - thrust.derivatives()));
+        model::lag_rates(v, model::Actuators<double>{thrust.value(), elevon.value()}, {held.value, elevon_c.value()});
+    out[6] = D(lag.thrust, v.w_T * (held.by_thrust * thrust_c.derivatives() + held.by_w * dw - thrust.derivatives()));
     out[7] = D(lag.elevon, v.w_de * (elevon_c.derivatives() - elevon.derivatives()));
   }
   return out;

@@ -34,19 +34,16 @@ using Ad = model::Dual<2>;  ///< derivatives in (alpha_out, s)
 
 /// What the samples at one alpha_out share: the thrust limit and the flow
 /// outside the slipstream.
-struct AtAlpha {
-  double alpha;
-  TrimAlpha<Ad> flow;
-};
+using AtAlpha = TrimAlpha<Ad>;
 
 AtAlpha at_alpha(const model::Vehicle& v, double airspeed, double alpha) {
-  return {alpha, trim_alpha(v, airspeed, Ad(alpha, 2, 0))};
+  return trim_alpha(v, airspeed, Ad(alpha, 2, 0));
 }
 
 Sample sample(const model::Vehicle& v, const AtAlpha& at, double s) {
   const Ad t(s, 2, 1);
   // The residual is affine in the elevon: two evaluations in one flow give it exactly.
-  const TrimFlow<Ad> flow = trim_flow(v, at.flow, t);
+  const TrimFlow<Ad> flow = trim_flow(v, at, t);
   const std::array<Ad, 3> r0 = trim_residual_at(v, flow, 0.0, 1.0, Ad(0.0));  // pitch 0: its sine, cosine
   const std::array<Ad, 3> r1 = trim_residual_at(v, flow, 0.0, 1.0, Ad(1.0));
   Sample out{};

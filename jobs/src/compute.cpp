@@ -31,24 +31,20 @@ constexpr int kSeedPhases = 8;
 }  // namespace
 
 outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
-                                     std::size_t c, std::optional<engine::TransitionSetup>* setup) {
+                                     std::size_t c, std::optional<engine::TransitionSetup>& setup) {
   const CaseRow row = jobs.cases()[c];
   const TransitionCaseSpec& cs = spec.transitions[row.transition];
   outputs::TransitionCase out{row.design, cs.options.objective, cs.options.actuator, cs.options.initial,
                               cs.target_value, {}, {}};
   try {
-    if (setup) {
-      std::string error;
-      *setup = engine::checked_setup(vehicles[row.design], cs.options, error);
-      if (!*setup) {
-        out.result.status = engine::TransitionStatus::kError;
-        out.result.message = error;
-        return out;
-      }
-      out.result = engine::solve_transition(vehicles[row.design], cs.options, **setup);
-    } else {
-      out.result = engine::solve_transition(vehicles[row.design], cs.options);
+    std::string error;
+    setup = engine::checked_setup(vehicles[row.design], cs.options, error);
+    if (!setup) {
+      out.result.status = engine::TransitionStatus::kError;
+      out.result.message = error;
+      return out;
     }
+    out.result = engine::solve_transition(vehicles[row.design], cs.options, *setup);
   } catch (const std::exception& e) {
     out.result.status = engine::TransitionStatus::kError;
     out.result.message = e.what();
@@ -59,7 +55,7 @@ outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, cons
 outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                   std::size_t c, outputs::TransitionCase own,
                                   const std::vector<outputs::TransitionCase>& group, const std::vector<char>& fresh,
-                                  const engine::TransitionSetup* setup) {
+                                  const engine::TransitionSetup& setup) {
   const CaseRow row = jobs.cases()[c];
   const TransitionCaseSpec& cs = spec.transitions[row.transition];
   std::vector<engine::WarmStart> warm;
@@ -75,8 +71,7 @@ outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const s
   add(engine::StartKind::kNeighbour, cs.neighbours);
   if (warm.empty()) return own;
   try {
-    own.result = setup ? engine::improve_transition(vehicles[row.design], cs.options, *setup, std::move(own.result), warm)
-                       : engine::improve_transition(vehicles[row.design], cs.options, std::move(own.result), warm);
+    own.result = engine::improve_transition(vehicles[row.design], cs.options, setup, std::move(own.result), warm);
   } catch (const std::exception& e) {
     own.result.status = engine::TransitionStatus::kError;
     own.result.message = std::string("seeded re-solve: ") + e.what();
@@ -110,7 +105,7 @@ std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobLi
     edges.joined();
   };
   each([&](std::size_t i) {
-    own[i] = compute_case(spec, jobs, vehicles, members[i], seeds ? &setups[i] : nullptr);
+    own[i] = compute_case(spec, jobs, vehicles, members[i], setups[i]);
     if (!seeds) own[i] = finish(i, std::move(own[i]));
   });
   if (!seeds) return own;
@@ -123,7 +118,7 @@ std::vector<outputs::TransitionCase> compute_group(const Spec& spec, const JobLi
   for (int phase = 0; phase < kSeedPhases && std::find(fresh.begin(), fresh.end(), 1) != fresh.end(); ++phase) {
     each([&](std::size_t i) {
       if (!setups[i]) seeded[i] = own[i];  // its set-up failed: an error result, kept
-      else seeded[i] = seed_case(spec, jobs, vehicles, members[i], own[i], own, fresh, &*setups[i]);
+      else seeded[i] = seed_case(spec, jobs, vehicles, members[i], own[i], own, fresh, *setups[i]);
     });
     for (std::size_t i = 0; i < members.size(); ++i) {
       const engine::TransitionResult &before = own[i].result, &after = seeded[i].result;

@@ -15,20 +15,19 @@
 namespace tailsweep::jobs::internal {
 
 /// Case c of `jobs` from its own starts (no sensitivities); `vehicles[d]`
-/// is design d's vehicle. `setup`, if given, receives the case's set-up
-/// (none where it fails: the result says why), for its seeded re-solves.
+/// is design d's vehicle. `setup` receives the case's set-up (none where
+/// it fails: the result says why), for its seeded re-solves.
 outputs::TransitionCase compute_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
-                                     std::size_t c, std::optional<engine::TransitionSetup>* setup = nullptr);
+                                     std::size_t c, std::optional<engine::TransitionSetup>& setup);
 
 /// Case c, computed so far as `own`, re-solved from the converged answers
 /// of its siblings and neighbours in `group` (by position in
 /// jobs.groups()[jobs.group_of(c)]) that `fresh` marks (same positions);
-/// `own` itself where none is. `setup`: the case's set-up from
-/// compute_case (computed again where null).
+/// `own` itself where none is. `setup`: the case's set-up from compute_case.
 outputs::TransitionCase seed_case(const Spec& spec, const JobList& jobs, const std::vector<model::Vehicle>& vehicles,
                                   std::size_t c, outputs::TransitionCase own,
                                   const std::vector<outputs::TransitionCase>& group, const std::vector<char>& fresh,
-                                  const engine::TransitionSetup* setup = nullptr);
+                                  const engine::TransitionSetup& setup);
 
 /// Seed group g of `jobs`, in the order of its cases: every case by
 /// compute_case, then phases of seed_case from the converged answers the

@@ -276,7 +276,8 @@ TEST(Transition, ASeededReSolveKeepsTheBetterAnswerAndCountsItsStarts) {
   ASSERT_EQ(own.status, TransitionStatus::kConverged) << own.message;
   ASSERT_EQ(j1.status, TransitionStatus::kConverged) << j1.message;
   const std::vector<WarmStart> warm{{StartKind::kSibling, j1.commands}};
-  const TransitionResult seeded = improve_transition(v, o, own, warm);
+  const TransitionSetup setup = transition_setup(v, o);
+  const TransitionResult seeded = improve_transition(v, o, setup, own, warm);
   ASSERT_EQ(seeded.status, TransitionStatus::kConverged) << seeded.message;
   EXPECT_LE(seeded.objective_value, own.objective_value);
   EXPECT_EQ(seeded.commands.elevon.size(), 8u);
@@ -290,7 +291,7 @@ TEST(Transition, ASeededReSolveKeepsTheBetterAnswerAndCountsItsStarts) {
   // An answer cut short or failed is returned as it is: nothing builds on it.
   TransitionResult cut = own;
   cut.status = TransitionStatus::kTimeLimit;
-  const TransitionResult kept = improve_transition(v, o, cut, warm);
+  const TransitionResult kept = improve_transition(v, o, setup, cut, warm);
   EXPECT_EQ(kept.status, TransitionStatus::kTimeLimit);
   EXPECT_EQ(kept.starts_tried, own.starts_tried);
 }

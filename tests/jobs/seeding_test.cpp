@@ -30,7 +30,10 @@ void expect_fixpoint(const char* spec_json) {
   const std::vector<char> all(members.size(), 1);
   for (std::size_t i = 0; i < members.size(); ++i) {
     ASSERT_EQ(cases[i].result.status, engine::TransitionStatus::kConverged) << cases[i].result.message;
-    const outputs::TransitionCase again = jobs::internal::seed_case(spec, list, vehicles, members[i], cases[i], cases, all);
+    const engine::TransitionSetup setup =
+        engine::transition_setup(vehicles[0], spec.transitions[list.cases()[members[i]].transition].options);
+    const outputs::TransitionCase again =
+        jobs::internal::seed_case(spec, list, vehicles, members[i], cases[i], cases, all, setup);
     EXPECT_EQ(again.result.objective_value, cases[i].result.objective_value)
         << "case " << i << " improves when seeded again from its neighbours' final answers";
     EXPECT_GT(again.result.starts_tried, cases[i].result.starts_tried) << "case " << i << " was not seeded again";

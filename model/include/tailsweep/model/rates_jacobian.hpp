@@ -9,6 +9,7 @@
 
 #include "tailsweep/model/aero_jacobian.hpp"
 #include "tailsweep/model/dynamics.hpp"
+#include "tailsweep/model/propulsion.hpp"
 
 namespace tailsweep::model {
 
@@ -31,6 +32,19 @@ struct RatesJacobian {
   Eigen::Matrix<double, kStateSize, kRatesInputs> d;
 };
 
+/// acting_thrust(thrust, limit) (propulsion.hpp: `thrust` clipped to
+/// [0, limit], N) with its derivatives in `thrust` and, through the limit
+/// (`dlimit_dw`: the limit's derivative in w, N per m/s), in w.
+struct ClippedThrust {
+  double value, by_thrust, by_w;
+};
+inline ClippedThrust clipped_thrust(double thrust, double limit, double dlimit_dw) {
+  const double value = acting_thrust(thrust, limit);
+  if (thrust <= 0.0) return {value, 0.0, 0.0};
+  if (thrust >= limit) return {value, 0.0, dlimit_dw};
+  return {value, 1.0, 0.0};
+}
+
 /// state_rates(v, x, thrust, de, limit) (dynamics.hpp: realised thrust N,
 /// elevon rad, the acting thrust clipped to [0, limit]) and its
 /// derivatives; `dlimit_dw`: the derivative of `limit` = thrust_limit(v, -w)
@@ -38,15 +52,7 @@ struct RatesJacobian {
 inline RatesJacobian state_rates_jacobian(const Vehicle& v, const State<double>& x, double thrust, double de,
                                           double limit, double dlimit_dw) {
   const double u = x[kU], w = x[kW], q = x[kQ], th = x[kTheta];
-  double t_act = thrust, t_by_thrust = 1.0, t_by_w = 0.0;  // acting_thrust (propulsion.hpp) and its derivatives
-  if (thrust <= 0.0) {
-    t_act = 0.0;
-    t_by_thrust = 0.0;
-  } else if (thrust >= limit) {
-    t_act = limit;
-    t_by_thrust = 0.0;
-    t_by_w = dlimit_dw;
-  }
+  const auto [t_act, t_by_thrust, t_by_w] = clipped_thrust(thrust, limit, dlimit_dw);
   const AeroJacobian a = aero_loads_jacobian(v, u, w, q, t_act, de);
   const double st = std::sin(th), ct = std::cos(th);
   RatesJacobian r;
