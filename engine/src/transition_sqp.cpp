@@ -161,7 +161,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     }
     if (out.iterations >= kMaxIterations || out.evaluations >= max_evaluations || elapsed() >= time_left_s) break;
     history.push_back(e.cost);
-    if (violation(e) <= kViolation && cannot_reach(history, bar)) {
+    if (cannot_reach(history, bar)) {
       out.pruned = true;
       break;
     }

@@ -63,9 +63,10 @@ Eigen::VectorXd geodesic_correction(const QpResult& qp, const Eigen::MatrixXd& J
 /// problem's optimality_tolerance with every path constraint held, or the
 /// iterate stalls (vanishing steps, or heavily damped steps that gain
 /// nothing), or `max_evaluations` simulations or `time_left_s`
-/// seconds are spent, or (`pruned`) the iterate is feasible, its cost lies
-/// above bar (1 - kMustGain) after at least kPruneAfter iterations, and
-/// its decrease over the last kPruneWindow iterations, continued at the
+/// seconds are spent, or (`pruned`) the iterate's cost, feasible or not
+/// (docs/solvers.md, "Pruning infeasible iterates too"), lies above
+/// bar (1 - kMustGain) after at least kPruneAfter iterations, and its
+/// decrease over the last kPruneWindow iterations, continued at the
 /// same pace for at most kPruneHorizon more iterations (or to the iteration
 /// limit), would not bring it there, or
 /// (`joined`) an iterate comes within kSameBasin of one of `known`.

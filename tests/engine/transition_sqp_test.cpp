@@ -206,8 +206,8 @@ TEST_F(TransitionSqpFromHover, PrunesAStartThatCannotReachTheBar) {
   EXPECT_FALSE(reach.pruned);
   EXPECT_TRUE(reach.stationary);
   EXPECT_EQ(reach.x, free.x);
-  // A bar it cannot beat: stopped once its pace says so, feasible, above
-  // the bar, before the work of the free solve.
+  // A bar it cannot beat: stopped once its pace says so (feasible or
+  // not), above the bar, before the work of the free solve.
   const double bar = 0.5 * minimum;
   const internal::SqpResult pruned = internal::gauss_newton_sqp(p, guess, 3000, 60.0, bar);
   EXPECT_TRUE(pruned.pruned);
@@ -215,7 +215,6 @@ TEST_F(TransitionSqpFromHover, PrunesAStartThatCannotReachTheBar) {
   EXPECT_LT(pruned.iterations, free.iterations);
   internal::evaluate(p, pruned.x, false, e);
   EXPECT_GT(e.cost, bar * (1 - internal::kMustGain));
-  for (double c : e.constraints) EXPECT_LE(c, 1e-8);
 }
 
 TEST_F(TransitionSqpFromHover, StopsInTheBasinOfAKnownAnswer) {

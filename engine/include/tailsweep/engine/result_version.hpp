@@ -9,6 +9,6 @@
 
 namespace tailsweep::engine {
 
-inline constexpr std::uint32_t kResultVersion = 3;
+inline constexpr std::uint32_t kResultVersion = 4;
 
 }  // namespace tailsweep::engine
