@@ -206,61 +206,104 @@ constexpr int kContinuation = 1000;
 
 /// What lets a solve stop before it converges: the best converged
 /// objective of the case so far, and the answers (decision vectors of the
-/// solve's layout) of earlier starts; `joined` says the solve stopped in
-/// the basin of one of them.
+/// solve's layout) of earlier starts.
 struct Guards {
   double bar = std::numeric_limits<double>::infinity();
   std::vector<std::vector<double>> basins;
-  bool joined = false;
 };
 
-/// The Gauss-Newton SQP, then SLSQP solves of the discretised problem from
-/// its answer, restarted until first-order optimality holds; `elapsed`
-/// counts the job's time so far (for the wall-time limit). A solve that
-/// cannot end kMustGain below `guards.bar`, or that joins the
-/// basin of one of `guards.basins`, is abandoned (stopped by the SQP, and
-/// no SLSQP continuation), not converged. Without `continuation` (coarse
-/// first solves) the SQP's stop is the answer, short of optimality or not,
-/// and the SQP keeps to its Gauss-Newton model (no exact curvature: the
-/// answer only seeds the fine solve).
+/// A solve where its Gauss-Newton SQP left it (the SLSQP-only forms: at
+/// its guess, the SQP not tried).
+struct SqpStop {
+  std::vector<double> x;
+  Evaluation at_x;          ///< x simulated without gradients (where open())
+  int evaluations = 0, gradient_evaluations = 0;
+  bool tried = false;       ///< the SQP ran
+  bool stationary = false;  ///< it ended first-order optimal
+  bool pruned = false;      ///< it could not end kMustGain below its bar
+  bool joined = false;      ///< it stopped in the basin of one of its guards' answers
+  /// Short of optimality, neither pruned nor joined: SLSQP continues it
+  /// unless its objective is above a bar by then (finish()).
+  bool open() const { return tried && !stationary && !pruned && !joined; }
+};
+
+/// The seconds left of the job's wall-time limit (at least 1 ms).
 template <class Elapsed>
-TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
-                          const Commands& guess, const Elapsed& elapsed, Guards& guards, bool continuation = true) {
+double time_left(const TransitionOptions& o, const Elapsed& elapsed) {
+  return std::max(o.time_limit_s - elapsed(), 1e-3);
+}
+
+/// The Gauss-Newton SQP of `p` from `guess`, where the options use it;
+/// `curvature` as gauss_newton_sqp's.
+template <class Elapsed>
+SqpStop run_sqp(const Problem& p, const Commands& guess, const Elapsed& elapsed, const Guards& guards,
+                bool curvature) {
+  const TransitionOptions& o = p.options;
+  if (static_cast<int>(guess.elevon.size()) != o.intervals || static_cast<int>(guess.thrust.size()) != o.intervals)
+    throw std::invalid_argument("warm start has " + std::to_string(guess.elevon.size()) + " intervals, the job " +
+                                std::to_string(o.intervals));
+  SqpStop st;
+  st.x = p.pack(guess);
+  st.tried = o.solver == TransitionSolver::kGaussNewton && !o.barrier && !o.hard_terminal;
+  if (!st.tried) return st;
+  internal::SqpResult s = internal::gauss_newton_sqp(p, std::move(st.x), o.max_iterations, time_left(o, elapsed),
+                                                     guards.bar, guards.basins, curvature);
+  st.x = std::move(s.x);
+  st.evaluations = s.evaluations;
+  st.gradient_evaluations = s.gradient_evaluations;
+  st.stationary = s.stationary;
+  st.pruned = s.pruned;
+  st.joined = s.joined;
+  if (st.open()) {
+    internal::evaluate(p, st.x, false, st.at_x);
+    ++st.evaluations;
+    if (!st.at_x.finite) throw std::runtime_error("the simulation diverged (non-finite state)");
+  }
+  return st;
+}
+
+/// A failed solve: status error, `e`'s message.
+TransitionResult error_result(const std::exception& e) {
+  TransitionResult r;
+  r.status = TransitionStatus::kError;
+  r.message = e.what();
+  return r;
+}
+
+/// The solve finished from where its SQP stopped: SLSQP solves of the
+/// discretised problem from the SQP's answer, restarted until first-order
+/// optimality holds (the SLSQP-only forms: from the guess); `elapsed`
+/// counts the job's time so far (for the wall-time limit). An SQP stop
+/// short of optimality that was pruned, joined an earlier basin, or whose
+/// objective cannot end kMustGain below `bar` is abandoned (no SLSQP
+/// continuation), not converged. Without `continuation` (coarse first
+/// solves) the SQP's stop is the answer, short of optimality or not.
+template <class Elapsed>
+TransitionResult finish(const Problem& p, SqpStop st, const Elapsed& elapsed, double bar, bool continuation) {
+  const TransitionOptions& o = p.options;
   TransitionResult r;
   try {
-    const Problem p(v, o, setup);
-    if (static_cast<int>(guess.elevon.size()) != o.intervals || static_cast<int>(guess.thrust.size()) != o.intervals)
-      throw std::invalid_argument("warm start has " + std::to_string(guess.elevon.size()) + " intervals, the job " +
-                                  std::to_string(o.intervals));
-    std::vector<double> x = p.pack(guess);
-    Context ctx{&p, {}, {}, false, false, 0, 0, 1.0, std::nullopt};
+    std::vector<double> x = std::move(st.x);
+    Context ctx{&p, {}, {}, false, false, st.evaluations, st.gradient_evaluations, 1.0, std::nullopt};
+    if (st.open()) {  // its simulation at x serves SLSQP's first call
+      ctx.x = x;
+      ctx.eval = std::move(st.at_x);
+      ctx.valid = true;
+    }
     nlopt::result nr = nlopt::FAILURE;
     std::string stop_message;
     double previous = std::numeric_limits<double>::infinity();
     bool settled = false;  // restarts gained less than kSettled of the objective
     int quiet = 0;         // fresh runs in a row that gained less than kSettled
-    // The Gauss-Newton SQP first (penalty form, constraints as rows); SLSQP
-    // takes over from its answer where it stops short of optimality.
-    bool sqp_done = false, abandoned = false;
-    const bool sqp_tried = o.solver == TransitionSolver::kGaussNewton && !o.barrier && !o.hard_terminal;
-    if (sqp_tried) {
-      const internal::SqpResult s =
-          internal::gauss_newton_sqp(p, x, o.max_iterations, std::max(o.time_limit_s - elapsed(), 1e-3),
-                                     guards.bar, guards.basins, continuation);
-      ctx.evaluations += s.evaluations;
-      ctx.gradient_evaluations += s.gradient_evaluations;
-      x = s.x;
-      sqp_done = s.stationary;
-      guards.joined = s.joined;
-      abandoned = !sqp_done && (s.pruned || s.joined ||
-                                ctx.at(x.data(), false).cost > guards.bar * (1 - internal::kMustGain));
-      if (abandoned)
-        stop_message = s.joined ? "abandoned: it joined an earlier start's basin"
-                                : "abandoned: it cannot end 0.1 % below a better start's objective";
-    }
+    const bool sqp_done = st.stationary;
+    const bool abandoned =
+        st.tried && !sqp_done && (st.pruned || st.joined || ctx.eval.cost > bar * (1 - internal::kMustGain));
+    if (abandoned)
+      stop_message = st.joined ? "abandoned: it joined an earlier start's basin"
+                               : "abandoned: it cannot end 0.1 % below a better start's objective";
     // SLSQP continuing the SQP's answer gets at most kContinuation evaluations.
-    const int limit = sqp_tried ? std::min(o.max_iterations, ctx.evaluations + kContinuation) : o.max_iterations;
-    for (int run = 0; run <= kMaxRestarts && !sqp_done && !abandoned && (continuation || !sqp_tried); ++run) {
+    const int limit = st.tried ? std::min(o.max_iterations, ctx.evaluations + kContinuation) : o.max_iterations;
+    for (int run = 0; run <= kMaxRestarts && !sqp_done && !abandoned && (continuation || !st.tried); ++run) {
       // SLSQP's line search fails on objectives of order 1e4 (a far guess):
       // hand it the objective relative to its value where the run starts.
       ctx.scale = 1.0 / std::max(1.0, ctx.at(x.data(), false).cost);
@@ -355,10 +398,22 @@ TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, c
     for (std::size_t i = 0; i < why.size(); ++i) m << (i ? "; " : "") << why[i];
     r.message = m.str();
   } catch (const std::exception& e) {
-    r.status = TransitionStatus::kError;
-    r.message = e.what();
+    r = error_result(e);
   }
   return r;
+}
+
+/// optimise: run_sqp, then finish, against `guards`; an error result where
+/// either throws.
+template <class Elapsed>
+TransitionResult optimise(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
+                          const Commands& guess, const Elapsed& elapsed, const Guards& guards) {
+  try {
+    const Problem p(v, o, setup);
+    return finish(p, run_sqp(p, guess, elapsed, guards, true), elapsed, guards.bar, true);
+  } catch (const std::exception& e) {
+    return error_result(e);
+  }
 }
 
 /// Uniform draw in [0, 1) number k of start `start` (splitmix64 of the seed).
@@ -446,6 +501,10 @@ struct Search {
   int iterations = 0, evaluations = 0, tried = 0;
   std::vector<std::vector<double>> coarse_answers;  ///< of the starts solved so far, in order (decision vectors)
   std::vector<std::vector<double>> answers;  ///< converged fine answers so far (decision vectors, with the incumbent's)
+  /// Fine solves whose SQP stopped short of optimality, in the order of
+  /// their starts: continued by SLSQP once every start has had its SQP
+  /// (continue_open()).
+  std::vector<std::pair<StartKind, SqpStop>> open;
   /// The best converged objective so far, the bar of the next solve (a
   /// seeded re-solve starts with the case's own answer).
   double bar() const {
@@ -454,51 +513,21 @@ struct Search {
     return std::min(own, incumbent);
   }
   double incumbent = std::numeric_limits<double>::infinity();  ///< an answer found before the search
+  /// The bar of a start's SQP: bar(), lowered to the objective of every
+  /// open solve (a start that cannot beat where an earlier one's SQP
+  /// stopped is pruned; SLSQP only lowers that objective further).
+  double sqp_bar() const {
+    double b = bar();
+    for (const auto& w : open) b = std::min(b, w.second.at_x.cost);
+    return b;
+  }
 };
 
-/// Solves from start `kind` with `guess` (a coarse first solve first where
-/// `coarse` applies) and keeps the answer in `s` if it is better. A coarse
-/// solve that comes within kSameBasin of an earlier start's coarse answer
-/// ends there, and the start's fine solve is skipped: it would end at the
-/// earlier start's minimum; a fine solve that comes so close to a
-/// converged answer in `s.answers` is abandoned for the same reason.
-template <class Elapsed>
-void try_start(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup, StartKind kind,
-               const Commands& guess, int coarse, const Elapsed& elapsed, Search& s) {
-  ++s.tried;
-  Commands g = guess;
-  if (coarse > 0 && coarse < o.intervals) {
-    TransitionOptions oc = o;
-    oc.intervals = coarse;
-    oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
-    oc.time_limit_s = 0.5 * o.time_limit_s;
-    Guards coarse_guards{std::numeric_limits<double>::infinity(), s.coarse_answers, false};
-    const TransitionResult c = optimise(v, oc, setup, resample(guess, coarse), elapsed, coarse_guards, false);
-    s.iterations += c.iterations;
-    s.evaluations += c.evaluations;
-    if (c.status == TransitionStatus::kTimeLimit) {
-      // A guess cut short depends on the machine's speed: refuse to build
-      // on it, so that a converged answer never depends on the time limit.
-      s.best = c;
-      s.best.message = "coarse first solve: " + c.message;
-      s.stopped = true;
-      return;
-    }
-    if (c.status != TransitionStatus::kError) {
-      if (coarse_guards.joined) return;
-      const internal::Problem pc(v, oc, setup);
-      const std::vector<double> xc = pc.pack(c.commands);
-      for (const std::vector<double>& a : s.coarse_answers)
-        if (internal::basin_distance(a, xc) < internal::kSameBasin) return;
-      s.coarse_answers.push_back(xc);
-      g = resample(c.commands, o.intervals);
-    }
-  }
-  Guards guards{s.bar(), s.answers, false};
-  TransitionResult t = optimise(v, o, setup, g, elapsed, guards);
+/// Counts the work of `t`, a fine solve from start `kind`, and keeps it in
+/// `s` if it is better (a solve cut short by the time limit ends the search).
+void keep(StartKind kind, TransitionResult t, Search& s) {
   s.iterations += t.iterations;
   s.evaluations += t.evaluations;
-  if (t.status == TransitionStatus::kConverged) s.answers.push_back(internal::Problem(v, o, setup).pack(t.commands));
   if (t.status == TransitionStatus::kTimeLimit) {  // cut short: never another answer
     s.best = std::move(t);
     s.best.best_start = kind;
@@ -512,6 +541,91 @@ void try_start(const model::Vehicle& v, const TransitionOptions& o, const Transi
   }
 }
 
+/// keep() for a solve of `p`, whose converged answer joins `s.answers`.
+void record(StartKind kind, TransitionResult t, const Problem& p, Search& s) {
+  if (t.status == TransitionStatus::kConverged) s.answers.push_back(p.pack(t.commands));
+  keep(kind, std::move(t), s);
+}
+
+/// Solves from start `kind` with `guess` (a coarse first solve first where
+/// `coarse` applies) and keeps the answer in `s` if it is better. A coarse
+/// solve that comes within kSameBasin of an earlier start's coarse answer
+/// ends there, and the start's fine solve is skipped: it would end at the
+/// earlier start's minimum; a fine solve that comes so close to a
+/// converged answer in `s.answers` is abandoned for the same reason. A
+/// fine solve whose SQP stops short of optimality below the bar waits in
+/// `s.open` for its SLSQP continuation (continue_open()), and the SQPs of
+/// later starts are pruned against it too (Search::sqp_bar()).
+template <class Elapsed>
+void try_start(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup, StartKind kind,
+               const Commands& guess, int coarse, const Elapsed& elapsed, Search& s) {
+  ++s.tried;
+  Commands g = guess;
+  if (coarse > 0 && coarse < o.intervals) {
+    TransitionOptions oc = o;
+    oc.intervals = coarse;
+    oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
+    oc.time_limit_s = 0.5 * o.time_limit_s;
+    TransitionResult c;
+    std::optional<std::vector<double>> xc;  // the coarse answer, unless it joined an earlier one
+    try {
+      const Problem pc(v, oc, setup);
+      SqpStop st = run_sqp(pc, resample(guess, coarse), elapsed,
+                           Guards{std::numeric_limits<double>::infinity(), s.coarse_answers}, false);
+      const bool joined = st.joined;
+      c = finish(pc, std::move(st), elapsed, std::numeric_limits<double>::infinity(), false);
+      if (!joined && c.status != TransitionStatus::kError) xc = pc.pack(c.commands);
+    } catch (const std::exception& e) {
+      c = error_result(e);
+    }
+    s.iterations += c.iterations;
+    s.evaluations += c.evaluations;
+    if (c.status == TransitionStatus::kTimeLimit) {
+      // A guess cut short depends on the machine's speed: refuse to build
+      // on it, so that a converged answer never depends on the time limit.
+      s.best = c;
+      s.best.message = "coarse first solve: " + c.message;
+      s.stopped = true;
+      return;
+    }
+    if (c.status != TransitionStatus::kError) {
+      if (!xc) return;
+      for (const std::vector<double>& a : s.coarse_answers)
+        if (internal::basin_distance(a, *xc) < internal::kSameBasin) return;
+      s.coarse_answers.push_back(std::move(*xc));
+      g = resample(c.commands, o.intervals);
+    }
+  }
+  try {
+    const Problem p(v, o, setup);
+    SqpStop st = run_sqp(p, g, elapsed, Guards{s.sqp_bar(), s.answers}, true);
+    if (st.open() && !(st.at_x.cost > s.bar() * (1 - internal::kMustGain))) {
+      s.open.emplace_back(kind, std::move(st));
+      return;
+    }
+    record(kind, finish(p, std::move(st), elapsed, s.bar(), true), p, s);
+  } catch (const std::exception& e) {
+    keep(kind, error_result(e), s);
+  }
+}
+
+/// The SLSQP continuations of `s.open`, lowest SQP objective first, each
+/// against the bar of the answers so far (so that a start the others have
+/// beaten is abandoned, not continued); the order of starts breaks ties.
+template <class Elapsed>
+void continue_open(const model::Vehicle& v, const TransitionOptions& o, const TransitionSetup& setup,
+                   const Elapsed& elapsed, Search& s) {
+  if (s.open.empty()) return;
+  std::stable_sort(s.open.begin(), s.open.end(),
+                   [](const auto& a, const auto& b) { return a.second.at_x.cost < b.second.at_x.cost; });
+  const Problem p(v, o, setup);
+  for (auto& [kind, st] : s.open) {
+    if (s.stopped) break;
+    record(kind, finish(p, std::move(st), elapsed, s.bar(), true), p, s);
+  }
+  s.open.clear();
+}
+
 /// Whether another start may begin after `tried` starts of `total`; if not,
 /// `s` says time_limit: fewer starts would depend on the machine's speed.
 template <class Elapsed>
@@ -519,7 +633,7 @@ bool may_start(const TransitionOptions& o, const Elapsed& elapsed, std::size_t t
   if (s.stopped) return false;
   if (s.tried == 0 || elapsed() < o.time_limit_s) return true;
   s.best.status = TransitionStatus::kTimeLimit;
-  s.best.message = "time limit of " + std::to_string(o.time_limit_s) + " s reached after " + std::to_string(s.tried) +
+  s.best.message = "wall-time limit of " + std::to_string(o.time_limit_s) + " s reached after " + std::to_string(s.tried) +
                    " of " + std::to_string(total) + " starts";
   s.stopped = true;
   return false;
@@ -539,8 +653,7 @@ void escalate(const model::Vehicle& v, const TransitionOptions& o, const Transit
     ObjectiveWeights w = raised.weights.value_or(default_weights(o.objective));
     for (double& t : w.terminal) t *= kEscalation;
     raised.weights = w;
-    Guards none;
-    TransitionResult t = optimise(v, raised, setup, s.best.commands, elapsed, none);
+    TransitionResult t = optimise(v, raised, setup, s.best.commands, elapsed, Guards{});
     s.iterations += t.iterations;
     s.evaluations += t.evaluations;
     if (t.status == TransitionStatus::kTimeLimit || t.status == TransitionStatus::kError) break;
@@ -568,8 +681,7 @@ void polish(const model::Vehicle& v, const TransitionOptions& o, const Transitio
             Search& s) {
   for (int k = 0; k < kPolishes && s.have && !s.stopped; ++k) {
     if (s.best.status != TransitionStatus::kConverged || s.best.optimality <= o.optimality_tolerance) break;
-    Guards none;
-    TransitionResult t = optimise(v, o, setup, s.best.commands, elapsed, none);
+    TransitionResult t = optimise(v, o, setup, s.best.commands, elapsed, Guards{});
     s.iterations += t.iterations;
     s.evaluations += t.evaluations;
     if (t.status == TransitionStatus::kTimeLimit || t.status == TransitionStatus::kError) break;
@@ -638,6 +750,7 @@ TransitionResult solve_transition(const model::Vehicle& v, const TransitionOptio
     if (!may_start(o, elapsed, starts.size(), s)) break;
     try_start(v, o, setup, kind, guess, kind == StartKind::kWarm ? 0 : coarse, elapsed, s);
   }
+  continue_open(v, o, setup, elapsed, s);
   escalate(v, o, setup, elapsed, s);
   polish(v, o, setup, elapsed, s);
   r = std::move(s.best);
@@ -668,6 +781,7 @@ TransitionResult improve_transition(const model::Vehicle& v, const TransitionOpt
                       static_cast<int>(w.commands.thrust.size()) == o.intervals;
     try_start(v, o, setup, w.kind, same ? w.commands : resample(w.commands, o.intervals), 0, elapsed, s);
   }
+  continue_open(v, o, setup, elapsed, s);
   escalate(v, o, setup, elapsed, s);
   // Polishing a re-solve that does not beat the case's answer is wasted.
   if (s.have && better(s.best, previous)) polish(v, o, setup, elapsed, s);
