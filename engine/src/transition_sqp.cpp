@@ -31,7 +31,7 @@ double violation(const Evaluation& e) {
 }
 
 constexpr double kViolation = 1e-8;   // largest accepted path violation (as optimality_measure)
-constexpr double kNearRow = 0.5;           // a path row enters the QP above -kNearRow (rad^2 or scaled thrust)
+constexpr double kNearRow = 0.25;           // a path row enters the QP above -kNearRow (rad^2 or scaled thrust)
 constexpr double kArmijo = 1e-4;
 constexpr double kQpRoundOff = 1e-14;  // QP tolerance of a second solve (below)
 constexpr int kBacktracks = 8;
