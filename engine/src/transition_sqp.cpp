@@ -99,10 +99,15 @@ bool cannot_reach(const std::vector<double>& history, double bar) {
 /// answers, 2 lower (backward J3 from (5, -15) by 4.2 %) and 3 higher by
 /// at most 2e-5.
 constexpr double kCrawlDamping = 1.0, kCrawlGain = 1e-6;
+/// Whatever the damping, a gain below kStallGain over kPruneWindow iterations
+/// is round-off: the iterate sits at a kink of the clipped commands, where
+/// the optimality measure stays above its tolerance.
+constexpr double kStallGain = 1e-10;
 bool crawls(const std::vector<double>& history, double lambda) {
   const int k = static_cast<int>(history.size());
-  return lambda > kCrawlDamping && k > kPruneWindow &&
-         history[k - 1 - kPruneWindow] - history.back() < kCrawlGain * std::abs(history.back());
+  if (k <= kPruneWindow) return false;
+  const double gain = history[k - 1 - kPruneWindow] - history.back(), size = std::abs(history.back());
+  return gain < kStallGain * size || (lambda > kCrawlDamping && gain < kCrawlGain * size);
 }
 
 }  // namespace
