@@ -39,7 +39,7 @@ constexpr int kMaxIterations = 200;
 // Pruning (transition_sqp.hpp): the pace is measured over kPruneWindow
 // iterations, from iteration kPruneAfter on (on static-vs-dynamic, windows
 // of 5 and 10 give the same answers; 5 takes 5 % fewer gradient evaluations).
-constexpr int kPruneWindow = 5, kPruneAfter = 3 * kPruneWindow;
+constexpr int kPruneAfter = 3 * kPruneWindow;
 // The pace is projected over at most this many further iterations: 50
 // keeps every answer of every example (and prunes 11 % of static-vs-
 // dynamic's gradient evaluations); 25 loses the best basin of backward J2
@@ -91,26 +91,19 @@ bool cannot_reach(const std::vector<double>& history, double bar) {
   return pace * std::min(kMaxIterations - k, kPruneHorizon) < cost - goal;
 }
 
-/// Whether the iterate crawls: the damping outweighs the Gauss-Newton
-/// curvature (lambda above kCrawlDamping, relative) and the cost gained less
-/// than kCrawlGain of itself over the last kPruneWindow iterations. The
-/// backward J2 default guess of paper-backward sat at J = 882 for 150
-/// iterations so (lambda about 7e3); on static-vs-dynamic the rule moves 5
-/// answers, 2 lower (backward J3 from (5, -15) by 4.2 %) and 3 higher by
-/// at most 2e-5.
-constexpr double kCrawlDamping = 1.0, kCrawlGain = 1e-6;
-/// Whatever the damping, a gain below kStallGain over kPruneWindow iterations
-/// is round-off: the iterate sits at a kink of the clipped commands, where
-/// the optimality measure stays above its tolerance.
-constexpr double kStallGain = 1e-10;
+}  // namespace
+
+// crawls (transition_sqp.hpp). The backward J2 default guess of
+// paper-backward sat at J = 882 for 150 iterations at lambda about 7e3; on
+// static-vs-dynamic the crawl rule moved 5 answers, 2 lower (backward J3
+// from (5, -15) by 4.2 %) and 3 higher by at most 2e-5. The stall rule:
+// docs/solvers.md, "A stall at round-off ends the SQP".
 bool crawls(const std::vector<double>& history, double lambda) {
   const int k = static_cast<int>(history.size());
   if (k <= kPruneWindow) return false;
   const double gain = history[k - 1 - kPruneWindow] - history.back(), size = std::abs(history.back());
   return gain < kStallGain * size || (lambda > kCrawlDamping && gain < kCrawlGain * size);
 }
-
-}  // namespace
 
 double basin_distance(const std::vector<double>& a, const std::vector<double>& b) {
   const std::size_t tf = a.size() - 1;

@@ -41,6 +41,19 @@ inline constexpr double kMustGain = 1e-3;
 /// of a). Different basins of the paper cases differ by 0.1 to 0.7; the
 /// coarse answers of the starts of one basin by 1e-10 to 3e-5.
 inline constexpr double kSameBasin = 1e-3;
+
+/// Iterations over which the SQP measures its pace (pruning, crawl, tail).
+inline constexpr int kPruneWindow = 5;
+/// Damping (relative) and gain of a crawl, and the gain of a stall (crawls()).
+inline constexpr double kCrawlDamping = 1.0, kCrawlGain = 1e-6, kStallGain = 1e-10;
+/// Whether the SQP stops after an accepted step with damping `lambda`, the
+/// costs of every iterate so far in `history` (the current one last): over
+/// the last kPruneWindow iterations the cost gained less than kStallGain of
+/// itself (a stall: round-off, at a kink of the clipped commands where the
+/// optimality measure stays above its tolerance), or less than kCrawlGain
+/// of itself while lambda exceeds kCrawlDamping (a crawl: the damping
+/// outweighs the Gauss-Newton curvature).
+bool crawls(const std::vector<double>& history, double lambda);
 double basin_distance(const std::vector<double>& a, const std::vector<double>& b);
 
 /// The geodesic acceleration of Levenberg-Marquardt (Transtrum and Sethna,

@@ -262,6 +262,29 @@ Quadratic random_quadratic(int residuals, int variables, double curvature, std::
   return q;
 }
 
+TEST(TransitionSqp, StopsOnAStallAtAnyDampingAndOnACrawlOnlyWhenDamped) {
+  using internal::crawls;
+  constexpr int w = internal::kPruneWindow;
+  // Costs of J = 2 falling by `gain` (relative) over the last window.
+  const auto history = [](double gain, int length) {
+    std::vector<double> h(static_cast<std::size_t>(length), 2.0 * (1 + gain));
+    for (int k = length - w; k < length; ++k) h[static_cast<std::size_t>(k)] = 2.0 * (1 + gain * (length - 1 - k) / w);
+    return h;
+  };
+  const double tiny_lambda = 1e-7, damped = 10 * internal::kCrawlDamping;
+  // A stall: a gain below kStallGain stops at any damping.
+  EXPECT_TRUE(crawls(history(0.5 * internal::kStallGain, 20), tiny_lambda));
+  EXPECT_TRUE(crawls(history(0.0, 20), tiny_lambda));
+  // Above it, only a damped run stops, and only below kCrawlGain.
+  EXPECT_FALSE(crawls(history(10 * internal::kStallGain, 20), tiny_lambda));
+  EXPECT_TRUE(crawls(history(10 * internal::kStallGain, 20), damped));
+  EXPECT_TRUE(crawls(history(0.5 * internal::kCrawlGain, 20), damped));
+  EXPECT_FALSE(crawls(history(2 * internal::kCrawlGain, 20), damped));
+  EXPECT_FALSE(crawls(history(0.5 * internal::kCrawlGain, 20), 0.5 * internal::kCrawlDamping));
+  // No window yet: never.
+  EXPECT_FALSE(crawls(history(0.0, w), damped));
+}
+
 TEST(TransitionSqp, GeodesicCorrectionIsTheAccelerationOfTheResidualsCurvature) {
   std::mt19937 rng(3);
   constexpr int kResiduals = 12, kVariables = 5;
