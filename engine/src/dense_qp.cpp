@@ -17,6 +17,8 @@
 namespace tailsweep::engine::internal {
 namespace {
 
+constexpr double kNegligible = 1e-14;
+
 /// Largest step in (0, 1] keeping v + a dv >= 0.
 double max_step(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
   double a = 1.0;
@@ -46,6 +48,9 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
   int stalled = 0;
   Eigen::MatrixXd M(n, n), AD(m, n);
   const RowGroups groups = group_rows(A);
+  // Rows whose every term lies below round-off of H's smallest diagonal
+  // entry (inactive rows late in the iteration) are left out of M.
+  const double floor = kNegligible * (n > 0 ? H.diagonal().minCoeff() : 0.0);
   Eigen::LLT<Eigen::MatrixXd> llt(n);
   for (int it = 0; it < max_iterations; ++it) {
     out.iterations = it;
@@ -69,7 +74,7 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
       break;
     }
     M = H;
-    add_row_gram(M, A, groups, z.cwiseQuotient(s), AD);
+    add_row_gram(M, A, groups, z.cwiseQuotient(s), AD, floor);
     M.diagonal() += zl.cwiseQuotient(sl) + zu.cwiseQuotient(su);
     llt.compute(M);  // reads the lower triangle only
     if (llt.info() != Eigen::Success) break;

@@ -30,20 +30,23 @@ RowGroups group_rows(const Eigen::Ref<const Eigen::MatrixXd>& A) {
     g.width.push_back(width[static_cast<std::size_t>(g.order[static_cast<std::size_t>(hi - 1)])]);
   }
   g.start.push_back(m);
+  g.peak.resize(static_cast<std::size_t>(m));
+  for (Eigen::Index r = 0; r < m; ++r) g.peak[static_cast<std::size_t>(r)] = n > 0 ? A.row(r).cwiseAbs2().maxCoeff() : 0.0;
   return g;
 }
 
 void add_row_gram(Eigen::MatrixXd& M, const Eigen::Ref<const Eigen::MatrixXd>& A, const RowGroups& g,
-                  const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::MatrixXd& work) {
-  const Eigen::Index m = A.rows();
-  work.resize(m, A.cols());
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const Eigen::Index r = g.order[static_cast<std::size_t>(k)];
-    work.row(k) = std::sqrt(w(r)) * A.row(r);
-  }
+                  const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::MatrixXd& work, double floor) {
+  work.resize(A.rows(), A.cols());
   for (std::size_t i = 0; i + 1 < g.start.size(); ++i) {
-    const Eigen::Index r0 = g.start[i], count = g.start[i + 1] - r0, cols = g.width[i];
-    if (cols > 0)
+    const Eigen::Index r0 = g.start[i], cols = g.width[i];
+    Eigen::Index count = 0;  // rows of the run kept, packed from r0
+    for (Eigen::Index k = r0; k < g.start[i + 1]; ++k) {
+      const Eigen::Index r = g.order[static_cast<std::size_t>(k)];
+      if (w(r) * g.peak[static_cast<std::size_t>(r)] < floor) continue;
+      work.row(r0 + count++) = std::sqrt(w(r)) * A.row(r);
+    }
+    if (cols > 0 && count > 0)
       M.topLeftCorner(cols, cols).selfadjointView<Eigen::Lower>().rankUpdate(work.block(r0, 0, count, cols).transpose());
   }
 }

@@ -17,15 +17,17 @@ struct RowGroups {
   std::vector<Eigen::Index> order;  ///< row indices sorted by width
   std::vector<Eigen::Index> start;  ///< first position in `order` of each run, then the row count
   std::vector<Eigen::Index> width;  ///< columns of each run that may be nonzero (a prefix)
+  std::vector<double> peak;         ///< of each row (by index), its largest squared entry
 };
 
 /// The runs of A's rows (any A; rows of full width form the last run).
 RowGroups group_rows(const Eigen::Ref<const Eigen::MatrixXd>& A);
 
 /// Lower triangle of M += A^T diag(w) A, w >= 0 (one weight per row of A),
-/// with `g` = group_rows(A); `work` is resized to A's shape. The strict
-/// upper triangle of M is left as it was.
+/// with `g` = group_rows(A); `work` is resized to A's shape. A row whose
+/// every term w_r a_rc^2 lies below `floor` is left out. The strict upper
+/// triangle of M is left as it was.
 void add_row_gram(Eigen::MatrixXd& M, const Eigen::Ref<const Eigen::MatrixXd>& A, const RowGroups& g,
-                  const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::MatrixXd& work);
+                  const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::MatrixXd& work, double floor = 0);
 
 }  // namespace tailsweep::engine::internal

@@ -1,7 +1,7 @@
 // The grouped Gram update: on rows zero beyond random prefixes, given in a
 // shuffled order, it equals A^T diag(w) A on the lower triangle and leaves
 // the strict upper triangle alone; it also holds for dense rows, zero rows
-// and fewer rows than groups.
+// and fewer rows than groups; rows below a floor are left out.
 #include "../../engine/src/row_gram.hpp"
 
 #include <algorithm>
@@ -57,6 +57,30 @@ TEST(RowGram, DenseAndZeroRows) {
   A.row(11).setZero();
   expect_gram(A, Eigen::VectorXd::Constant(20, 2.0));
   expect_gram(Eigen::MatrixXd::Zero(0, 4), Eigen::VectorXd(0));
+}
+
+TEST(RowGram, LeavesOutTheRowsBelowTheFloorOnly) {
+  std::mt19937 rng(5);
+  const Eigen::MatrixXd A = prefix_rows(60, 20, rng);
+  Eigen::VectorXd w = Eigen::VectorXd::Random(60).cwiseAbs() + Eigen::VectorXd::Constant(60, 0.5);
+  std::vector<Eigen::Index> tiny;  // rows made negligible: every term below the floor
+  const double floor = 1e-3;
+  for (Eigen::Index r = 0; r < 60; r += 7) {
+    w(r) = 0.5 * floor / std::max(1e-300, A.row(r).cwiseAbs2().maxCoeff());
+    tiny.push_back(r);
+  }
+  const auto g = group_rows(A);
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(20, 20), work;
+  add_row_gram(M, A, g, w, work, floor);
+  Eigen::VectorXd kept = w;
+  for (Eigen::Index r : tiny) kept(r) = 0;
+  const Eigen::MatrixXd want = A.transpose() * kept.asDiagonal() * A;
+  for (Eigen::Index j = 0; j < 20; ++j)
+    for (Eigen::Index i = j; i < 20; ++i) EXPECT_NEAR(M(i, j), want(i, j), 1e-12) << i << "," << j;
+  // Without the floor the tiny rows count (their terms are far above round-off here).
+  Eigen::MatrixXd all = Eigen::MatrixXd::Zero(20, 20);
+  add_row_gram(all, A, g, w, work);
+  EXPECT_GT((all - M).triangularView<Eigen::Lower>().toDenseMatrix().cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST(RowGram, GroupsCoverEveryRowOnceInWidthOrder) {
