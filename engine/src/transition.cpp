@@ -318,7 +318,7 @@ TransitionResult finish(const Problem& p, SqpStop st, const Elapsed& elapsed, do
       opt.set_ftol_rel(o.tolerance);
       opt.set_xtol_rel(1e-12);
       opt.set_maxeval(std::max(1, limit - ctx.evaluations));
-      opt.set_maxtime(std::max(o.time_limit_s - elapsed(), 1e-3));
+      opt.set_maxtime(time_left(o, elapsed));
       double cost = 0;
       stop_message.clear();
       ctx.stationary.reset();
