@@ -52,11 +52,19 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
   // entry (inactive rows late in the iteration) are left out of M.
   const double floor = kNegligible * (n > 0 ? H.diagonal().minCoeff() : 0.0);
   Eigen::LLT<Eigen::MatrixXd> llt(n);
+  // Every vector of the iteration, allocated once (the products go to their
+  // own vectors first, as Eigen's temporaries would: the same arithmetic).
+  Eigen::VectorXd rd(n), rp(m), rl(n), ru(n), Hd(n), Atz(n), Ad(m), weight(m), scaled(m), rhs(n), Atx(n);
+  Eigen::VectorXd dd(n), ds(m), dz(m), dsl(n), dzl(n), dsu(n), dzu(n), c(m), cl(n), cu(n);
   for (int it = 0; it < max_iterations; ++it) {
     out.iterations = it;
-    const Eigen::VectorXd rd = H * d + g + A.transpose() * z - zl + zu;
-    const Eigen::VectorXd rp = A * d + s - b;
-    const Eigen::VectorXd rl = d - sl - lo, ru = d + su - hi;
+    Hd.noalias() = H * d;
+    Atz.noalias() = A.transpose() * z;
+    rd = Hd + g + Atz - zl + zu;
+    Ad.noalias() = A * d;
+    rp = Ad + s - b;
+    rl = d - sl - lo;
+    ru = d + su - hi;
     const double mu = (s.dot(z) + sl.dot(zl) + su.dot(zu)) / total;
     const double primal =
         std::max({rp.size() ? rp.lpNorm<Eigen::Infinity>() : 0.0, rl.lpNorm<Eigen::Infinity>(), ru.lpNorm<Eigen::Infinity>()});
@@ -74,18 +82,19 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
       break;
     }
     M = H;
-    add_row_gram(M, A, groups, z.cwiseQuotient(s), AD, floor);
+    weight = z.cwiseQuotient(s);
+    add_row_gram(M, A, groups, weight, AD, floor);
     M.diagonal() += zl.cwiseQuotient(sl) + zu.cwiseQuotient(su);
     llt.compute(M);  // reads the lower triangle only
     if (llt.info() != Eigen::Success) break;
     // Newton direction for complementarity targets rc, rcl, rcu (s z - target).
-    Eigen::VectorXd dd, ds, dz, dsl, dzl, dsu, dzu;
     const auto direction = [&](const Eigen::VectorXd& rc, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu) {
-      const Eigen::VectorXd rhs = -rd - A.transpose() * (z.cwiseProduct(rp) - rc).cwiseQuotient(s) -
-                                  (rcl + zl.cwiseProduct(rl)).cwiseQuotient(sl) +
-                                  (rcu - zu.cwiseProduct(ru)).cwiseQuotient(su);
+      scaled = (z.cwiseProduct(rp) - rc).cwiseQuotient(s);
+      Atx.noalias() = A.transpose() * scaled;
+      rhs = -rd - Atx - (rcl + zl.cwiseProduct(rl)).cwiseQuotient(sl) + (rcu - zu.cwiseProduct(ru)).cwiseQuotient(su);
       dd = llt.solve(rhs);
-      ds = -rp - A * dd;
+      Ad.noalias() = A * dd;
+      ds = -rp - Ad;
       dz = (-rc - z.cwiseProduct(ds)).cwiseQuotient(s);
       dsl = dd + rl;
       dzl = (-rcl - zl.cwiseProduct(dsl)).cwiseQuotient(sl);
@@ -93,16 +102,19 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
       dzu = (-rcu - zu.cwiseProduct(dsu)).cwiseQuotient(su);
     };
     // Predictor (affine scaling).
-    direction(s.cwiseProduct(z), sl.cwiseProduct(zl), su.cwiseProduct(zu));
+    c = s.cwiseProduct(z);
+    cl = sl.cwiseProduct(zl);
+    cu = su.cwiseProduct(zu);
+    direction(c, cl, cu);
     const double ap = std::min({max_step(s, ds), max_step(sl, dsl), max_step(su, dsu)});
     const double ad = std::min({max_step(z, dz), max_step(zl, dzl), max_step(zu, dzu)});
     const double mu_aff = ((s + ap * ds).dot(z + ad * dz) + (sl + ap * dsl).dot(zl + ad * dzl) +
                            (su + ap * dsu).dot(zu + ad * dzu)) / total;
     const double sigma = std::pow(mu_aff / mu, 3);
     // Corrector: centring plus the second-order term of the predictor.
-    const Eigen::VectorXd c = s.cwiseProduct(z) + ds.cwiseProduct(dz) - Eigen::VectorXd::Constant(m, sigma * mu);
-    const Eigen::VectorXd cl = sl.cwiseProduct(zl) + dsl.cwiseProduct(dzl) - Eigen::VectorXd::Constant(n, sigma * mu);
-    const Eigen::VectorXd cu = su.cwiseProduct(zu) + dsu.cwiseProduct(dzu) - Eigen::VectorXd::Constant(n, sigma * mu);
+    c = s.cwiseProduct(z) + ds.cwiseProduct(dz) - Eigen::VectorXd::Constant(m, sigma * mu);
+    cl = sl.cwiseProduct(zl) + dsl.cwiseProduct(dzl) - Eigen::VectorXd::Constant(n, sigma * mu);
+    cu = su.cwiseProduct(zu) + dsu.cwiseProduct(dzu) - Eigen::VectorXd::Constant(n, sigma * mu);
     direction(c, cl, cu);
     constexpr double kFraction = 0.995;  // of the step to the boundary
     // One step length for primal and dual (H couples them in the dual residual).

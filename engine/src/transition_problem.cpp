@@ -42,6 +42,20 @@ struct KnownLimit {
   double value = 0, dw = 0;
 };
 
+/// The thrust limit the rates of a state of heave velocity `w` (m/s) need
+/// when no thrust they clip exceeds `reach` (N): thrust_limit(v, -w) and,
+/// `with_slope`, its derivative in w; or, where `reach` lies below
+/// thrust_limit_floor, the floor with zero slope. Below it the clip is not
+/// reached and the limit's value never read, so the rates are the same
+/// without the limit's power (in most stages of a transition).
+KnownLimit rates_limit(const model::Vehicle& v, double w, double reach, bool with_slope) {
+  const double floor = model::thrust_limit_floor(v, -w);
+  if (reach < floor) return {floor, 0.0};
+  if (!with_slope) return {model::thrust_limit(v, -w), 0.0};
+  const model::Dual<1> ld = model::thrust_limit(v, model::Dual<1>(-model::Dual<1>(w, 1, 0)));
+  return {ld.value(), ld.derivatives()[0]};
+}
+
 /// Rates of the extended state: the body state, plus realised thrust and
 /// elevon in `lag` mode (NX = 8). `thrust_c`, `elevon_c`: what drives the
 /// actuators (lag) or acts directly (ideal, delay). `known`: x's thrust
@@ -53,7 +67,8 @@ std::array<double, NX> extended_rates(const model::Vehicle& v, const std::array<
   for (int i = 0; i < model::kStateSize; ++i) body[i] = x[i];
   std::array<double, NX> d;
   model::State<double> r;
-  const double limit = known ? known->value : model::thrust_limit(v, -x[kW]);
+  const double reach = NX == 8 ? std::max(x[6], thrust_c) : thrust_c;
+  const double limit = known ? known->value : rates_limit(v, x[kW], reach, false).value;
   if constexpr (NX == 8) {
     // The command is clipped to the current limit before the lag (eq. 4.3).
     r = model::state_rates(v, body, x[6], x[7], limit);
@@ -78,17 +93,12 @@ std::array<D, NX> extended_rates(const model::Vehicle& v, const std::array<D, NX
                                  const D& thrust_c, const KnownLimit* known = nullptr) {
   model::State<double> body;
   for (int i = 0; i < model::kStateSize; ++i) body[i] = x[i].value();
-  KnownLimit lim;
-  if (known) {
-    lim = *known;
-  } else {
-    const model::Dual<1> ld = model::thrust_limit(v, model::Dual<1>(-model::Dual<1>(body[kW], 1, 0)));
-    lim = {ld.value(), ld.derivatives()[0]};
-  }
-  const double limit = lim.value, dlimit_dw = lim.dw;
   // The realised thrust and elevon: the lag states, or the commands.
   const D& thrust = NX == 8 ? x[6] : thrust_c;
   const D& elevon = NX == 8 ? x[7] : elevon_c;
+  const KnownLimit lim =
+      known ? *known : rates_limit(v, body[kW], std::max(thrust.value(), thrust_c.value()), true);
+  const double limit = lim.value, dlimit_dw = lim.dw;
   const model::RatesJacobian r = model::state_rates_jacobian(v, body, thrust.value(), elevon.value(), limit, dlimit_dw);
   const auto& du = x[kU].derivatives();
   const auto& dw = x[kW].derivatives();

@@ -86,5 +86,29 @@ TEST(Propulsion, ThrustLimitFallsWithInflowAndIsCappedAtRest) {
   EXPECT_LT(thrust_limit(v, 20.0), thrust_limit(v, 10.0));
 }
 
+// The floor stands in for the limit where a thrust lies below it, so it
+// must never exceed the limit, and it is of use only if it is close: over
+// exponents from below 1 to above 2 and inflows across the whole fall-off.
+TEST(Propulsion, ThrustLimitFloorLiesBelowTheLimitAndCloseToIt) {
+  for (const double p : {0.7, 1.0, 1.3, 1.7, 2.0, 2.6}) {
+    Vehicle v;
+    v.p_T = p;
+    for (int i = -10; i <= 1200; ++i) {
+      const double u_a = v.V_zero * i / 1000.0;
+      const double floor = thrust_limit_floor(v, u_a), limit = thrust_limit(v, u_a);
+      EXPECT_GE(floor, 0.0);
+      EXPECT_LE(floor, limit) << "p_T " << p << ", u_a " << u_a;
+      // At p_T = 1 the bound is the limit itself less its margin.
+      if (p == 1.0) {
+        EXPECT_NEAR(floor, limit, 3e-9 * v.T_static) << "u_a " << u_a;
+      }
+    }
+  }
+  // At rest the floor is the static limit, exactly.
+  const Vehicle v;
+  EXPECT_EQ(thrust_limit_floor(v, 0.0), thrust_limit(v, 0.0));
+  EXPECT_EQ(thrust_limit_floor(v, -2.0), thrust_limit(v, -2.0));
+}
+
 }  // namespace
 }  // namespace tailsweep::model
