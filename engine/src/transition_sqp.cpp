@@ -143,7 +143,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
   double lambda = 1e-6, nu = 0;
   Eigen::MatrixXd H(nv, nv), C, Jq;
   Eigen::VectorXd b;
-  std::vector<int> rows;
+  std::vector<int> rows, live;
   std::vector<double> history;  // cost at every iterate
   // The exact curvature terms (QP order), how many times they were
   // evaluated and for how many more iterations the last one serves, and the
@@ -171,7 +171,12 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
     const Eigen::Index nr = static_cast<Eigen::Index>(e.residuals.size());
     const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(
         e.residual_jac.data(), nr, nv);
-    Jq = J(Eigen::all, order);
+    // Rows of the residuals' Jacobian that are zero (the altitude residuals
+    // of an objective without altitude weight) add nothing to the model.
+    live.clear();
+    for (Eigen::Index r = 0; r < nr; ++r)
+      if ((J.row(r).array() != 0.0).any()) live.push_back(static_cast<int>(r));
+    Jq = J(live, order);
     H.setZero();
     H.selfadjointView<Eigen::Lower>().rankUpdate(Jq.transpose(), 2.0);
     H.triangularView<Eigen::StrictlyUpper>() = H.transpose();
@@ -241,7 +246,7 @@ SqpResult gauss_newton_sqp(const Problem& p, std::vector<double> x, int max_eval
         break;
       }
       if (k == 0 && trial.finite) {
-        const Eigen::VectorXd corrected = geodesic_correction(qp, Jq, e.residuals, trial.residuals);
+        const Eigen::VectorXd corrected = geodesic_correction(qp, J(Eigen::all, order), e.residuals, trial.residuals);
         if (corrected.size() > 0) {
           if (const double corrected_slope = g.dot(corrected) - nu * viol; corrected_slope < 0) {
             step = corrected;
