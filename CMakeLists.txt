@@ -10,7 +10,9 @@ if(PROJECT_IS_TOP_LEVEL)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
   endif()
-  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+  # -fno-math-errno: the math functions need not set errno (nothing reads
+  # it), so sqrt is one instruction; every result stays bit-identical.
+  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
   if(TAILSWEEP_NATIVE)
     string(APPEND CMAKE_CXX_FLAGS_RELEASE " -march=native")
   endif()
