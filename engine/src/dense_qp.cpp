@@ -4,7 +4,9 @@
 // equations (H + A^T diag(z/s) A + diag(z_lo/s_lo + z_hi/s_hi)) dd = rhs
 // (the rows' part skipping their trailing zeros, row_gram.hpp),
 // factored by Cholesky once per iteration and solved twice (predictor,
-// corrector).
+// corrector). The factorisation is Eigen's unblocked LLT kernel: at the
+// transition QP's size (41 variables) it takes half the time of Eigen::LLT,
+// which factors in blocks from 32 variables on.
 #include "dense_qp.hpp"
 #include "row_gram.hpp"
 
@@ -46,12 +48,13 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
                                         std::max(lo.lpNorm<Eigen::Infinity>(), hi.lpNorm<Eigen::Infinity>()));
   double best_primal = std::numeric_limits<double>::infinity();
   int stalled = 0;
-  Eigen::MatrixXd M(n, n), AD(m, n);
+  Eigen::MatrixXd M(n, n);
+  GramWork gram;
   const RowGroups groups = group_rows(A);
   // Rows whose every term lies below round-off of H's smallest diagonal
   // entry (inactive rows late in the iteration) are left out of M.
   const double floor = kNegligible * (n > 0 ? H.diagonal().minCoeff() : 0.0);
-  Eigen::LLT<Eigen::MatrixXd> llt(n);
+  Eigen::MatrixXd& L = out.normal;  // N's Cholesky factor, in its lower triangle
   // Every vector of the iteration, allocated once (the products go to their
   // own vectors first, as Eigen's temporaries would: the same arithmetic).
   Eigen::VectorXd rd(n), rp(m), rl(n), ru(n), Hd(n), Atz(n), Ad(m), weight(m), scaled(m), rhs(n), Atx(n);
@@ -83,16 +86,18 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
     }
     M = H;
     weight = z.cwiseQuotient(s);
-    add_row_gram(M, A, groups, weight, AD, floor);
+    add_row_gram(M, A, groups, weight, gram, floor);
     M.diagonal() += zl.cwiseQuotient(sl) + zu.cwiseQuotient(su);
-    llt.compute(M);  // reads the lower triangle only
-    if (llt.info() != Eigen::Success) break;
+    L = M;  // the kernel reads and writes the lower triangle only
+    out.normal_ok = Eigen::internal::llt_inplace<double, Eigen::Lower>::unblocked(L) < 0;
+    if (!out.normal_ok) break;
     // Newton direction for complementarity targets rc, rcl, rcu (s z - target).
     const auto direction = [&](const Eigen::VectorXd& rc, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu) {
       scaled = (z.cwiseProduct(rp) - rc).cwiseQuotient(s);
       Atx.noalias() = A.transpose() * scaled;
       rhs = -rd - Atx - (rcl + zl.cwiseProduct(rl)).cwiseQuotient(sl) + (rcu - zu.cwiseProduct(ru)).cwiseQuotient(su);
-      dd = llt.solve(rhs);
+      dd = rhs;
+      out.solve_normal(dd);
       Ad.noalias() = A * dd;
       ds = -rp - Ad;
       dz = (-rc - z.cwiseProduct(ds)).cwiseQuotient(s);
@@ -130,12 +135,16 @@ QpResult solve_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eige
     zu += step_d * dzu;
     out.iterations = it + 1;
   }
-  out.normal = llt;
   out.d = d;
   out.z = z;
   out.z_lo = zl;
   out.z_hi = zu;
   return out;
+}
+
+void QpResult::solve_normal(Eigen::VectorXd& v) const {
+  normal.triangularView<Eigen::Lower>().solveInPlace(v);
+  normal.triangularView<Eigen::Lower>().adjoint().solveInPlace(v);
 }
 
 }  // namespace tailsweep::engine::internal

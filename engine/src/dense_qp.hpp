@@ -7,7 +7,6 @@
 // prefix of the variables cost less: row_gram.hpp).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 namespace tailsweep::engine::internal {
@@ -20,9 +19,13 @@ struct QpResult {
   Eigen::VectorXd z_lo;   ///< multipliers of d >= lo (>= 0)
   Eigen::VectorXd z_hi;   ///< multipliers of d <= hi (>= 0)
   int iterations = 0;
-  /// The Cholesky factor of the last iteration's normal equations (the
-  /// Hessian plus the barrier terms of rows and bounds, dense_qp.cpp).
-  Eigen::LLT<Eigen::MatrixXd> normal;
+  /// The Cholesky factor L (lower triangle) of the last iteration's normal
+  /// equations N = L L^T (the Hessian plus the barrier terms of rows and
+  /// bounds, dense_qp.cpp); `normal_ok` false where that factorisation failed.
+  Eigen::MatrixXd normal;
+  bool normal_ok = false;
+  /// v <- N^-1 v with the factor above (normal_ok only).
+  void solve_normal(Eigen::VectorXd& v) const;
 };
 
 /// Solves the QP above. `lo <= hi` element-wise (finite). Stops when the

@@ -1,4 +1,4 @@
-// Grouped Gram updates of row_gram.hpp.
+// Gram updates of row_gram.hpp.
 #include "row_gram.hpp"
 
 #include <algorithm>
@@ -7,47 +7,62 @@
 namespace tailsweep::engine::internal {
 
 RowGroups group_rows(const Eigen::Ref<const Eigen::MatrixXd>& A) {
-  // Six runs: on the transition QP (about 110 rows of 41 columns) they
-  // bring the update within a fifth of the ideal row-by-row cost.
-  constexpr Eigen::Index kRuns = 6;
   const Eigen::Index m = A.rows(), n = A.cols();
-  std::vector<Eigen::Index> width(static_cast<std::size_t>(m));
+  RowGroups g;
+  g.width.resize(static_cast<std::size_t>(m));
+  g.peak.resize(static_cast<std::size_t>(m));
+  g.order.resize(static_cast<std::size_t>(m));
   for (Eigen::Index r = 0; r < m; ++r) {
     Eigen::Index c = n;
     while (c > 0 && A(r, c - 1) == 0.0) --c;
-    width[static_cast<std::size_t>(r)] = c;
+    g.width[static_cast<std::size_t>(r)] = c;
+    g.peak[static_cast<std::size_t>(r)] = c > 0 ? A.row(r).head(c).cwiseAbs2().maxCoeff() : 0.0;
+    g.order[static_cast<std::size_t>(r)] = r;
   }
-  RowGroups g;
-  g.order.resize(static_cast<std::size_t>(m));
-  for (Eigen::Index r = 0; r < m; ++r) g.order[static_cast<std::size_t>(r)] = r;
   std::stable_sort(g.order.begin(), g.order.end(), [&](Eigen::Index a, Eigen::Index b) {
-    return width[static_cast<std::size_t>(a)] < width[static_cast<std::size_t>(b)];
+    return g.width[static_cast<std::size_t>(a)] < g.width[static_cast<std::size_t>(b)];
   });
-  for (Eigen::Index k = 0; k < kRuns; ++k) {
-    const Eigen::Index lo = k * m / kRuns, hi = (k + 1) * m / kRuns;
-    if (hi == lo) continue;
-    g.start.push_back(lo);
-    g.width.push_back(width[static_cast<std::size_t>(g.order[static_cast<std::size_t>(hi - 1)])]);
-  }
-  g.start.push_back(m);
-  g.peak.resize(static_cast<std::size_t>(m));
-  for (Eigen::Index r = 0; r < m; ++r) g.peak[static_cast<std::size_t>(r)] = n > 0 ? A.row(r).cwiseAbs2().maxCoeff() : 0.0;
   return g;
 }
 
 void add_row_gram(Eigen::MatrixXd& M, const Eigen::Ref<const Eigen::MatrixXd>& A, const RowGroups& g,
-                  const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::MatrixXd& work, double floor) {
-  work.resize(A.rows(), A.cols());
-  for (std::size_t i = 0; i + 1 < g.start.size(); ++i) {
-    const Eigen::Index r0 = g.start[i], cols = g.width[i];
-    Eigen::Index count = 0;  // rows of the run kept, packed from r0
-    for (Eigen::Index k = r0; k < g.start[i + 1]; ++k) {
-      const Eigen::Index r = g.order[static_cast<std::size_t>(k)];
-      if (w(r) * g.peak[static_cast<std::size_t>(r)] < floor) continue;
-      work.row(r0 + count++) = std::sqrt(w(r)) * A.row(r);
+                  const Eigen::Ref<const Eigen::VectorXd>& w, GramWork& work, double floor) {
+  // The rows kept, scaled by sqrt(w), in width order (each contiguous).
+  work.rows.resize(A.rows(), A.cols());
+  std::vector<Eigen::Index>& width = work.width;
+  width.clear();
+  for (const Eigen::Index r : g.order) {
+    const Eigen::Index c = g.width[static_cast<std::size_t>(r)];
+    if (c == 0 || w(r) * g.peak[static_cast<std::size_t>(r)] < floor) continue;
+    const Eigen::Index k = static_cast<Eigen::Index>(width.size());
+    work.rows.row(k).head(c) = std::sqrt(w(r)) * A.row(r).head(c);
+    width.push_back(c);
+  }
+  // Blocks of four rows update column j of the lower triangle down to the
+  // block's widest row (the last); the narrower rows' entries beyond their
+  // width are zeros.
+  const Eigen::Index count = static_cast<Eigen::Index>(width.size()), ld = M.rows();
+  double* m = M.data();
+  Eigen::Index q = 0;
+  for (; q + 4 <= count; q += 4) {
+    const Eigen::Index cols = width[static_cast<std::size_t>(q + 3)];
+    for (int k = 0; k < 3; ++k)  // zero the narrower rows out to the block's width
+      work.rows.row(q + k).segment(width[static_cast<std::size_t>(q + k)], cols - width[static_cast<std::size_t>(q + k)]).setZero();
+    const double *b0 = &work.rows(q, 0), *b1 = &work.rows(q + 1, 0), *b2 = &work.rows(q + 2, 0), *b3 = &work.rows(q + 3, 0);
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      const double c0 = b0[j], c1 = b1[j], c2 = b2[j], c3 = b3[j];
+      double* col = m + j * ld;
+      for (Eigen::Index i = j; i < cols; ++i) col[i] += b0[i] * c0 + b1[i] * c1 + b2[i] * c2 + b3[i] * c3;
     }
-    if (cols > 0 && count > 0)
-      M.topLeftCorner(cols, cols).selfadjointView<Eigen::Lower>().rankUpdate(work.block(r0, 0, count, cols).transpose());
+  }
+  for (; q < count; ++q) {
+    const Eigen::Index cols = width[static_cast<std::size_t>(q)];
+    const double* b0 = &work.rows(q, 0);
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      const double c0 = b0[j];
+      double* col = m + j * ld;
+      for (Eigen::Index i = j; i < cols; ++i) col[i] += b0[i] * c0;
+    }
   }
 }
 

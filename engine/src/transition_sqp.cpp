@@ -115,12 +115,13 @@ double basin_distance(const std::vector<double>& a, const std::vector<double>& b
 // geodesic_correction (transition_sqp.hpp).
 Eigen::VectorXd geodesic_correction(const QpResult& qp, const Eigen::MatrixXd& Jq, const std::vector<double>& r0,
                                     const std::vector<double>& r1) {
-  if (qp.normal.info() != Eigen::Success) return {};
+  if (!qp.normal_ok) return {};
   const Eigen::Index nr = static_cast<Eigen::Index>(r0.size());
   const Eigen::VectorXd rvv =
       2.0 * (Eigen::Map<const Eigen::VectorXd>(r1.data(), nr) - Eigen::Map<const Eigen::VectorXd>(r0.data(), nr) -
              Jq * qp.d);
-  const Eigen::VectorXd a = qp.normal.solve(-2.0 * (Jq.transpose() * rvv));
+  Eigen::VectorXd a = -2.0 * (Jq.transpose() * rvv);
+  qp.solve_normal(a);
   if (!(2.0 * a.norm() <= kGeodesicRatio * qp.d.norm())) return {};
   return qp.d + 0.5 * a;
 }

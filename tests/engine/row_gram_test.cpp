@@ -1,7 +1,7 @@
 // The grouped Gram update: on rows zero beyond random prefixes, given in a
 // shuffled order, it equals A^T diag(w) A on the lower triangle and leaves
 // the strict upper triangle alone; it also holds for dense rows, zero rows
-// and fewer rows than groups; rows below a floor are left out.
+// and fewer rows than a block; rows below a floor are left out.
 #include "../../engine/src/row_gram.hpp"
 
 #include <algorithm>
@@ -27,7 +27,8 @@ Eigen::MatrixXd prefix_rows(Eigen::Index m, Eigen::Index n, std::mt19937& rng) {
 
 void expect_gram(const Eigen::MatrixXd& A, const Eigen::VectorXd& w) {
   const Eigen::Index n = A.cols();
-  Eigen::MatrixXd M = Eigen::MatrixXd::Constant(n, n, 7.0), work;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Constant(n, n, 7.0);
+  tailsweep::engine::internal::GramWork work;
   add_row_gram(M, A, group_rows(A), w, work);
   const Eigen::MatrixXd want = Eigen::MatrixXd::Constant(n, n, 7.0) + A.transpose() * w.asDiagonal() * A;
   // Round-off of sums of m products of O(1) terms.
@@ -70,7 +71,8 @@ TEST(RowGram, LeavesOutTheRowsBelowTheFloorOnly) {
     tiny.push_back(r);
   }
   const auto g = group_rows(A);
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(20, 20), work;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(20, 20);
+  tailsweep::engine::internal::GramWork work;
   add_row_gram(M, A, g, w, work, floor);
   Eigen::VectorXd kept = w;
   for (Eigen::Index r : tiny) kept(r) = 0;
@@ -90,12 +92,15 @@ TEST(RowGram, GroupsCoverEveryRowOnceInWidthOrder) {
   std::vector<Eigen::Index> seen = g.order;
   std::sort(seen.begin(), seen.end());
   for (Eigen::Index r = 0; r < A.rows(); ++r) EXPECT_EQ(seen[static_cast<std::size_t>(r)], r);
-  ASSERT_EQ(g.start.back(), A.rows());
-  for (std::size_t k = 0; k + 1 < g.start.size(); ++k)
-    for (Eigen::Index p = g.start[k]; p < g.start[k + 1]; ++p) {
-      const Eigen::Index r = g.order[static_cast<std::size_t>(p)];
-      for (Eigen::Index c = g.width[k]; c < A.cols(); ++c) EXPECT_EQ(A(r, c), 0.0) << "row " << r << " beyond its group";
+  for (std::size_t k = 0; k + 1 < g.order.size(); ++k)
+    EXPECT_LE(g.width[static_cast<std::size_t>(g.order[k])], g.width[static_cast<std::size_t>(g.order[k + 1])]);
+  for (Eigen::Index r = 0; r < A.rows(); ++r) {
+    const Eigen::Index w = g.width[static_cast<std::size_t>(r)];
+    if (w > 0) {
+      EXPECT_NE(A(r, w - 1), 0.0) << "row " << r;
     }
+    for (Eigen::Index c = w; c < A.cols(); ++c) EXPECT_EQ(A(r, c), 0.0) << "row " << r << " beyond its width";
+  }
 }
 
 }  // namespace

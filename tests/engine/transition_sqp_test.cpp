@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
