@@ -547,6 +547,13 @@ void record(StartKind kind, TransitionResult t, const Problem& p, Search& s) {
   keep(kind, std::move(t), s);
 }
 
+/// The coarse first solve's optimality tolerance, in units of the fine
+/// solve's: its answer only seeds the fine solve. At 100 (against 1)
+/// static-vs-dynamic takes 1.6 % fewer gradient evaluations over 8 seeds
+/// and the paper cases solved alone 4.6 % fewer, with the same answers; at
+/// 1000 one paper case ends 0.5 % higher (docs/solvers.md).
+constexpr double kCoarseTolerance = 100;
+
 /// Solves from start `kind` with `guess` (a coarse first solve first where
 /// `coarse` applies) and keeps the answer in `s` if it is better. A coarse
 /// solve that comes within kSameBasin of an earlier start's coarse answer
@@ -566,6 +573,7 @@ void try_start(const model::Vehicle& v, const TransitionOptions& o, const Transi
     oc.intervals = coarse;
     oc.substeps = std::max(1, static_cast<int>(std::lround(double(o.intervals) * o.substeps / oc.intervals)));
     oc.time_limit_s = 0.5 * o.time_limit_s;
+    oc.optimality_tolerance = kCoarseTolerance * o.optimality_tolerance;
     TransitionResult c;
     std::optional<std::vector<double>> xc;  // the coarse answer, unless it joined an earlier one
     try {
