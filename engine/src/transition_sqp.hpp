@@ -40,7 +40,7 @@ inline constexpr double kMustGain = 1e-3;
 /// elevon bound and the static thrust limit), t_f relative to max(1, t_f
 /// of a). Different basins of the paper cases differ by 0.1 to 0.7; the
 /// coarse answers of the starts of one basin by 1e-10 to 3e-5.
-inline constexpr double kSameBasin = 1e-3;
+inline constexpr double kSameBasin = 1e-2;
 
 /// Iterations over which the SQP measures its pace (pruning, crawl, tail).
 inline constexpr int kPruneWindow = 5;
