@@ -38,9 +38,10 @@ inline constexpr double kMustGain = 1e-3;
 /// Two decision vectors of one layout this close lie in one basin: the
 /// infinity norm of their difference in scaled commands (units of the
 /// elevon bound and the static thrust limit), t_f relative to max(1, t_f
-/// of a). Different basins of the paper cases differ by 0.1 to 0.7; the
-/// coarse answers of the starts of one basin by 1e-10 to 3e-5.
-inline constexpr double kSameBasin = 1e-2;
+/// of a). Converged answers of one minimum lie within 1.9e-3 of each other
+/// and those of different minima at least 0.19 apart, over every example
+/// (docs/model.md section 6).
+inline constexpr double kSameBasin = 3e-2;
 
 /// Iterations over which the SQP measures its pace (pruning, crawl, tail).
 inline constexpr int kPruneWindow = 5;
