@@ -1,12 +1,18 @@
 // /provenance and the root attributes (provenance.hpp).
 #include "provenance.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include <tbb/parallel_for.h>
+
+#include "chunk_codec.hpp"
+#include "tailsweep/outputs/internal/task_edges.hpp"
 #include "tailsweep/outputs/schema.hpp"
 #include "variables.hpp"
 
@@ -30,6 +36,40 @@ void write_text_variable(hid_t group, const std::string& name, std::string_view 
                          std::string_view long_name) {
   Handle variable = write_string_dataset(group, name, text);
   set_attribute(variable.id(), "long_name", long_name);
+}
+
+/// The dataset `job_records` of `bytes`, deflated at level 4. It is the one
+/// large dataset a run writes at its end, and grows with the sweep (5.8 MB
+/// on static-vs-dynamic, 78 ms to deflate in one thread): its chunks are
+/// deflated in parallel on the caller's task arena, kBatch at a time, and
+/// stored as they are (H5Dwrite_chunk), as HDF5's filters would.
+Handle write_job_records(hid_t group, const std::vector<std::uint8_t>& bytes) {
+  constexpr std::size_t kBatch = 64;  // chunks held deflated at once (at most 16 MiB)
+  const hsize_t size = bytes.size();
+  DatasetOptions options;
+  options.deflate_level = 4;
+  if (size > 0) options.chunk_dims = chunk_dims_for({&size, 1}, {&size, 1}, 1);
+  Handle records = create_dataset<std::uint8_t>(group, "job_records", {&size, 1}, std::nullopt, options);
+  if (size == 0) return records;
+  const std::size_t chunk = options.chunk_dims[0], count = (bytes.size() + chunk - 1) / chunk;
+  std::vector<std::vector<unsigned char>> encoded(std::min(count, kBatch));
+  for (std::size_t first = 0; first < count; first += kBatch) {
+    const std::size_t last = std::min(count, first + kBatch);
+    TaskEdges edges;
+    tbb::parallel_for(first, last, edges.body([&](std::size_t k) {
+      const std::size_t begin = k * chunk, n = std::min(chunk, bytes.size() - begin);
+      std::vector<unsigned char> raw(bytes.begin() + static_cast<std::ptrdiff_t>(begin),
+                                     bytes.begin() + static_cast<std::ptrdiff_t>(begin + n));
+      raw.resize(chunk, 0);  // the last chunk's tail lies outside the dataset and is never read
+      encoded[k - first] = shuffle_deflate(raw, 1, options.deflate_level);
+    }));
+    edges.joined();
+    for (std::size_t k = first; k < last; ++k) {
+      const hsize_t offset = k * chunk;
+      write_chunk(records.id(), {&offset, 1}, encoded[k - first]);
+    }
+  }
+  return records;
 }
 
 }  // namespace
@@ -59,11 +99,7 @@ void write_provenance(hid_t group, const RunInfo& info) {
   write_scalar_variable<std::int64_t>(group, "jobs_reused", info.jobs_reused,
                                       {"1", "jobs copied from earlier files by identity, not computed"});
   {
-    const hsize_t size = info.job_records.size();
-    DatasetOptions options;
-    options.deflate_level = 4;
-    Handle records = create_dataset<std::uint8_t>(group, "job_records", {&size, 1}, std::nullopt, options);
-    write_dataset<std::uint8_t>(records.id(), info.job_records);
+    Handle records = write_job_records(group, info.job_records);
     set_dimension_scale(records.id(), "job_records");  // its own dimension: netCDF readers need one
     set_attribute(records.id(), "units", "1");
     set_attribute(records.id(), "long_name",

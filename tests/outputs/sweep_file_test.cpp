@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "tailsweep/outputs/file_info.hpp"
 #include "tailsweep/outputs/h5.hpp"
 #include "test_support.hpp"
 
@@ -353,6 +354,27 @@ TEST(SweepWriter, MarksTheFilePartialWhenDestroyedUnfinished) {
   Handle group = open_group(h5.id(), "static");
   Handle thrust = open_dataset(group.id(), "thrust");
   EXPECT_DOUBLE_EQ(read_dataset<double>(thrust.id())[0], synthetic_point(0, 0, 0).thrust);
+}
+
+// The job records are deflated chunk by chunk in parallel and stored as
+// raw chunks: HDF5 must read back every byte, the partial last chunk
+// included, and the dataset must say it is deflated.
+TEST(SweepWriter, StoresJobRecordsOfManyChunksByteForByte) {
+  TempFile file;
+  RunInfo info = run_info();
+  info.job_records.resize(3 * 256 * 1024 + 12345);
+  std::uint32_t state = 7;
+  for (auto& b : info.job_records) {
+    state = state * 1664525u + 1013904223u;
+    b = static_cast<std::uint8_t>((state >> 24) % 16);  // compressible, not constant
+  }
+  SweepWriter(file.path(), two_designs(), small_axes()).finish(info);
+  EXPECT_EQ(read_job_records(file.path()), info.job_records);
+  Handle h5 = open_file(file.path());
+  Handle records = open_dataset(h5.id(), "provenance/job_records");
+  Handle dcpl(H5Dget_create_plist(records.id()));
+  EXPECT_GE(H5Pget_nfilters(dcpl.id()), 1);
+  EXPECT_LT(H5Dget_storage_size(records.id()), info.job_records.size());
 }
 
 TEST(SweepWriter, MarksARunThatWasNotCompletePartial) {
