@@ -395,7 +395,7 @@ class Execution {
     info.ranks = mpi_ranks();
     journal_.sync();
     info.job_records = file_bytes(journal_.path());
-    tbb::task_arena(threads).execute([&] { writer_.finish(info); });  // the writer deflates on `threads`
+    writer_.finish(info);
     return summary;
   }
 

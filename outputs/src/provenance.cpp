@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "chunk_codec.hpp"
 #include "tailsweep/outputs/internal/task_edges.hpp"
@@ -41,9 +42,9 @@ void write_text_variable(hid_t group, const std::string& name, std::string_view 
 /// The dataset `job_records` of `bytes`, deflated at level 4. It is the one
 /// large dataset a run writes at its end, and grows with the sweep (5.8 MB
 /// on static-vs-dynamic, 78 ms to deflate in one thread): its chunks are
-/// deflated in parallel on the caller's task arena, kBatch at a time, and
-/// stored as they are (H5Dwrite_chunk), as HDF5's filters would.
-Handle write_job_records(hid_t group, const std::vector<std::uint8_t>& bytes) {
+/// deflated in parallel on `threads` threads, kBatch at a time, and stored
+/// as they are (H5Dwrite_chunk), as HDF5's filters would.
+Handle write_job_records(hid_t group, const std::vector<std::uint8_t>& bytes, int threads) {
   constexpr std::size_t kBatch = 64;  // chunks held deflated at once (at most 16 MiB)
   const hsize_t size = bytes.size();
   DatasetOptions options;
@@ -53,16 +54,19 @@ Handle write_job_records(hid_t group, const std::vector<std::uint8_t>& bytes) {
   if (size == 0) return records;
   const std::size_t chunk = options.chunk_dims[0], count = (bytes.size() + chunk - 1) / chunk;
   std::vector<std::vector<unsigned char>> encoded(std::min(count, kBatch));
+  tbb::task_arena arena(std::max(threads, 1));
   for (std::size_t first = 0; first < count; first += kBatch) {
     const std::size_t last = std::min(count, first + kBatch);
     TaskEdges edges;
-    tbb::parallel_for(first, last, edges.body([&](std::size_t k) {
-      const std::size_t begin = k * chunk, n = std::min(chunk, bytes.size() - begin);
-      std::vector<unsigned char> raw(bytes.begin() + static_cast<std::ptrdiff_t>(begin),
-                                     bytes.begin() + static_cast<std::ptrdiff_t>(begin + n));
-      raw.resize(chunk, 0);  // the last chunk's tail lies outside the dataset and is never read
-      encoded[k - first] = shuffle_deflate(raw, 1, options.deflate_level);
-    }));
+    arena.execute([&] {
+      tbb::parallel_for(first, last, edges.body([&](std::size_t k) {
+        const std::size_t begin = k * chunk, n = std::min(chunk, bytes.size() - begin);
+        std::vector<unsigned char> raw(bytes.begin() + static_cast<std::ptrdiff_t>(begin),
+                                       bytes.begin() + static_cast<std::ptrdiff_t>(begin + n));
+        raw.resize(chunk, 0);  // the last chunk's tail lies outside the dataset and is never read
+        encoded[k - first] = shuffle_deflate(raw, 1, options.deflate_level);
+      }));
+    });
     edges.joined();
     for (std::size_t k = first; k < last; ++k) {
       const hsize_t offset = k * chunk;
@@ -99,7 +103,7 @@ void write_provenance(hid_t group, const RunInfo& info) {
   write_scalar_variable<std::int64_t>(group, "jobs_reused", info.jobs_reused,
                                       {"1", "jobs copied from earlier files by identity, not computed"});
   {
-    Handle records = write_job_records(group, info.job_records);
+    Handle records = write_job_records(group, info.job_records, info.threads);
     set_dimension_scale(records.id(), "job_records");  // its own dimension: netCDF readers need one
     set_attribute(records.id(), "units", "1");
     set_attribute(records.id(), "long_name",
