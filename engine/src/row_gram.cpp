@@ -46,8 +46,10 @@ void add_row_gram(Eigen::MatrixXd& M, const Eigen::Ref<const Eigen::MatrixXd>& A
   Eigen::Index q = 0;
   for (; q + 4 <= count; q += 4) {
     const Eigen::Index cols = width[static_cast<std::size_t>(q + 3)];
-    for (int k = 0; k < 3; ++k)  // zero the narrower rows out to the block's width
-      work.rows.row(q + k).segment(width[static_cast<std::size_t>(q + k)], cols - width[static_cast<std::size_t>(q + k)]).setZero();
+    for (Eigen::Index k = q; k < q + 3; ++k) {  // the narrower rows zeroed out to the block's width
+      const Eigen::Index own = width[static_cast<std::size_t>(k)];
+      work.rows.row(k).segment(own, cols - own).setZero();
+    }
     const double *b0 = &work.rows(q, 0), *b1 = &work.rows(q + 1, 0), *b2 = &work.rows(q + 2, 0), *b3 = &work.rows(q + 3, 0);
     for (Eigen::Index j = 0; j < cols; ++j) {
       const double c0 = b0[j], c1 = b1[j], c2 = b2[j], c3 = b3[j];

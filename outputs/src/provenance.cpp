@@ -61,9 +61,13 @@ Handle write_job_records(hid_t group, const std::vector<std::uint8_t>& bytes, in
     arena.execute([&] {
       tbb::parallel_for(first, last, edges.body([&](std::size_t k) {
         const std::size_t begin = k * chunk, n = std::min(chunk, bytes.size() - begin);
-        std::vector<unsigned char> raw(bytes.begin() + static_cast<std::ptrdiff_t>(begin),
-                                       bytes.begin() + static_cast<std::ptrdiff_t>(begin + n));
-        raw.resize(chunk, 0);  // the last chunk's tail lies outside the dataset and is never read
+        if (n == chunk) {
+          encoded[k - first] = shuffle_deflate({bytes.data() + begin, chunk}, 1, options.deflate_level);
+          return;
+        }
+        // The last chunk, padded: its tail lies outside the dataset and is never read.
+        std::vector<unsigned char> raw(chunk, 0);
+        std::copy_n(bytes.begin() + static_cast<std::ptrdiff_t>(begin), n, raw.begin());
         encoded[k - first] = shuffle_deflate(raw, 1, options.deflate_level);
       }));
     });
